@@ -1,0 +1,212 @@
+/* Sparse symmetric positive definite solves: CHOLMOD (supernodal Cholesky)
+ * or conjugate gradients with a Jacobi preconditioner.  CHOLMOD's output
+ * goes to stderr, never to stdout (which carries the stream). */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cholmod.h>
+
+#include "gh.h"
+
+static int
+to_stderr(const char *fmt, ...)
+{
+	va_list ap;
+	int n;
+
+	va_start(ap, fmt);
+	n = vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	return n;
+}
+
+static void
+cholmod_error_handler(int status, const char *file, int line, const char *msg)
+{
+	if (status < 0)
+		eprintf("CHOLMOD error %d (%s:%d): %s", status, file, line, msg);
+	weprintf("CHOLMOD warning %d: %s", status, msg);
+}
+
+static void
+check_status(cholmod_common *c, const char *what)
+{
+	if (c->status == CHOLMOD_OUT_OF_MEMORY)
+		eprintf("%s: out of memory (try --solver cg)", what);
+	if (c->status < 0)
+		eprintf("%s failed: CHOLMOD status %d", what, c->status);
+}
+
+/* y = A x for the symmetric matrix stored as its lower triangle */
+static void
+spmv(const gh_spd *A, const double *x, double *y)
+{
+	size_t j, k;
+
+	memset(y, 0, A->n * sizeof *y);
+	for (j = 0; j < A->n; j++)
+		for (k = A->colp[j]; k < A->colp[j + 1]; k++) {
+			size_t i = (size_t)A->rowi[k];
+			y[i] += A->val[k] * x[j];
+			if (i != j)
+				y[j] += A->val[k] * x[i];
+		}
+}
+
+static double
+norm2(const double *v, size_t n)
+{
+	double s = 0;
+	size_t i;
+
+	for (i = 0; i < n; i++)
+		s += v[i] * v[i];
+	return sqrt(s);
+}
+
+static double
+residual(const gh_spd *A, const double *b, const double *x, double *tmp)
+{
+	double nb = norm2(b, A->n);
+	size_t i;
+
+	spmv(A, x, tmp);
+	for (i = 0; i < A->n; i++)
+		tmp[i] = b[i] - tmp[i];
+	return nb > 0 ? norm2(tmp, A->n) / nb : norm2(tmp, A->n);
+}
+
+static double
+phys_bytes(void)
+{
+	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+
+	return pages > 0 && size > 0 ? (double)pages * size : 1e18;
+}
+
+static void
+solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
+    gh_solve_opts *o)
+{
+	cholmod_common c;
+	cholmod_sparse *S;
+	cholmod_factor *L;
+	cholmod_dense *B, *X;
+	double need, limit;
+	size_t j, n = A->n;
+
+	cholmod_start(&c);
+	SuiteSparse_config.printf_func = to_stderr;
+	c.print = 0;
+	c.error_handler = cholmod_error_handler;
+	c.supernodal = CHOLMOD_SUPERNODAL;
+	c.nmethods = 1;
+	c.method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
+	c.postorder = 1;
+
+	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, &c);
+	check_status(&c, "cholmod_allocate_sparse");
+	for (j = 0; j <= n; j++)
+		((int *)S->p)[j] = (int)A->colp[j];
+	memcpy(S->i, A->rowi, A->colp[n] * sizeof(int));
+	memcpy(S->x, A->val, A->colp[n] * sizeof(double));
+
+	L = cholmod_analyze(S, &c);
+	check_status(&c, "cholmod_analyze");
+	/* the factor: lnz doubles and about as many row indices */
+	need = c.lnz * (sizeof(double) + sizeof(int)) + 64.0 * n;
+	limit = o->mem_limit > 0 ? o->mem_limit : 0.8 * phys_bytes();
+	if (need > limit)
+		eprintf("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
+		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
+	cholmod_factorize(S, L, &c);
+	check_status(&c, "cholmod_factorize");
+	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n)
+		eprintf("matrix not positive definite at column %zu (a bug: "
+		    "unconnected particles should have been removed)", (size_t)L->minor);
+
+	B = cholmod_allocate_dense(n, nrhs, n, CHOLMOD_REAL, &c);
+	check_status(&c, "cholmod_allocate_dense");
+	memcpy(B->x, b, n * nrhs * sizeof(double));
+	X = cholmod_solve(CHOLMOD_A, L, B, &c);
+	check_status(&c, "cholmod_solve");
+	memcpy(x, X->x, n * nrhs * sizeof(double));
+	cholmod_free_dense(&X, &c);
+	cholmod_free_dense(&B, &c);
+	cholmod_free_factor(&L, &c);
+	cholmod_free_sparse(&S, &c);
+	cholmod_finish(&c);
+	o->iterations = 0;
+}
+
+/* Preconditioned CG, Jacobi: the diagonal scaling takes care of the wide
+ * range of edge conductances; x starts from 0. */
+static void
+solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
+{
+	size_t n = A->n, i, j, k;
+	double *r = emalloc(n * sizeof *r), *z = emalloc(n * sizeof *z),
+	    *p = emalloc(n * sizeof *p), *q = emalloc(n * sizeof *q),
+	    *dinv = emalloc(n * sizeof *dinv), rz, rz1, nb, alpha;
+	long it, maxit = o->maxit > 0 ? o->maxit : (long)(10 * n + 100);
+
+	for (j = 0; j < n; j++)
+		for (k = A->colp[j]; k < A->colp[j + 1]; k++)
+			if ((size_t)A->rowi[k] == j)
+				dinv[j] = 1 / A->val[k];
+	memset(x, 0, n * sizeof *x);
+	memcpy(r, b, n * sizeof *r);
+	nb = norm2(b, n);
+	for (i = 0; i < n; i++)
+		p[i] = z[i] = dinv[i] * r[i];
+	for (rz = 0, i = 0; i < n; i++)
+		rz += r[i] * z[i];
+	for (it = 0; it < maxit && nb > 0 && norm2(r, n) > o->tol * nb; it++) {
+		double pq = 0;
+		spmv(A, p, q);
+		for (i = 0; i < n; i++)
+			pq += p[i] * q[i];
+		alpha = rz / pq;
+		for (i = 0; i < n; i++) {
+			x[i] += alpha * p[i];
+			r[i] -= alpha * q[i];
+			z[i] = dinv[i] * r[i];
+		}
+		for (rz1 = 0, i = 0; i < n; i++)
+			rz1 += r[i] * z[i];
+		for (i = 0; i < n; i++)
+			p[i] = z[i] + rz1 / rz * p[i];
+		rz = rz1;
+	}
+	o->iterations += it;
+	free(r); free(z); free(p); free(q); free(dinv);
+}
+
+int
+spd_solve(const gh_spd *A, const double *b, double *x, int nrhs,
+    gh_solve_opts *o)
+{
+	double *tmp, res = 0;
+	int k;
+
+	o->iterations = 0;
+	if (A->n == 0) {
+		o->residual = 0;
+		return 0;
+	}
+	if (o->method == SOLVE_CHOLMOD)
+		solve_cholmod(A, b, x, nrhs, o);
+	else
+		for (k = 0; k < nrhs; k++)
+			solve_cg(A, b + k * A->n, x + k * A->n, o);
+	tmp = emalloc(A->n * sizeof *tmp);
+	for (k = 0; k < nrhs; k++)
+		res = fmax(res, residual(A, b + k * A->n, x + k * A->n, tmp));
+	free(tmp);
+	o->residual = res;
+	return 0;
+}

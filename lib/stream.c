@@ -1,0 +1,623 @@
+/* The granheat binary stream: frames of named metadata and named, typed,
+ * column-major tables, each checked by CRC32.  Layout in man/gh-format.5. */
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+
+#include "gh.h"
+
+static const unsigned char magic[13] = "\x89granheat\r\n\x1a\n";
+#define GH_FORMAT_VERSION 1
+#define MAX_NAME 255
+#define MAX_META_BYTES (16u << 20)
+#define MAX_TABLES 64
+#define MAX_COLS 1024
+#define CHUNK (16u << 20)
+
+size_t
+gh_type_size(int type)
+{
+	switch (type) {
+	case GH_F64: case GH_I64: return 8;
+	case GH_F32: case GH_I32: return 4;
+	case GH_U8: return 1;
+	}
+	return 0;
+}
+
+static const char *type_names[] = { "", "f64", "f32", "i64", "i32", "u8" };
+
+const char *
+gh_type_name(int type)
+{
+	return type >= GH_F64 && type <= GH_U8 ? type_names[type] : "?";
+}
+
+int
+gh_type_parse(const char *s)
+{
+	int t;
+
+	for (t = GH_F64; t <= GH_U8; t++)
+		if (!strcmp(s, type_names[t]))
+			return t;
+	return 0;
+}
+
+static int
+host_is_le(void)
+{
+	const uint16_t one = 1;
+
+	return *(const unsigned char *)&one == 1;
+}
+
+static void
+swap_bytes(void *data, size_t n, size_t size)
+{
+	unsigned char *p = data, t;
+	size_t i, k;
+
+	if (size < 2 || host_is_le())
+		return;
+	for (i = 0; i < n; i++, p += size)
+		for (k = 0; k < size / 2; k++) {
+			t = p[k];
+			p[k] = p[size - 1 - k];
+			p[size - 1 - k] = t;
+		}
+}
+
+/* ---- a growable byte buffer for headers ------------------------------ */
+typedef struct { unsigned char *p; size_t n, cap; } buf;
+
+static void
+buf_put(buf *b, const void *src, size_t n)
+{
+	if (b->n + n > b->cap) {
+		b->cap = (b->n + n) * 2 + 64;
+		b->p = ereallocarray(b->p, b->cap, 1);
+	}
+	memcpy(b->p + b->n, src, n);
+	b->n += n;
+}
+
+static void
+buf_uint(buf *b, uint64_t v, int bytes)
+{
+	unsigned char le[8];
+	int i;
+
+	for (i = 0; i < bytes; i++)
+		le[i] = (unsigned char)(v >> (8 * i));
+	buf_put(b, le, bytes);
+}
+
+static void
+buf_name(buf *b, const char *s)
+{
+	size_t n = strlen(s);
+
+	if (n > MAX_NAME)
+		eprintf("name too long for the stream: '%.40s...'", s);
+	buf_uint(b, n, 2);
+	buf_put(b, s, n);
+}
+
+static void
+ewrite(FILE *fp, const void *p, size_t n)
+{
+	if (n && fwrite(p, 1, n, fp) != n)
+		eprintf("write error:");
+}
+
+static void
+write_crc_block(FILE *fp, buf *b)
+{
+	unsigned char le[4];
+	uLong crc = crc32(0L, b->p, (uInt)b->n);
+	int i;
+
+	for (i = 0; i < 4; i++)
+		le[i] = (unsigned char)(crc >> (8 * i));
+	ewrite(fp, b->p, b->n);
+	ewrite(fp, le, 4);
+}
+
+static void
+write_table(FILE *fp, const gh_table *t)
+{
+	buf b = { 0 };
+	unsigned char le[4];
+	uLong crc = crc32(0L, Z_NULL, 0);
+	size_t sz, nb;
+	int c, i;
+
+	buf_name(&b, t->name);
+	buf_uint(&b, t->nrows, 8);
+	buf_uint(&b, t->ncols, 4);
+	for (c = 0; c < t->ncols; c++) {
+		buf_name(&b, t->cols[c].name);
+		buf_uint(&b, t->cols[c].type, 1);
+	}
+	write_crc_block(fp, &b);
+	free(b.p);
+	for (c = 0; c < t->ncols; c++) {
+		sz = gh_type_size(t->cols[c].type);
+		nb = t->nrows * sz;
+		swap_bytes(t->cols[c].data, t->nrows, sz);
+		crc = crc32_z(crc, t->cols[c].data, nb);
+		ewrite(fp, t->cols[c].data, nb);
+		swap_bytes(t->cols[c].data, t->nrows, sz);
+	}
+	for (i = 0; i < 4; i++)
+		le[i] = (unsigned char)(crc >> (8 * i));
+	ewrite(fp, le, 4);
+}
+
+void
+gh_frame_write(FILE *fp, const gh_frame *f)
+{
+	buf b = { 0 }, m = { 0 };
+	int i;
+
+	for (i = 0; i < f->nmeta; i++) {
+		buf_put(&m, f->keys[i], strlen(f->keys[i]) + 1);
+		buf_put(&m, f->vals[i], strlen(f->vals[i]) + 1);
+	}
+	buf_put(&b, magic, sizeof magic);
+	buf_uint(&b, GH_FORMAT_VERSION, 1);
+	buf_uint(&b, 0, 2);
+	buf_uint(&b, f->nmeta, 4);
+	buf_uint(&b, f->ntables, 4);
+	buf_uint(&b, m.n, 4);
+	if (m.n)
+		buf_put(&b, m.p, m.n);
+	write_crc_block(fp, &b);
+	free(b.p);
+	free(m.p);
+	for (i = 0; i < f->ntables; i++)
+		write_table(fp, &f->tables[i]);
+	if (fflush(fp) == EOF)
+		eprintf("write error:");
+}
+
+/* ---- reading ----------------------------------------------------------- */
+void
+gh_reader_open(gh_reader *r, FILE *fp, const char *name)
+{
+	r->fp = fp;
+	r->name = name;
+	r->frameno = 0;
+}
+
+typedef struct {
+	gh_reader *r;
+	const char *table;       /* for messages */
+	uLong crc;
+} rctx;
+
+static void
+rfail(rctx *c, const char *what)
+{
+	if (c->table)
+		eprintf("%s: frame %ld, table '%s': %s", c->r->name, c->r->frameno,
+		    c->table, what);
+	eprintf("%s: frame %ld: %s", c->r->name, c->r->frameno, what);
+}
+
+static void
+rbytes(rctx *c, void *p, size_t n)
+{
+	if (n && fread(p, 1, n, c->r->fp) != n)
+		rfail(c, ferror(c->r->fp) ? "read error" : "truncated");
+	c->crc = crc32_z(c->crc, p, n);
+}
+
+static uint64_t
+ruint(rctx *c, int bytes)
+{
+	unsigned char le[8];
+	uint64_t v = 0;
+	int i;
+
+	rbytes(c, le, bytes);
+	for (i = 0; i < bytes; i++)
+		v |= (uint64_t)le[i] << (8 * i);
+	return v;
+}
+
+static char *
+rname(rctx *c)
+{
+	size_t n = ruint(c, 2);
+	char *s;
+	size_t i;
+
+	if (n > MAX_NAME)
+		rfail(c, "name too long");
+	s = emalloc(n + 1);
+	rbytes(c, s, n);
+	s[n] = 0;
+	for (i = 0; i < n; i++)
+		if ((unsigned char)s[i] <= ' ') {
+			free(s);
+			rfail(c, "bad character in a name");
+		}
+	if (!n) {
+		free(s);
+		rfail(c, "empty name");
+	}
+	return s;
+}
+
+static void
+rcheck(rctx *c, const char *what)
+{
+	uLong want = c->crc;
+
+	if (ruint(c, 4) != (want & 0xffffffffu))
+		rfail(c, what);
+	c->crc = crc32(0L, Z_NULL, 0);
+}
+
+/* Read n bytes into a buffer grown as the data arrives, so that a count
+ * in a corrupt header never allocates more than the input holds. */
+static void *
+rgrow(rctx *c, size_t n)
+{
+	unsigned char *p = NULL;
+	size_t have = 0, cap = 0, want;
+
+	while (have < n) {
+		want = n - have < CHUNK ? n - have : CHUNK;
+		if (have + want > cap) {
+			cap = have + want > 2 * cap ? have + want : 2 * cap;
+			if (cap > n)
+				cap = n;
+			p = ereallocarray(p, cap, 1);
+		}
+		if (fread(p + have, 1, want, c->r->fp) != want) {
+			free(p);
+			rfail(c, "truncated table data");
+		}
+		c->crc = crc32_z(c->crc, p + have, want);
+		have += want;
+	}
+	return p ? p : emalloc(1);
+}
+
+static void
+read_table(rctx *c, gh_table *t)
+{
+	size_t sz;
+	int i, k;
+
+	c->table = "?";
+	t->name = rname(c);
+	c->table = t->name;
+	t->nrows = ruint(c, 8);
+	t->ncols = (int)ruint(c, 4);
+	if (t->ncols < 0 || t->ncols > MAX_COLS)
+		rfail(c, "too many columns");
+	t->cols = ecalloc(t->ncols, sizeof *t->cols);
+	for (i = 0; i < t->ncols; i++) {
+		t->cols[i].name = rname(c);
+		t->cols[i].type = (int)ruint(c, 1);
+		if (!gh_type_size(t->cols[i].type))
+			rfail(c, "column of unknown type");
+		for (k = 0; k < i; k++)
+			if (!strcmp(t->cols[k].name, t->cols[i].name))
+				rfail(c, "duplicate column name");
+	}
+	rcheck(c, "header CRC mismatch (corrupt stream)");
+	for (i = 0; i < t->ncols; i++) {
+		sz = gh_type_size(t->cols[i].type);
+		if (t->nrows > SIZE_MAX / 8)
+			rfail(c, "absurd row count");
+		t->cols[i].data = rgrow(c, t->nrows * sz);
+		swap_bytes(t->cols[i].data, t->nrows, sz);
+	}
+	rcheck(c, "data CRC mismatch (corrupt or truncated)");
+}
+
+static void
+read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
+{
+	char *m, *p, *end;
+	size_t i;
+
+	if (len > MAX_META_BYTES || nmeta > len / 2 + 1)
+		rfail(c, "metadata too large");
+	m = rgrow(c, len);
+	p = m;
+	end = m + len;
+	for (i = 0; i < nmeta; i++) {
+		char *k = p, *v;
+		if (!(p = memchr(p, 0, end - p)))
+			break;
+		v = ++p;
+		if (!(p = memchr(p, 0, end - p)))
+			break;
+		p++;
+		if (!*k || strchr(k, '\n') || strchr(v, '\n') || strchr(k, ' ')) {
+			free(m);
+			rfail(c, "malformed metadata");
+		}
+		gh_meta_set(f, k, v);
+	}
+	if (i < nmeta || p != end) {
+		free(m);
+		rfail(c, "malformed metadata");
+	}
+	free(m);
+}
+
+int
+gh_frame_read(gh_reader *r, gh_frame *f)
+{
+	unsigned char sig[sizeof magic];
+	rctx c = { r, NULL, 0 };
+	size_t got, nmeta, ntab, mlen;
+	int i;
+
+	gh_frame_init(f);
+	c.crc = crc32(0L, Z_NULL, 0);
+	got = fread(sig, 1, sizeof sig, r->fp);
+	if (got == 0 && !ferror(r->fp))
+		return 0;
+	if (got < sizeof sig || memcmp(sig, magic, sizeof magic))
+		rfail(&c, got < sizeof sig && !memcmp(sig, magic, got) ?
+		    "truncated" : "not a granheat stream (bad signature)");
+	c.crc = crc32(c.crc, sig, sizeof sig);
+	if (ruint(&c, 1) != GH_FORMAT_VERSION)
+		rfail(&c, "unsupported stream version");
+	if (ruint(&c, 2) != 0)
+		rfail(&c, "reserved bits set");
+	nmeta = ruint(&c, 4);
+	ntab = ruint(&c, 4);
+	mlen = ruint(&c, 4);
+	if (ntab > MAX_TABLES)
+		rfail(&c, "too many tables");
+	read_meta(&c, f, nmeta, mlen);
+	rcheck(&c, "frame header CRC mismatch (corrupt stream)");
+	f->tables = ecalloc(ntab, sizeof *f->tables);
+	for (i = 0; i < (int)ntab; i++) {
+		f->ntables = i + 1;
+		read_table(&c, &f->tables[i]);
+		c.table = NULL;
+	}
+	r->frameno++;
+	return 1;
+}
+
+/* ---- frames in memory ------------------------------------------------ */
+void
+gh_frame_init(gh_frame *f)
+{
+	memset(f, 0, sizeof *f);
+}
+
+static void
+table_free(gh_table *t)
+{
+	int c;
+
+	for (c = 0; c < t->ncols; c++) {
+		free(t->cols[c].name);
+		free(t->cols[c].data);
+	}
+	free(t->cols);
+	free(t->name);
+}
+
+void
+gh_frame_free(gh_frame *f)
+{
+	int i;
+
+	for (i = 0; i < f->nmeta; i++) {
+		free(f->keys[i]);
+		free(f->vals[i]);
+	}
+	for (i = 0; i < f->ntables; i++)
+		table_free(&f->tables[i]);
+	free(f->keys);
+	free(f->vals);
+	free(f->tables);
+	gh_frame_init(f);
+}
+
+const char *
+gh_meta_get(const gh_frame *f, const char *key)
+{
+	int i;
+
+	for (i = 0; i < f->nmeta; i++)
+		if (!strcmp(f->keys[i], key))
+			return f->vals[i];
+	return NULL;
+}
+
+void
+gh_meta_set(gh_frame *f, const char *key, const char *val)
+{
+	int i;
+
+	for (i = 0; i < f->nmeta; i++)
+		if (!strcmp(f->keys[i], key)) {
+			free(f->vals[i]);
+			f->vals[i] = estrdup(val);
+			return;
+		}
+	f->keys = ereallocarray(f->keys, f->nmeta + 1, sizeof *f->keys);
+	f->vals = ereallocarray(f->vals, f->nmeta + 1, sizeof *f->vals);
+	f->keys[f->nmeta] = estrdup(key);
+	f->vals[f->nmeta] = estrdup(val);
+	f->nmeta++;
+}
+
+void
+gh_meta_setf(gh_frame *f, const char *key, const char *fmt, ...)
+{
+	char s[4096];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(s, sizeof s, fmt, ap);
+	va_end(ap);
+	gh_meta_set(f, key, s);
+}
+
+/* history: "stage args; stage args; ..." -- which stage added what */
+void
+gh_history_add(gh_frame *f, const char *fmt, ...)
+{
+	char s[2048], *all;
+	const char *old = gh_meta_get(f, "history");
+	va_list ap;
+	size_t n;
+
+	va_start(ap, fmt);
+	vsnprintf(s, sizeof s, fmt, ap);
+	va_end(ap);
+	n = (old ? strlen(old) + 2 : 0) + strlen(argv0) + strlen(s) + 2;
+	all = emalloc(n);
+	snprintf(all, n, "%s%s%s%s%s", old ? old : "", old ? "; " : "", argv0,
+	    *s ? " " : "", s);
+	gh_meta_set(f, "history", all);
+	free(all);
+}
+
+gh_table *
+gh_table_get(gh_frame *f, const char *name)
+{
+	int i;
+
+	for (i = 0; i < f->ntables; i++)
+		if (!strcmp(f->tables[i].name, name))
+			return &f->tables[i];
+	return NULL;
+}
+
+gh_table *
+gh_table_need(gh_frame *f, const char *name)
+{
+	gh_table *t = gh_table_get(f, name);
+
+	if (!t)
+		eprintf("frame has no '%s' table (is a stage missing "
+		    "from the pipeline?)", name);
+	return t;
+}
+
+void
+gh_table_remove(gh_frame *f, const char *name)
+{
+	gh_table *t = gh_table_get(f, name);
+	int i;
+
+	if (!t)
+		return;
+	i = (int)(t - f->tables);
+	table_free(t);
+	memmove(&f->tables[i], &f->tables[i + 1],
+	    (f->ntables - i - 1) * sizeof *f->tables);
+	f->ntables--;
+}
+
+gh_table *
+gh_table_add(gh_frame *f, const char *name, size_t nrows)
+{
+	gh_table *t;
+
+	gh_table_remove(f, name);
+	if (f->ntables >= MAX_TABLES)
+		eprintf("too many tables in a frame");
+	f->tables = ereallocarray(f->tables, f->ntables + 1, sizeof *f->tables);
+	t = &f->tables[f->ntables++];
+	memset(t, 0, sizeof *t);
+	t->name = estrdup(name);
+	t->nrows = nrows;
+	return t;
+}
+
+gh_col *
+gh_col_get(gh_table *t, const char *name)
+{
+	int i;
+
+	for (i = 0; i < t->ncols; i++)
+		if (!strcmp(t->cols[i].name, name))
+			return &t->cols[i];
+	return NULL;
+}
+
+void *
+gh_col_add(gh_table *t, const char *name, int type)
+{
+	gh_col *c = gh_col_get(t, name);
+
+	if (c) {
+		free(c->data);
+	} else {
+		if (t->ncols >= MAX_COLS)
+			eprintf("too many columns in table '%s'", t->name);
+		t->cols = ereallocarray(t->cols, t->ncols + 1, sizeof *t->cols);
+		c = &t->cols[t->ncols++];
+		c->name = estrdup(name);
+	}
+	c->type = type;
+	c->data = ecalloc(t->nrows, gh_type_size(type));
+	return c->data;
+}
+
+static void *
+col_typed(gh_table *t, const char *name, int type)
+{
+	gh_col *c = gh_col_get(t, name);
+
+	if (!c)
+		eprintf("table '%s' has no column '%s'", t->name, name);
+	if (c->type != type)
+		eprintf("table '%s': column '%s' is %s, expected %s", t->name,
+		    name, gh_type_name(c->type), gh_type_name(type));
+	return c->data;
+}
+
+double *gh_f64(gh_table *t, const char *n) { return col_typed(t, n, GH_F64); }
+int32_t *gh_i32(gh_table *t, const char *n) { return col_typed(t, n, GH_I32); }
+uint8_t *gh_u8(gh_table *t, const char *n) { return col_typed(t, n, GH_U8); }
+
+double
+gh_col_value(const gh_col *c, size_t i)
+{
+	switch (c->type) {
+	case GH_F64: return ((double *)c->data)[i];
+	case GH_F32: return ((float *)c->data)[i];
+	case GH_I64: return (double)((int64_t *)c->data)[i];
+	case GH_I32: return ((int32_t *)c->data)[i];
+	case GH_U8: return ((uint8_t *)c->data)[i];
+	}
+	return 0;
+}
+
+void
+gh_table_keep_rows(gh_table *t, const unsigned char *keep)
+{
+	size_t i, n, sz;
+	unsigned char *d;
+	int c;
+
+	for (c = 0; c < t->ncols; c++) {
+		sz = gh_type_size(t->cols[c].type);
+		d = t->cols[c].data;
+		for (i = n = 0; i < t->nrows; i++)
+			if (keep[i])
+				memmove(d + n++ * sz, d + i * sz, sz);
+	}
+	for (i = n = 0; i < t->nrows; i++)
+		n += keep[i] != 0;
+	t->nrows = n;
+}

@@ -1,0 +1,191 @@
+/* Error helpers, checked allocation and option parsing (sbase style). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "gh.h"
+
+const char *argv0 = "granheat";
+
+void
+setprogname(const char *s)
+{
+	const char *p = strrchr(s, '/');
+
+	argv0 = p ? p + 1 : s;
+}
+
+static void
+vmsg(const char *fmt, va_list ap)
+{
+	fflush(stdout);
+	fprintf(stderr, "%s: ", argv0);
+	vfprintf(stderr, fmt, ap);
+	if (fmt[0] && fmt[strlen(fmt) - 1] == ':')
+		fprintf(stderr, " %s", strerror(errno));
+	fputc('\n', stderr);
+}
+
+void
+eprintf(const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vmsg(fmt, ap);
+	va_end(ap);
+	exit(1);
+}
+
+void
+weprintf(const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vmsg(fmt, ap);
+	va_end(ap);
+}
+
+void
+usage_error(const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vmsg(fmt, ap);
+	va_end(ap);
+	fprintf(stderr, "%s: try '%s -h'\n", argv0, argv0);
+	exit(2);
+}
+
+void *
+emalloc(size_t n)
+{
+	void *p = malloc(n ? n : 1);
+
+	if (!p)
+		eprintf("out of memory (%zu bytes)", n);
+	return p;
+}
+
+void *
+ecalloc(size_t n, size_t size)
+{
+	void *p = calloc(n ? n : 1, size ? size : 1);
+
+	if (!p)
+		eprintf("out of memory (%zu x %zu bytes)", n, size);
+	return p;
+}
+
+void *
+ereallocarray(void *p, size_t n, size_t size)
+{
+	if (size && n > SIZE_MAX / size)
+		eprintf("allocation overflow (%zu x %zu bytes)", n, size);
+	p = realloc(p, n * size > 0 ? n * size : 1);
+	if (!p)
+		eprintf("out of memory (%zu x %zu bytes)", n, size);
+	return p;
+}
+
+char *
+estrdup(const char *s)
+{
+	size_t n = strlen(s) + 1;
+
+	return memcpy(emalloc(n), s, n);
+}
+
+int
+parse_double(const char *s, double *out)
+{
+	char *end;
+
+	errno = 0;
+	*out = strtod(s, &end);
+	if (end == s || *end || (errno == ERANGE && fabs(*out) > 1) || !isfinite(*out))
+		return 0;
+	return 1;
+}
+
+int
+parse_long(const char *s, long *out)
+{
+	char *end;
+
+	errno = 0;
+	*out = strtol(s, &end, 10);
+	return end != s && !*end && !errno;
+}
+
+double
+opt_double(const char *opt, const char *arg)
+{
+	double v;
+
+	if (!arg || !parse_double(arg, &v))
+		usage_error("%s: not a number: '%s'", opt, arg ? arg : "");
+	return v;
+}
+
+long
+opt_long(const char *opt, const char *arg, long min)
+{
+	long v;
+
+	if (!arg || !parse_long(arg, &v) || v < min)
+		usage_error("%s: not an integer >= %ld: '%s'", opt, min, arg ? arg : "");
+	return v;
+}
+
+/* -h and -V anywhere on the line; anything else is the tool's. */
+void
+std_options(int argc, char **argv, const char *usage)
+{
+	int i;
+
+	setprogname(argv[0]);
+	for (i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "--"))
+			break;
+		if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+			printf("usage: %s %s\n", argv0, usage);
+			exit(0);
+		}
+		if (!strcmp(argv[i], "-V") || !strcmp(argv[i], "--version")) {
+			printf("%s (granheat) %s\n", argv0, GH_VERSION);
+			exit(0);
+		}
+	}
+}
+
+void
+close_stdout(void)
+{
+	if (fflush(stdout) == EOF || ferror(stdout) || fclose(stdout) == EOF)
+		eprintf("write error on stdout:");
+}
+
+double
+now_seconds(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+void
+refuse_tty_stdout(void)
+{
+	if (isatty(STDOUT_FILENO))
+		usage_error("refusing to write a binary stream to a terminal "
+		    "(pipe it into gh-cat)");
+}

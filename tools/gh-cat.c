@@ -1,0 +1,118 @@
+/* gh-cat: the granheat stream as text (tsv), which gh-read -f tsv reads back. */
+#include <inttypes.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gh.h"
+
+static const char usage[] = "[-m | -t TABLE] [file ...]";
+
+static const char *only;     /* -t: one table, header once, frame column */
+static int meta_only;         /* -m */
+static int header_done;
+
+static void
+print_value(const gh_col *c, size_t i)
+{
+	switch (c->type) {
+	case GH_F64: printf("%.17g", ((double *)c->data)[i]); break;
+	case GH_F32: printf("%.9g", (double)((float *)c->data)[i]); break;
+	case GH_I64: printf("%" PRId64, ((int64_t *)c->data)[i]); break;
+	case GH_I32: printf("%" PRId32, ((int32_t *)c->data)[i]); break;
+	case GH_U8: printf("%u", (unsigned)((uint8_t *)c->data)[i]); break;
+	}
+}
+
+static void
+print_rows(const gh_table *t, long frame)
+{
+	size_t i;
+	int c;
+
+	for (i = 0; i < t->nrows; i++) {
+		if (frame >= 0)
+			printf("%ld\t", frame);
+		for (c = 0; c < t->ncols; c++) {
+			if (c)
+				putchar('\t');
+			print_value(&t->cols[c], i);
+		}
+		putchar('\n');
+	}
+}
+
+static void
+print_header(const gh_table *t, const char *lead)
+{
+	int c;
+
+	fputs(lead, stdout);
+	for (c = 0; c < t->ncols; c++)
+		printf("%s%s", c ? "\t" : "", t->cols[c].name);
+	putchar('\n');
+}
+
+static void
+print_frame(gh_frame *f, long n)
+{
+	gh_table *t;
+	int i, c;
+
+	if (only) {
+		if (!(t = gh_table_get(f, only)))
+			eprintf("frame %ld has no table '%s'", n, only);
+		if (!header_done++)
+			print_header(t, "frame\t");
+		print_rows(t, n);
+		return;
+	}
+	printf("# frame %ld\n", n);
+	for (i = 0; i < f->nmeta; i++)
+		printf("# %s = %s\n", f->keys[i], f->vals[i]);
+	if (meta_only)
+		return;
+	for (i = 0; i < f->ntables; i++) {
+		t = &f->tables[i];
+		printf("# table %s\n# types", t->name);
+		for (c = 0; c < t->ncols; c++)
+			printf(" %s", gh_type_name(t->cols[c].type));
+		putchar('\n');
+		print_header(t, "");
+		print_rows(t, -1);
+	}
+}
+
+int
+main(int argc, char **argv)
+{
+	int i, nfiles = 0;
+	char **files = ecalloc(argc, sizeof *files);
+	long n = 0;
+
+	std_options(argc, argv, usage);
+	for (i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "-t") && i + 1 < argc) only = argv[++i];
+		else if (!strcmp(argv[i], "-m")) meta_only = 1;
+		else if (argv[i][0] == '-' && argv[i][1]) usage_error("unknown option '%s'", argv[i]);
+		else files[nfiles++] = argv[i];
+	}
+	if (!nfiles)
+		files[nfiles++] = "-";
+	for (i = 0; i < nfiles; i++) {
+		FILE *fp = strcmp(files[i], "-") ? fopen(files[i], "rb") : stdin;
+		gh_reader r;
+		gh_frame f;
+		if (!fp)
+			eprintf("%s: cannot open:", files[i]);
+		gh_reader_open(&r, fp, fp == stdin ? "<stdin>" : files[i]);
+		while (gh_frame_read(&r, &f)) {
+			print_frame(&f, n++);
+			gh_frame_free(&f);
+		}
+		if (fp != stdin)
+			fclose(fp);
+	}
+	free(files);
+	close_stdout();
+	return 0;
+}
