@@ -103,7 +103,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	SuiteSparse_config.printf_func = to_stderr;
 	c.print = 0;
 	c.error_handler = cholmod_error_handler;
-	c.supernodal = CHOLMOD_SUPERNODAL;
+	c.supernodal = getenv("GH_SIMPLICIAL") ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
 	c.nmethods = 1;
 	c.method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
 	c.postorder = 1;
@@ -123,6 +123,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	if (need > limit)
 		eprintf("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
 		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
+	if (getenv("GH_DEBUG")) weprintf("lnz %g fl %g", c.lnz, c.fl);
 	cholmod_factorize(S, L, &c);
 	check_status(&c, "cholmod_factorize");
 	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n)
