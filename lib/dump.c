@@ -23,6 +23,7 @@ struct gh_text {
 	int eof;
 	long frames;
 	double radius;          /* default radius for dumps without one */
+	long prow0;             /* tsv: line of the first particle row */
 };
 
 static void
@@ -170,21 +171,26 @@ field_int(gh_text *t, const char *s, const char *col)
 }
 
 /* ---- particle table checks (shared by all formats) ------------------ */
-static int
-cmp_i64(const void *a, const void *b)
-{
-	int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+static const int64_t *id_key;
 
-	return (x > y) - (x < y);
+static int
+cmp_by_id(const void *a, const void *b)
+{
+	size_t i = *(const size_t *)a, j = *(const size_t *)b;
+	int64_t x = id_key[i], y = id_key[j];
+
+	if (x != y)
+		return (x > y) - (x < y);
+	return (i > j) - (i < j);
 }
 
+/* radius > 0 and ids unique; errors name the row's line (line0 + row) */
 static void
 check_particles(gh_text *t, gh_table *p, long line0)
 {
 	double *r = gh_f64(p, "r");
 	gh_col *idc = gh_col_get(p, "id");
-	int64_t *ids;
-	size_t i;
+	size_t i, *ord;
 
 	for (i = 0; i < p->nrows; i++)
 		if (!(r[i] > 0)) {
@@ -193,16 +199,19 @@ check_particles(gh_text *t, gh_table *p, long line0)
 		}
 	if (!idc || idc->type != GH_I64 || p->nrows < 2)
 		return;
-	ids = emalloc(p->nrows * sizeof *ids);
-	memcpy(ids, idc->data, p->nrows * sizeof *ids);
-	qsort(ids, p->nrows, sizeof *ids, cmp_i64);
+	ord = ereallocarray(NULL, p->nrows, sizeof *ord);
+	for (i = 0; i < p->nrows; i++)
+		ord[i] = i;
+	id_key = idc->data;
+	qsort(ord, p->nrows, sizeof *ord, cmp_by_id);
 	for (i = 1; i < p->nrows; i++)
-		if (ids[i] == ids[i - 1]) {
-			long long dup = ids[i];
-			free(ids);
+		if (id_key[ord[i]] == id_key[ord[i - 1]]) {
+			long long dup = id_key[ord[i]];
+			t->lineno = line0 + (long)ord[i];
+			free(ord);
 			terr(t, "duplicate particle id %lld", dup);
 		}
-	free(ids);
+	free(ord);
 }
 
 /* ---- LIGGGHTS / LAMMPS dump ------------------------------------------ */
@@ -480,6 +489,8 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 		gh_col_add(tab, fld[i], typ[i]);
 	}
 	free(tline);
+	if (!strcmp(name, "particles"))
+		t->prow0 = t->lineno + 1;
 	data = emalloc(nf * sizeof *data);
 	for (i = 0; i < nf; i++)
 		data[i] = NULL;
@@ -568,7 +579,7 @@ tsv_frame(gh_text *t, gh_frame *f)
 	if (!started)
 		return 0;
 	if (gh_table_get(f, "particles"))
-		check_particles(t, gh_table_get(f, "particles"), t->lineno);
+		check_particles(t, gh_table_get(f, "particles"), t->prow0);
 	return 1;
 }
 
@@ -581,7 +592,7 @@ gh_text_next(gh_text *t, gh_frame *f)
 	if (t->format == FMT_AUTO) {
 		while (next_line(t) && is_blank(t->line))
 			;
-		if (t->eof && !t->lineno)
+		if (t->eof)
 			terr(t, "empty input");
 		t->pushed = !t->eof;
 		if (!strncmp(t->line, "ITEM:", 5))

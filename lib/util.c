@@ -57,10 +57,12 @@ usage_error(const char *fmt, ...)
 {
 	va_list ap;
 
+	fflush(stdout);
+	fprintf(stderr, "%s: ", argv0);
 	va_start(ap, fmt);
-	vmsg(fmt, ap);
+	vfprintf(stderr, fmt, ap);
 	va_end(ap);
-	fprintf(stderr, "%s: try '%s -h'\n", argv0, argv0);
+	fprintf(stderr, " (%s -h for usage)\n", argv0);
 	exit(2);
 }
 

@@ -1,0 +1,18 @@
+# The contract every tool keeps: -h, -V, unknown options, garbage input.
+. "$top/tests/lib.sh"
+for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats; do
+	"$t" -h > "$T/out" 2>&1; rc=$?
+	if [ $rc -eq 0 ] && grep -q "^usage: $t" "$T/out"; then ok "$t -h"; else fail "$t -h" "exit $rc"; fi
+	"$t" -V > "$T/out" 2>&1; rc=$?
+	if [ $rc -eq 0 ] && grep -q "^$t (granheat) [0-9]" "$T/out"; then ok "$t -V"; else fail "$t -V" "exit $rc"; fi
+	expect_error "$t unknown option exits 2" 2 "unknown option" "$t" --no-such-option
+	[ -f "$top/man/$t.1" ] && ok "$t has a man page" || fail "$t has a man page" "man/$t.1 missing"
+done
+# garbage on stdin: every stream reader refuses it with a message
+head -c 3000 /dev/urandom > "$T/garbage"
+printf '\211granheat\r\n\032\nXXXXgarbage' > "$T/badsig"
+for t in gh-cat gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats --sample"; do
+	expect_error "$t rejects garbage" 1 "<stdin>: frame 0" $t < "$T/garbage"
+	expect_error "$t rejects a bad header" 1 "<stdin>: frame 0" $t < "$T/badsig"
+done
+expect_error "gh-read rejects binary garbage" 1 "gh-read: " gh-read "$T/garbage"

@@ -1,0 +1,52 @@
+# The binary stream: CRC, truncation, output failures.
+. "$top/tests/lib.sh"
+gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors > "$T/a.gh"
+size=$(wc -c < "$T/a.gh")
+# a flipped bit in the particle data
+python3 - "$T/a.gh" "$T/flip.gh" 20000 <<'PY'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read()); b[int(sys.argv[3])] ^= 0x10
+open(sys.argv[2], "wb").write(b)
+PY
+expect_error "flipped bit caught by CRC" 1 "<stdin>: frame 0, table 'particles': data CRC mismatch" gh-cat < "$T/flip.gh"
+python3 - "$T/a.gh" "$T/flip2.gh" $((size - 100)) <<'PY'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read()); b[int(sys.argv[3])] ^= 0x01
+open(sys.argv[2], "wb").write(b)
+PY
+expect_error "flipped bit in the edge table" 1 "frame 0, table 'edges': data CRC mismatch" gh-solve -x < "$T/flip2.gh"
+head -c $((size - 1000)) "$T/a.gh" > "$T/trunc.gh"
+expect_error "truncated stream" 1 "frame 0, table 'edges': truncated" gh-cat < "$T/trunc.gh"
+head -c 10 "$T/a.gh" > "$T/t10.gh"
+expect_error "truncated signature" 1 "frame 0: truncated" gh-cat < "$T/t10.gh"
+cat "$T/a.gh" "$T/trunc.gh" > "$T/two.gh"
+gh-cat < "$T/two.gh" > "$T/two.tsv" 2>"$T/err"; rc=$?
+[ $rc = 1 ] && grep -q "frame 1, table 'edges': truncated" "$T/err" && ok "second frame truncated: named frame 1" || fail "second frame truncated" "rc $rc $(cat $T/err)"
+# absurd row count in a header: refused without allocating it
+python3 - "$T/a.gh" "$T/huge.gh" <<'PY'
+import sys, struct, zlib
+b = bytearray(open(sys.argv[1], "rb").read())
+# first table header follows the frame header: find the name 'particles'
+k = b.index(b"particles") + len("particles")
+b[k:k + 8] = struct.pack("<Q", 1 << 60)
+# recompute the header CRC so that only the count is absurd
+ncols = struct.unpack("<I", b[k + 8:k + 12])[0]
+p = k + 12
+for _ in range(ncols):
+    n = struct.unpack("<H", b[p:p + 2])[0]; p += 2 + n + 1
+start = b.index(b"particles") - 2
+b[p:p + 4] = struct.pack("<I", zlib.crc32(bytes(b[start:p])))
+open(sys.argv[2], "wb").write(bytes(b[:p + 4 + 1000]))
+PY
+expect_error "absurd row count" 1 "table 'particles': absurd row count\|table 'particles': truncated table data" gh-cat < "$T/huge.gh"
+# output failures: a full disk
+gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" > /dev/full 2> "$T/err"; rc=$?
+[ $rc = 1 ] && grep -q "write error" "$T/err" && ok "gh-read > /dev/full fails" || fail "gh-read > /dev/full fails" "rc $rc"
+gh-cat "$T/a.gh" > /dev/full 2> "$T/err"; rc=$?
+[ $rc = 1 ] && grep -q "write error" "$T/err" && ok "gh-cat > /dev/full fails" || fail "gh-cat > /dev/full fails" "rc $rc"
+gh-solve -x < "$T/a.gh" > /dev/full 2> "$T/err"; rc=$?
+[ $rc != 0 ] && ok "gh-solve > /dev/full fails" || fail "gh-solve > /dev/full fails" "rc $rc"
+# a closed pipe: SIGPIPE or an error, never success
+( gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz"; echo $? > "$T/rc" ) 2>/dev/null | head -c 100 > /dev/null
+rc=$(cat "$T/rc")
+[ "$rc" != 0 ] && ok "gh-read | head -c 100: non-zero ($rc)" || fail "gh-read | head" "rc 0"
