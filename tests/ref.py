@@ -72,7 +72,8 @@ def brute_neighbors(xyz, r, cutoff, box=None, periodic=(0, 0, 0)):
             d = math.sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2])
             h = d - r[i] - r[j]
             if h < 0 or h < cutoff * rij(r[i], r[j]):
-                out[(i, j)] = d
+                if d > abs(r[i] - r[j]) and d != 0:   # nested: no edge
+                    out[(i, j)] = d
     return out
 
 

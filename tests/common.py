@@ -1,0 +1,58 @@
+"""Shared bits of the Python tests: run the tools, report ok/FAIL."""
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(__file__))
+import ghtsv  # noqa: E402
+
+TMP = os.environ.get("T", "/tmp")
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+REAL = os.path.join(DATA, "iso_N6000_s3_iso1500kPa.dump.gz")
+failed = 0
+
+
+def ok(name, cond, why=""):
+    global failed
+    if cond:
+        print("ok " + name)
+    else:
+        failed += 1
+        print("FAIL %s: %s" % (name, why))
+
+
+def close(name, got, want, rel):
+    ok(name, abs(got - want) <= rel * abs(want), "got %.17g want %.17g (rel %.3g)"
+       % (got, want, abs(got - want) / abs(want) if want else abs(got)))
+
+
+def run(cmd, data=None, check=True):
+    """shell pipeline; data (bytes or str) on stdin -> (stdout bytes, stderr str)"""
+    if isinstance(data, str):
+        data = data.encode()
+    p = subprocess.run(cmd, shell=True, input=data, stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE)
+    if check and p.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (cmd, p.returncode, p.stderr.decode()))
+    return p.stdout, p.stderr.decode()
+
+
+def frames(cmd, data=None):
+    out, _ = run(cmd + " | gh-cat", data)
+    return ghtsv.read(out.decode().splitlines(True))
+
+
+def tsv(cmd, data=None):
+    out, err = run(cmd, data)
+    return ghtsv.read_tsv(out.decode().splitlines(True)), err
+
+
+def tsv_frame(tables, meta=None):
+    import io
+    s = io.StringIO()
+    ghtsv.write_frame(s, tables, meta)
+    return s.getvalue()
+
+
+def finish():
+    sys.exit(0)
