@@ -10,6 +10,7 @@ from fractions import Fraction
 
 getcontext().prec = 60
 PI = math.pi
+DEBUG = False
 
 
 def rij(ri, rj):
@@ -159,6 +160,9 @@ def directed(xyz, r, E, axis, mode):
         claimed.add(end)
         paired.add(u)
         paths.append([c, path])
+    if DEBUG:
+        print("ref 170", paths[170][1], paths[170][0])
+        print("ref 298", paths[298][1], paths[298][0])
     owner = {}
     for k in range(len(paths) - 1, -1, -1):
         for v in paths[k][1]:
@@ -169,6 +173,7 @@ def directed(xyz, r, E, axis, mode):
             continue
         v, c, _ = dijkstra(i, role[i] > 0, lambda v: v in owner)
         if v >= 0:
+            if DEBUG: print("join", i, owner[v], c, v, _)
             paths[owner[v]][0] += c
     if not paths:
         return math.inf, 0

@@ -22,11 +22,17 @@ typedef struct {          /* the directed graph of one axis, CSR both ways */
 	double *rho;            /* local resistance of each node (Eq. 4) */
 } dag;
 
-typedef struct {          /* binary min-heap of (cost, node) */
+typedef struct {          /* binary min-heap of (cost, node): ties by node */
 	double *c;
 	int32_t *v;
 	size_t n, cap;
 } heap;
+
+static int
+before(double c1, int32_t v1, double c2, int32_t v2)
+{
+	return c1 < c2 || (c1 == c2 && v1 < v2);
+}
 
 static void
 heap_push(heap *h, double c, int32_t v)
@@ -38,7 +44,8 @@ heap_push(heap *h, double c, int32_t v)
 		h->c = ereallocarray(h->c, h->cap, sizeof *h->c);
 		h->v = ereallocarray(h->v, h->cap, sizeof *h->v);
 	}
-	for (i = h->n++; i > 0 && h->c[(i - 1) / 2] > c; i = (i - 1) / 2) {
+	for (i = h->n++; i > 0 && before(c, v, h->c[(i - 1) / 2], h->v[(i - 1) / 2]);
+	    i = (i - 1) / 2) {
 		h->c[i] = h->c[(i - 1) / 2];
 		h->v[i] = h->v[(i - 1) / 2];
 	}
@@ -57,9 +64,9 @@ heap_pop(heap *h, double *c)
 	lc = h->c[--h->n];
 	lv = h->v[h->n];
 	while ((k = 2 * i + 1) < h->n) {
-		if (k + 1 < h->n && h->c[k + 1] < h->c[k])
+		if (k + 1 < h->n && before(h->c[k + 1], h->v[k + 1], h->c[k], h->v[k]))
 			k++;
-		if (h->c[k] >= lc)
+		if (!before(h->c[k], h->v[k], lc, lv))
 			break;
 		h->c[i] = h->c[k];
 		h->v[i] = h->v[k];
