@@ -41,13 +41,18 @@ tools: $(LIBSRC) lib/gh.h
 	    echo "$(CC) tools/$$t.c"; \
 	    $(CC) $(GH_CFLAGS) tools/$$t.c $(B)/libgh.a $(LDLIBS) -o $(B)/$$t || exit 1; fi; done
 
-# Install the build dependencies on Debian when their headers are missing.
+# Install the build dependencies on Debian when their headers are missing;
+# OpenBLAS (CHOLMOD's supernodal kernels) when no optimised BLAS is there.
 deps:
 	@if [ ! -f /usr/include/suitesparse/cholmod.h ] && [ ! -f /usr/include/cholmod.h ] \
 	  || [ ! -f /usr/include/zlib.h ]; then \
 	  echo "granheat: installing libsuitesparse-dev zlib1g-dev"; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
 	  apt-get install -y -qq libsuitesparse-dev zlib1g-dev >/dev/null; fi
+	@if command -v apt-get >/dev/null && ! ls /usr/lib/*/libopenblas.so.0 >/dev/null 2>&1; then \
+	  echo "granheat: installing libopenblas0-pthread"; \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libopenblas0-pthread >/dev/null \
+	  || echo "granheat: no OpenBLAS: CHOLMOD runs on the reference BLAS"; fi
 
 test: deps
 	@$(MAKE) tools SANITIZE=$(SANITIZE)
