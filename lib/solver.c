@@ -104,8 +104,12 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	c.print = 0;
 	c.error_handler = cholmod_error_handler;
 	c.supernodal = getenv("GH_SIMPLICIAL") ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
-	c.nmethods = 1;
-	c.method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
+	if (o->ordering == 2) {
+		c.nmethods = 0;     /* CHOLMOD's default: AMD, then METIS if AMD fills badly */
+	} else {
+		c.nmethods = 1;
+		c.method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
+	}
 	c.postorder = 1;
 
 	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, &c);

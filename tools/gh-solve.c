@@ -8,13 +8,13 @@
 static const char usage[] =
     "-x | -y | -z | -a [--boundary touch:SKIN|layer:DEPTH] [--box xlo,...,zhi]\n"
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
-    "       [--solver cholmod|cg] [--tol T] [--maxit N] [--ordering amd|metis]\n"
+    "       [--solver cholmod|cg] [--tol T] [--maxit N] [--ordering auto|amd|metis]\n"
     "       [--mem-limit BYTES] [--temps] [-o FILE]";
 
 static int axes[3], length_centres, temps, have_tout;
 static double tin = 293, tout, gradient = 400;
 static gh_plates plates = { BND_TOUCH, 0.5, 0, { 0 } };
-static gh_solve_opts sopt = { SOLVE_CHOLMOD, 1e-10, 0, 0, 0, 0, 0 };
+static gh_solve_opts sopt = { SOLVE_CHOLMOD, 1e-10, 0, 2, 0, 0, 0 };
 static FILE *out;
 static int header_done;
 
@@ -332,7 +332,8 @@ main(int argc, char **argv)
 		else if (!strcmp(a, "--ordering") && v) {
 			if (!strcmp(v, "amd")) sopt.ordering = 0;
 			else if (!strcmp(v, "metis")) sopt.ordering = 1;
-			else usage_error("--ordering: amd or metis");
+			else if (!strcmp(v, "auto")) sopt.ordering = 2;
+			else usage_error("--ordering: amd, metis or auto");
 			i++;
 		} else if (!strcmp(a, "--mem-limit")) { sopt.mem_limit = opt_double(a, v); i++; }
 		else if (!strcmp(a, "--temps")) temps = 1;

@@ -1,0 +1,73 @@
+/* tile: mirror-tile one frame's particles n1 x n2 x n3 times, so that
+ * faces meet faces, to make large realistic packings from a real DEM
+ * sample.  Reads the stream, writes the stream (particles only). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gh.h"
+
+int
+main(int argc, char **argv)
+{
+	gh_reader rd;
+	gh_frame f, g;
+	gh_table *pt, *qt;
+	double *x[3], *r, *y[3], *s, lo[3], hi[3];
+	int64_t *id;
+	int32_t *type;
+	long n[3];
+	size_t np, k, m = 0;
+	int a, i, j, l;
+
+	setprogname(argv[0]);
+	if (argc != 4)
+		usage_error("usage: tile NX NY NZ < stream > stream");
+	for (a = 0; a < 3; a++)
+		n[a] = opt_long("count", argv[a + 1], 1);
+	gh_reader_open(&rd, stdin, "<stdin>");
+	if (!gh_frame_read(&rd, &f))
+		eprintf("no frame");
+	pt = gh_table_need(&f, "particles");
+	np = pt->nrows;
+	x[0] = gh_f64(pt, "x"); x[1] = gh_f64(pt, "y"); x[2] = gh_f64(pt, "z");
+	r = gh_f64(pt, "r");
+	for (a = 0; a < 3; a++) {
+		lo[a] = INFINITY; hi[a] = -INFINITY;
+		for (k = 0; k < np; k++) {
+			lo[a] = fmin(lo[a], x[a][k] - r[k]);
+			hi[a] = fmax(hi[a], x[a][k] + r[k]);
+		}
+	}
+	gh_frame_init(&g);
+	gh_meta_set(&g, "timestep", gh_meta_get(&f, "timestep") ? gh_meta_get(&f, "timestep") : "0");
+	gh_meta_set(&g, "boundary", "ff ff ff");
+	gh_meta_setf(&g, "source", "tile %ld %ld %ld of %s", n[0], n[1], n[2],
+	    gh_meta_get(&f, "source") ? gh_meta_get(&f, "source") : "?");
+	qt = gh_table_add(&g, "particles", np * n[0] * n[1] * n[2]);
+	id = gh_col_add(qt, "id", GH_I64);
+	type = gh_col_add(qt, "type", GH_I32);
+	y[0] = gh_col_add(qt, "x", GH_F64);
+	y[1] = gh_col_add(qt, "y", GH_F64);
+	y[2] = gh_col_add(qt, "z", GH_F64);
+	s = gh_col_add(qt, "r", GH_F64);
+	for (i = 0; i < n[0]; i++)
+	for (j = 0; j < n[1]; j++)
+	for (l = 0; l < n[2]; l++) {
+		long c[3] = { i, j, l };
+		for (k = 0; k < np; k++, m++) {
+			for (a = 0; a < 3; a++) {
+				double L = hi[a] - lo[a], u = x[a][k] - lo[a];
+				y[a][m] = lo[a] + c[a] * L + (c[a] % 2 ? L - u : u);
+			}
+			s[m] = r[k];
+			id[m] = (int64_t)m + 1;
+			type[m] = 1;
+		}
+	}
+	gh_frame_write(stdout, &g);
+	gh_frame_free(&f);
+	gh_frame_free(&g);
+	close_stdout();
+	return 0;
+}
