@@ -1,6 +1,9 @@
-/* tile: mirror-tile one frame's particles n1 x n2 x n3 times, so that
- * faces meet faces, to make large realistic packings from a real DEM
- * sample.  Reads the stream, writes the stream (particles only). */
+/* tile: mirror-tile one frame's particles n1 x n2 x n3 times about the
+ * faces of a box, so that faces meet faces, to make large realistic
+ * packings from a real DEM sample.  Give the sample's wall box: particles
+ * that pressed into a wall then press into their mirror images, as into
+ * the wall (the tight box would leave them only touching).  Reads the
+ * stream, writes the stream (particles only). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,8 +24,8 @@ main(int argc, char **argv)
 	int a, i, j, l;
 
 	setprogname(argv[0]);
-	if (argc != 4)
-		usage_error("usage: tile NX NY NZ < stream > stream");
+	if (argc != 4 && argc != 5)
+		usage_error("usage: tile NX NY NZ [xlo,xhi,ylo,yhi,zlo,zhi] < stream > stream");
 	for (a = 0; a < 3; a++)
 		n[a] = opt_long("count", argv[a + 1], 1);
 	gh_reader_open(&rd, stdin, "<stdin>");
@@ -37,6 +40,14 @@ main(int argc, char **argv)
 		for (k = 0; k < np; k++) {
 			lo[a] = fmin(lo[a], x[a][k] - r[k]);
 			hi[a] = fmax(hi[a], x[a][k] + r[k]);
+		}
+	}
+	if (argc == 5) {
+		gh_plates p = { 0 };
+		plates_option(&p, "--box", argv[4]);
+		for (a = 0; a < 3; a++) {
+			lo[a] = p.box[2 * a];
+			hi[a] = p.box[2 * a + 1];
 		}
 	}
 	gh_frame_init(&g);

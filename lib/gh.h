@@ -203,6 +203,7 @@ typedef struct {
 	long maxit;
 	int ordering;           /* 0 amd, 1 metis */
 	double mem_limit;       /* bytes the factor may take; 0: physical memory */
+	int guess;              /* CG: start from the x passed in, not from 0 */
 	long iterations;        /* out */
 	double residual;        /* out: ||b - Ax|| / ||b|| */
 } gh_solve_opts;

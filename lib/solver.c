@@ -149,7 +149,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 }
 
 /* Preconditioned CG, Jacobi: the diagonal scaling takes care of the wide
- * range of edge conductances; x starts from 0. */
+ * range of edge conductances; x starts from 0, or from the caller's guess. */
 static void
 solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 {
@@ -163,8 +163,14 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		for (k = A->colp[j]; k < A->colp[j + 1]; k++)
 			if ((size_t)A->rowi[k] == j)
 				dinv[j] = 1 / A->val[k];
-	memset(x, 0, n * sizeof *x);
-	memcpy(r, b, n * sizeof *r);
+	if (o->guess) {
+		spmv(A, x, q);
+		for (i = 0; i < n; i++)
+			r[i] = b[i] - q[i];
+	} else {
+		memset(x, 0, n * sizeof *x);
+		memcpy(r, b, n * sizeof *r);
+	}
 	nb = norm2(b, n);
 	for (i = 0; i < n; i++)
 		p[i] = z[i] = dinv[i] * r[i];

@@ -274,7 +274,7 @@ test_solver(void)
 	size_t n = 50, j, k = 0;
 	gh_spd A;
 	double *b = calloc(n, sizeof *b), *x = calloc(n, sizeof *x), err = 0;
-	gh_solve_opts o = { SOLVE_CHOLMOD, 1e-12, 0, 0, 0, 0, 0 };
+	gh_solve_opts o = { .method = SOLVE_CHOLMOD, .tol = 1e-12 };
 	int m;
 
 	A.n = n;

@@ -14,7 +14,7 @@ static const char usage[] =
 static int axes[3], length_centres, temps, have_tout;
 static double tin = 293, tout, gradient = 400;
 static gh_plates plates = { BND_TOUCH, 0.5, 0, { 0 } };
-static gh_solve_opts sopt = { SOLVE_CHOLMOD, 1e-10, 0, 2, 0, 0, 0 };
+static gh_solve_opts sopt = { .method = SOLVE_CHOLMOD, .tol = 1e-10, .ordering = 2 };
 static FILE *out;
 static int header_done;
 
@@ -189,6 +189,13 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	b = ecalloc(nf ? nf : 1, sizeof *b);
 	x = ecalloc(nf ? nf : 1, sizeof *x);
 	assemble(N, role, keep, T, fi, nf, &A, b);
+	/* CG starts from the linear profile between the plates' mean centres */
+	for (i = 0; i < N->np; i++)
+		if (fi[i] >= 0) {
+			double u = (N->xyz[ax][i] - cin[1]) / (cin[0] - cin[1]);
+			x[fi[i]] = Tout + (tin - Tout) * fmin(1, fmax(0, u));
+		}
+	sopt.guess = 1;
 	spd_solve(&A, b, x, 1, &sopt);
 	for (i = 0; i < N->np; i++)
 		if (fi[i] >= 0)

@@ -1,0 +1,108 @@
+"""The baseline: the same physics as a researcher would write it with
+SciPy (cKDTree + scipy.sparse), to time granheat against and to check that
+both give the same k_eff.  Reads x y z r columns; prints TSV.
+
+usage: baseline.py FILE.xyzr [--solver direct|cg] [--cutoff C]"""
+import sys
+import time
+
+import numpy as np
+from scipy.spatial import cKDTree
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+KS, KF, CHI = 3.0, 0.025, 0.5
+
+
+def resistance(ri, rj, d, h):
+    rij = 2 * ri * rj / (ri + rj)
+    rpi = ri / (np.pi * KS * (CHI * rij) ** 2)
+    rpj = rj / (np.pi * KS * (CHI * rij) ** 2)
+    alpha = KS / KF
+    rm = np.empty_like(d)
+    c = h < 0
+    a = (d[c] ** 2 + ri[c] ** 2 - rj[c] ** 2) / (2 * d[c])
+    rc = np.sqrt(np.maximum(ri[c] ** 2 - a ** 2, 0))
+    beta = alpha * rc / rij[c]
+    t = (beta - 1) / 99
+    lc = np.where(beta < 1, 0.22 * beta ** 2,
+                  np.where(beta >= 100, 2 * beta / np.pi, 0.22 + t * (200 / np.pi - 0.22)))
+    dl = np.where(beta < 1, -0.05 * beta ** 2,
+                  np.where(beta >= 100, -2 * np.log(beta), -0.05 + t * (-2 * np.log(100) + 0.05)))
+    rm[c] = 1 / (np.pi * KF * rij[c] * (lc + dl + np.log(alpha ** 2)))
+    n = ~c
+    kappa = alpha ** 2 * h[n] / rij[n]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        big = np.log1p(CHI ** 2 * rij[n] / np.where(h[n] > 0, h[n], 1))
+    small = (1 - kappa) * np.log(alpha ** 2) + kappa * np.log1p(CHI ** 2 * alpha ** 2)
+    rm[n] = 1 / (np.pi * KF * rij[n] * np.where(kappa >= 1, big, small))
+    return rpi + rm + rpj
+
+
+def main():
+    path = sys.argv[1]
+    solver = "direct"
+    cutoff = 0.5
+    if "--solver" in sys.argv:
+        solver = sys.argv[sys.argv.index("--solver") + 1]
+    if "--cutoff" in sys.argv:
+        cutoff = float(sys.argv[sys.argv.index("--cutoff") + 1])
+    t = {}
+    t0 = time.perf_counter()
+    data = np.loadtxt(path)
+    x, r = data[:, :3], data[:, 3]
+    t["read"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    tree = cKDTree(x)
+    pairs = tree.query_pairs(2 * r.max() * (1 + cutoff / 2), output_type="ndarray")
+    i, j = pairs[:, 0], pairs[:, 1]
+    d = np.linalg.norm(x[j] - x[i], axis=1)
+    h = d - r[i] - r[j]
+    rij = 2 * r[i] * r[j] / (r[i] + r[j])
+    keep = (h < cutoff * rij) & (d > np.abs(r[i] - r[j]))
+    i, j, d, h = i[keep], j[keep], d[keep], h[keep]
+    t["neighbors"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    g = 1 / resistance(r[i], r[j], d, h)
+    t["resist"] = time.perf_counter() - t0
+
+    n = len(r)
+    lo = (x - r[:, None]).min(axis=0)
+    hi = (x + r[:, None]).max(axis=0)
+    skin = 0.5 * r.mean()
+    W = sp.coo_matrix((np.r_[g, g], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
+    Lap = sp.diags(np.asarray(W.sum(axis=1)).ravel()) - W
+    print("axis\tk_eff\tseconds\tsolver")
+    for ax in range(3):
+        t0 = time.perf_counter()
+        inlet = x[:, ax] + r >= hi[ax] - skin
+        outlet = (x[:, ax] - r <= lo[ax] + skin) & ~inlet
+        # keep the particles connected to a plate
+        ncomp, lab = sp.csgraph.connected_components(W, directed=False)
+        good = np.zeros(ncomp, bool)
+        good[np.unique(lab[inlet | outlet])] = True
+        free = ~inlet & ~outlet & good[lab]
+        L = hi[ax] - lo[ax]
+        tin, tout = 293.0, 293.0 - 400 * L
+        T = np.where(inlet, tin, tout).astype(float)
+        A = Lap[free][:, free]
+        b = -Lap[free][:, ~free] @ T[~free]
+        if solver == "direct":
+            T[free] = spla.spsolve(A.tocsc(), b)
+        else:
+            dinv = 1 / A.diagonal()
+            M = spla.LinearOperator(A.shape, matvec=lambda v: dinv * v)
+            T[free], _ = spla.cg(A, b, rtol=1e-10, M=M) if "rtol" in spla.cg.__code__.co_varnames \
+                else spla.cg(A, b, tol=1e-10, M=M)
+        q = g * (T[i] - T[j])
+        qin = q[inlet[i] & ~inlet[j]].sum() - q[inlet[j] & ~inlet[i]].sum()
+        area = np.prod([hi[a] - lo[a] for a in range(3) if a != ax])
+        k = qin / area / ((tin - tout) / L)
+        print("%s\t%.17g\t%.6f\t%s" % ("xyz"[ax], k, time.perf_counter() - t0, solver))
+    for k, v in t.items():
+        print("#stage\t%s\t%.6f" % (k, v))
+
+
+main()

@@ -1,0 +1,182 @@
+#!/bin/sh
+# make bench: speed, memory and scale of every stage, the SciPy baseline,
+# and what accuracy costs in time.  Writes bench/results/ (TSV, PNG, report).
+#   BENCH_MAX   largest tiling to run (default 1000000 particles)
+#   BENCH_QUICK=1  only the small sizes (a smoke run)
+set -e
+B=${1:-build}
+top=$(cd "$(dirname "$0")/.." && pwd)
+PATH=$top/$B:$PATH
+R=$top/bench/results
+W=$(mktemp -d "${TMPDIR:-/tmp}/ghbench.XXXXXX")
+trap 'rm -rf "$W"' EXIT INT TERM
+mkdir -p "$R"
+MAX=${BENCH_MAX:-1000000}
+[ -n "$BENCH_QUICK" ] && MAX=30000
+CFLAGS="-std=c11 -O2 -I$top/lib `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
+LIBS="$top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"
+cc $CFLAGS "$top/bench/tile.c" $LIBS -o "$W/tile"
+cc $CFLAGS "$top/bench/passthru.c" $LIBS -o "$W/passthru"
+PY=/usr/bin/python3
+$PY -c 'import scipy' 2>/dev/null || {
+	echo "bench: installing python3-scipy for the baseline"
+	apt-get install -y -qq python3-scipy >/dev/null
+}
+
+# ---- the machine --------------------------------------------------------
+{
+	echo "date	$(date -u +%Y-%m-%dT%H:%MZ)"
+	echo "cpu	$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+	echo "cores	$(nproc)"
+	echo "memory	$(awk '/MemTotal/{printf "%.1f GiB", $2/1048576}' /proc/meminfo)"
+	echo "compiler	$(cc --version | head -1)"
+	echo "cflags	-std=c11 -O2 -g"
+	echo "blas	$(readlink -f /usr/lib/x86_64-linux-gnu/libblas.so.3 2>/dev/null)"
+	echo "suitesparse	$(dpkg-query -W -f '${Version}' libsuitesparse-dev 2>/dev/null)"
+	echo "scipy	$($PY -c 'import scipy; print(scipy.__version__)')"
+} > "$R/machine.tsv"
+
+# ---- samples: a real LIGGGHTS sample, mirror-tiled about its walls -------
+wbox=$(awk '$1=="s3_iso1500kPa"{printf "%s,%s,%s,%s,%s,%s",$5,$7,$9,$11,$13,$15}' \
+	"$top/examples/data/iso_N6000_walls_at_stages.txt")
+gh-read "$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz" > "$W/s6000.gh"
+gh-read "$top/examples/data/k0_N1000_s2_iso100kPa.dump.gz" > "$W/p1000.gh"
+sizes=""
+make_size() {   # NAME NX NY NZ
+	n=$(( 6000 * $2 * $3 * $4 ))
+	[ "$n" -le "$MAX" ] || return 0
+	"$W/tile" "$2" "$3" "$4" "$wbox" < "$W/s6000.gh" > "$W/p$n.gh"
+	sizes="$sizes $n"
+}
+sizes=1000
+make_size a 1 1 1
+make_size b 2 1 1
+make_size c 2 2 1
+make_size d 4 2 2
+make_size e 4 4 4
+make_size f 6 6 5
+
+timed() {   # timed OUT STAGE N CMD... : wall, user, sys, peak RSS
+	out=$1 stage=$2 n=$3; shift 3
+	/usr/bin/time -f "%e	%U	%S	%M" -o "$W/time" sh -c "$*"
+	printf '%s\t%s\t%s\n' "$n" "$stage" "$(cat "$W/time")" >> "$out"
+}
+
+# ---- per stage, at every size --------------------------------------------
+S=$R/stages.tsv
+printf 'n\tstage\twall_s\tuser_s\tsys_s\tmaxrss_kb\n' > "$S"
+for n in $sizes; do
+	f=$W/p$n.gh
+	gh-cat "$f" | awk -F'\t' '/^# table/{t=$0} t ~ /particles/ && NF >= 6 && $1 != "id" && $1 !~ /^#/ {print $3, $4, $5, $6}' > "$W/p$n.xyzr"
+	timed "$S" read "$n" "gh-read -f xyzr $W/p$n.xyzr > $W/r.gh"
+	timed "$S" pipe "$n" "$W/passthru < $W/r.gh > /dev/null"
+	timed "$S" neighbors "$n" "gh-neighbors < $f > $W/n.gh"
+	timed "$S" resist "$n" "gh-resist < $W/n.gh > $W/e$n.gh"
+	for ax in x y z; do
+		if [ "$n" -le 100000 ]; then
+			timed "$S" "solve_cholmod_$ax" "$n" "gh-solve -$ax < $W/e$n.gh > $W/k_$ax.tsv"
+		fi
+		timed "$S" "solve_cg_$ax" "$n" "gh-solve -$ax --solver cg --tol 1e-8 < $W/e$n.gh > /dev/null"
+	done
+	timed "$S" directed_all "$n" "gh-directed -a --mode all < $W/e$n.gh > /dev/null"
+	timed "$S" directed_paired "$n" "gh-directed -a --mode paired < $W/e$n.gh > /dev/null"
+	timed "$S" stats "$n" "gh-stats --all < $W/e$n.gh > /dev/null"
+	# the whole pipeline, three axes of k_eff (CG) plus R (mode all)
+	timed "$S" pipeline "$n" "gh-read -f xyzr $W/p$n.xyzr | gh-neighbors | gh-resist > $W/pp.gh && gh-solve -a --solver cg --tol 1e-8 < $W/pp.gh > /dev/null && gh-directed -a --mode all < $W/pp.gh > /dev/null"
+	[ "$n" -ge 1000000 ] || rm -f "$W/n.gh"
+done
+
+# growth exponent per stage: least squares of log(wall) on log(n), n >= 6000
+awk -F'\t' 'NR > 1 && $1 >= 6000 && $3 > 0 { x = log($1); y = log($3);
+	s[$2] += 1; sx[$2] += x; sy[$2] += y; sxx[$2] += x*x; sxy[$2] += x*y }
+	END { print "stage\tpoints\texponent"; for (k in s) if (s[k] > 2)
+	printf "%s\t%d\t%.3f\n", k, s[k], (s[k]*sxy[k] - sx[k]*sy[k]) / (s[k]*sxx[k] - sx[k]*sx[k]) }' \
+	"$S" | sort > "$R/growth.tsv"
+
+# ---- the SciPy baseline, same physics, same command ----------------------
+BL=$R/baseline.tsv
+printf 'n\tsolver\tgranheat_s\tscipy_s\tratio\tk_granheat_x\tk_scipy_x\trel_diff_x\n' > "$BL"
+for n in $sizes; do
+	[ "$n" -le 100000 ] || continue
+	for solver in direct cg; do
+		gs=cholmod; [ $solver = cg ] && gs="cg --tol 1e-10"
+		t0=$(date +%s.%N)
+		gh-read -f xyzr "$W/p$n.xyzr" | gh-neighbors | gh-resist | gh-solve -a --solver $gs > "$W/g.tsv"
+		t1=$(date +%s.%N)
+		$PY "$top/bench/baseline.py" "$W/p$n.xyzr" --solver $solver > "$W/b.tsv"
+		t2=$(date +%s.%N)
+		kg=$(awk -F'\t' '$3=="x"{print $4}' "$W/g.tsv")
+		kb=$(awk -F'\t' '$1=="x"{print $2}' "$W/b.tsv")
+		awk -v n=$n -v s=$solver -v a=$t0 -v b=$t1 -v c=$t2 -v kg=$kg -v kb=$kb 'BEGIN {
+			printf "%d\t%s\t%.3f\t%.3f\t%.2f\t%.12g\t%.12g\t%.2e\n", n, s, b-a, c-b, (c-b)/(b-a), kg, kb,
+			(kg-kb)/kb < 0 ? (kb-kg)/kb : (kg-kb)/kb }' >> "$BL"
+	done
+done
+
+# ---- what accuracy costs in time ------------------------------------------
+A=$R/accuracy.tsv
+printf 'n\tknob\tsetting\tseconds\tk_z\trel_error\treference\n' > "$A"
+acc() {   # N KNOB SETTING REFK REFNAME CMD
+	n=$1 knob=$2 set=$3 ref=$4 refname=$5; shift 5
+	t0=$(date +%s.%N)
+	k=$(sh -c "$*" | awk -F'\t' '$3=="z"{print $4}')
+	t1=$(date +%s.%N)
+	awk -v n=$n -v kn="$knob" -v s="$set" -v a=$t0 -v b=$t1 -v k=$k -v r=$ref -v rn="$refname" 'BEGIN {
+		e = r != 0 ? (k - r) / r : 0; if (e < 0) e = -e;
+		printf "%d\t%s\t%s\t%.4f\t%.12g\t%.3e\t%s\n", n, kn, s, b-a, k, e, rn }' >> "$A"
+}
+for n in $sizes; do
+	[ "$n" -ge 6000 ] || continue
+	case $n in 6000|96000|1080000|384000) ;; *) continue ;; esac
+	e=$W/e$n.gh
+	# the solver: reference = CHOLMOD where it fits, else CG at 1e-12
+	if [ "$n" -le 100000 ]; then
+		ref=$(gh-solve -z < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cholmod
+		acc $n solver cholmod "$ref" $refname "gh-solve -z < $e"
+	else
+		ref=$(gh-solve -z --solver cg --tol 1e-12 < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cg_1e-12
+	fi
+	for tol in 1e-2 1e-3 1e-4 1e-6 1e-8 1e-10 1e-12; do
+		acc $n solver "cg_$tol" "$ref" $refname "gh-solve -z --solver cg --tol $tol < $e"
+	done
+	# the near-contact cutoff: reference = the widest, 1.0 r_ij
+	cref=$(gh-neighbors --cutoff 1.0 < "$W/p$n.gh" | gh-resist | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' '$3=="z"{print $4}')
+	for c in 0 0.25 0.5 1.0; do
+		acc $n cutoff "$c" "$cref" cutoff_1.0 "gh-neighbors --cutoff $c < $W/p$n.gh | gh-resist | gh-solve -z --solver cg --tol 1e-12"
+	done
+	# effects, each on a scene where it matters: reference = included
+	for spec in "gas|" "rarefaction|--set gas=helium --set gas.pressure=1000" "radiation|--set temperature=1000"; do
+		eff=${spec%%|*} sc=${spec#*|}
+		r1=$(gh-neighbors $sc < "$W/p$n.gh" | gh-resist $sc --set effects=+$eff | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' '$3=="z"{print $4}')
+		acc $n effects "with_$eff" "$r1" "with_$eff" "gh-neighbors $sc < $W/p$n.gh | gh-resist $sc --set effects=+$eff | gh-solve -z --solver cg --tol 1e-12"
+		acc $n effects "without_$eff" "$r1" "with_$eff" "gh-neighbors $sc --set effects=-$eff < $W/p$n.gh | gh-resist $sc --set effects=-$eff | gh-solve -z --solver cg --tol 1e-12"
+	done
+done
+
+# ---- R: paired against all, and how each predicts 1 / k_eff --------------
+M=$R/modes.tsv
+printf 'sample\tk_x\tk_z\tR_all_x\tR_all_z\tR_paired_x\tR_paired_z\tt_all_s\tt_paired_s\n' > "$M"
+for d in "$top"/tests/data/iso_N6000_s3_iso1500kPa.dump.gz "$top"/examples/data/*.dump.gz; do
+	gh-read "$d" | gh-neighbors | gh-resist > "$W/m.gh"
+	k=$(gh-solve -xz < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	t0=$(date +%s.%N)
+	ra=$(gh-directed -xz --mode all < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	t1=$(date +%s.%N)
+	rp=$(gh-directed -xz --mode paired < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	t2=$(date +%s.%N)
+	printf '%s\t%s%s%s%.4f\t%.4f\n' "$(basename "$d" .dump.gz)" "$k" "$ra" "$rp" \
+		"$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" >> "$M"
+done
+# Pearson correlation of R with 1/k over all samples and both axes
+awk -F'\t' 'NR>1 { for (a = 0; a < 2; a++) { y = 1 / $(2+a); xa = $(4+a); xp = $(6+a);
+	n++; sy += y; syy += y*y; sa += xa; saa += xa*xa; sp += xp; spp += xp*xp; say += xa*y; spy += xp*y } }
+	END { printf "mode\tcorrelation_R_vs_1/k\nall\t%.4f\npaired\t%.4f\n",
+	(n*say - sa*sy) / sqrt((n*saa - sa*sa) * (n*syy - sy*sy)),
+	(n*spy - sp*sy) / sqrt((n*spp - sp*sp) * (n*syy - sy*sy)) }' "$M" > "$R/modes_fit.tsv"
+
+# ---- plots ----------------------------------------------------------------
+if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/dev/null 2>&1; then
+	gnuplot -e "R='$R'" "$top/bench/plots.gp"
+fi
+sh "$top/bench/report.sh" "$R" > "$R/report.md"
+cat "$R/report.md"
