@@ -187,6 +187,7 @@ void plates_roles(const gh_plates *, int axis, size_t np, double *const xyz[3],
     const double *r, const double box[6], signed char *role,
     size_t *nin, size_t *nout);
 int axis_parse(int c);     /* 'x' -> 0 */
+int frame_periodic(gh_frame *); /* periodic axes, bit a for axis a */
 
 /* ---- solver.c -------------------------------------------------------- */
 typedef struct {          /* symmetric matrix, lower triangle, CSC */
@@ -210,5 +211,7 @@ typedef struct {
 
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);     /* 0 ok; errors exit */
+/* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
+void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
 
 #endif

@@ -108,3 +108,22 @@ plates_roles(const gh_plates *p, int a, size_t np, double *const xyz[3],
 		*nout += out;
 	}
 }
+
+/* the frame's periodic axes (bit a for axis a): gh-neighbors' record of what
+ * it searched, else the dump's boundary flags */
+int
+frame_periodic(gh_frame *f)
+{
+	const char *nb = gh_meta_get(f, "neighbors"), *p, *b;
+	int m = 0, a;
+
+	if (nb && (p = strstr(nb, "periodic=")) && strlen(p) >= 12) {
+		for (a = 0; a < 3; a++)
+			m |= (p[9 + a] == '1') << a;
+		return m;
+	}
+	b = gh_meta_get(f, "boundary");
+	for (a = 0; b && a < 3 && strlen(b) >= 8; a++)
+		m |= (b[3 * a] == 'p') << a;
+	return m;
+}

@@ -78,10 +78,19 @@ heap_pop(heap *h, double *c)
 }
 
 /* Direct every edge from the particle nearer the inlet (high) face to the
- * one farther from it; equal coordinates: dropped.  R_d = R cos(theta). */
+ * one farther from it; equal coordinates: dropped.  R_d = R cos(theta).
+ * A periodic axis is unwrapped: cut at the cell face, the edges that cross
+ * it (branch d n_a unlike the raw coordinate difference) dropped. */
+static int
+crosses(const double *x, const double *d, const double *na, int32_t a, int32_t b,
+    size_t k, double L)
+{
+	return L > 0 && fabs(x[b] - x[a] - d[k] * na[k]) > 0.5 * L;
+}
+
 static void
 build_dag(dag *G, size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
-    const double *R, const double *na, const double *x)
+    const double *R, const double *na, const double *x, const double *d, double L)
 {
 	size_t k, *fo, *fi;
 	double *g = ecalloc(np, sizeof *g);
@@ -91,7 +100,7 @@ build_dag(dag *G, size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
 	G->ip = ecalloc(np + 1, sizeof *G->ip);
 	for (k = 0; k < ne; k++) {
 		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b])
+		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
 			continue;
 		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
 		G->op[a + 1]++;
@@ -110,7 +119,7 @@ build_dag(dag *G, size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
 	memcpy(fi, G->ip, np * sizeof *fi);
 	for (k = 0; k < ne; k++) {
 		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b])
+		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
 			continue;
 		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
 		G->oj[fo[a]++] = b;
@@ -337,7 +346,7 @@ typedef struct {
 
 static void
 directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
-    dresult *res, paths *P)
+    double period, dresult *res, paths *P)
 {
 	double t0 = now_seconds(), *xyz[3], *r = gh_f64(pt, "r"), *dist, sum = 0;
 	size_t np = pt->nrows, i, m, k, hops = 0;
@@ -350,7 +359,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 	xyz[0] = gh_f64(pt, "x"); xyz[1] = gh_f64(pt, "y"); xyz[2] = gh_f64(pt, "z");
 	plates_roles(&plates, ax, np, xyz, r, box, role, &res->nin, &res->nout);
 	build_dag(&G, np, et->nrows, gh_i32(et, "i"), gh_i32(et, "j"),
-	    gh_f64(et, "R"), gh_f64(et, nn[ax]), xyz[ax]);
+	    gh_f64(et, "R"), gh_f64(et, nn[ax]), xyz[ax], gh_f64(et, "d"), period);
 	dist = emalloc((np ? np : 1) * sizeof *dist);
 	nxt = emalloc((np ? np : 1) * sizeof *nxt);
 	least_to_outlet(&G, xyz[ax], role, dist, nxt);
@@ -513,7 +522,7 @@ static void
 process(gh_frame *f, long frameno)
 {
 	gh_table *pt = gh_table_need(f, "particles"), *et = gh_table_need(f, "edges");
-	double box[6], *xyz[3];
+	double box[6], *xyz[3], period;
 	size_t k, np = pt->nrows;
 	int32_t *ei = gh_i32(et, "i"), *ej = gh_i32(et, "j");
 	double *R = gh_f64(et, "R");
@@ -538,7 +547,17 @@ process(gh_frame *f, long frameno)
 		et = gh_table_need(f, "edges");
 		xyz[0] = gh_f64(pt, "x"); xyz[1] = gh_f64(pt, "y"); xyz[2] = gh_f64(pt, "z");
 		sample_box(&plates, np, xyz, gh_f64(pt, "r"), box);
-		directed_axis(pt, et, ax, box, &res, &P);
+		period = 0;
+		if (frame_periodic(f) >> ax & 1) {
+			const char *dom = gh_meta_get(f, "domain");
+			double dm[6];
+			if (!dom || sscanf(dom, "%lf %lf %lf %lf %lf %lf", &dm[0], &dm[1],
+			    &dm[2], &dm[3], &dm[4], &dm[5]) != 6)
+				eprintf("frame %ld: periodic axis %c needs the frame's domain",
+				    frameno, 'x' + ax);
+			period = dm[2 * ax + 1] - dm[2 * ax];
+		}
+		directed_axis(pt, et, ax, box, period, &res, &P);
 		if (!header_done++)
 			fprintf(out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
 			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\n");

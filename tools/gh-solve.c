@@ -9,9 +9,10 @@ static const char usage[] =
     "-x | -y | -z | -a [--boundary touch:SKIN|layer:DEPTH] [--box xlo,...,zhi]\n"
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
     "       [--solver cholmod|cg] [--tol T] [--maxit N] [--ordering auto|amd|metis]\n"
-    "       [--mem-limit BYTES] [--temps] [-o FILE]";
+    "       [--mem-limit BYTES] [--temps] [-o FILE]\n"
+    "       --tensor [--periodic | --walls] [solver options] [-o FILE]";
 
-static int axes[3], length_centres, temps, have_tout;
+static int axes[3], length_centres, temps, have_tout, tensor, force_periodic = -1;
 static double tin = 293, tout, gradient = 400;
 static gh_plates plates = { BND_TOUCH, 0.5, 0, { 0 } };
 static gh_solve_opts sopt = { .method = SOLVE_CHOLMOD, .tol = 1e-10, .ordering = 2 };
@@ -218,6 +219,169 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	free(b); free(x); free(keep); free(fi);
 }
 
+/* ---- the conductivity tensor (periodic cells, or affine walls) -------- */
+
+static int
+periodic_mask(gh_frame *f)
+{
+	return force_periodic >= 0 ? (force_periodic ? 7 : 0) : frame_periodic(f);
+}
+
+static double
+domain_volume(gh_frame *f, const double box[6])
+{
+	const char *dom = gh_meta_get(f, "domain");
+	double d[6];
+
+	if (dom && sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2], &d[3],
+	    &d[4], &d[5]) == 6)
+		return (d[1] - d[0]) * (d[3] - d[2]) * (d[5] - d[4]);
+	return (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4]);
+}
+
+typedef struct {
+	double K[3][3];          /* <q>_i = K_ij G_j, T = -G . x (+ phi) */
+	double residual, seconds;
+	size_t nremoved;
+	const char *method;
+} tresult;
+
+/* Three unit gradients, one factorisation, three right-hand sides.
+ * periodic: T = -G.x + phi, phi periodic, one particle per connected
+ * component fixed at phi = 0 (the Laplacian is singular only by a
+ * constant per component).  walls: T = -G.(x - centre) on every particle
+ * of the six plates, the rest free.  <q> = (1/V) sum over edges q_ij l_ij,
+ * l_ij = d n_ij the (minimum-image) branch vector from i to j. */
+static void
+conductivity_tensor(net *N, gh_table *et, int periodic, const double box[6],
+    double V, tresult *res)
+{
+	double t0 = now_seconds(), *d = gh_f64(et, "d"), *n[3], c[3], *T, *b, *x;
+	unsigned char *keep = emalloc(N->np ? N->np : 1);
+	signed char *role = ecalloc(N->np ? N->np : 1, 1);
+	int32_t *fi = emalloc((N->np ? N->np : 1) * sizeof *fi);
+	size_t i, k, nf = 0;
+	gh_spd A;
+	int a, g;
+
+	memset(res, 0, sizeof *res);
+	n[0] = gh_f64(et, "nx"); n[1] = gh_f64(et, "ny"); n[2] = gh_f64(et, "nz");
+	for (a = 0; a < 3; a++)
+		c[a] = 0.5 * (box[2 * a] + box[2 * a + 1]);
+	if (periodic) {
+		size_t *parent = emalloc((N->np ? N->np : 1) * sizeof *parent);
+		for (i = 0; i < N->np; i++)
+			parent[i] = i;
+		for (k = 0; k < N->ne; k++) {
+			size_t p = find(parent, N->ei[k]), q = find(parent, N->ej[k]);
+			if (p != q)
+				parent[p < q ? q : p] = p < q ? p : q;   /* root: lowest row */
+		}
+		for (i = 0; i < N->np; i++)
+			role[i] = find(parent, i) == i;             /* fixed: phi = 0 */
+		free(parent);
+		memset(keep, 1, N->np);
+		res->method = "periodic";
+	} else {
+		size_t nin, nout;
+		signed char *r1 = emalloc(N->np ? N->np : 1);
+		for (a = 0; a < 3; a++) {
+			plates_roles(&plates, a, N->np, N->xyz, N->r, box, r1, &nin, &nout);
+			for (i = 0; i < N->np; i++)
+				role[i] |= r1[i] != 0;
+		}
+		free(r1);
+		connectivity(N, role, keep);
+		res->method = "walls";
+	}
+	for (i = 0; i < N->np; i++) {
+		fi[i] = -1;
+		if (!role[i] && keep[i])
+			fi[i] = (int32_t)nf++;
+		res->nremoved += !keep[i];
+	}
+	T = ecalloc(N->np ? N->np : 1, sizeof *T);
+	b = ecalloc(3 * (nf ? nf : 1), sizeof *b);
+	x = ecalloc(3 * (nf ? nf : 1), sizeof *x);
+	assemble(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
+	memset(b, 0, 3 * (nf ? nf : 1) * sizeof *b);
+	for (g = 0; g < 3; g++) {
+		double *bg = b + g * nf;
+		for (k = 0; k < N->ne; k++) {
+			int32_t p = N->ei[k], q = N->ej[k];
+			double lg = d[k] * n[g][k];
+			if (!keep[p] || !keep[q])
+				continue;
+			if (periodic) {           /* b_i = -sum_j g G.l_ij */
+				if (fi[p] >= 0) bg[fi[p]] -= N->g[k] * lg;
+				if (fi[q] >= 0) bg[fi[q]] += N->g[k] * lg;
+			} else {                  /* Dirichlet T = -(x - c)_g folded in */
+				double Tp = -(N->xyz[g][p] - c[g]), Tq = -(N->xyz[g][q] - c[g]);
+				if (fi[p] >= 0 && role[q]) bg[fi[p]] += N->g[k] * Tq;
+				if (fi[q] >= 0 && role[p]) bg[fi[q]] += N->g[k] * Tp;
+			}
+		}
+	}
+	sopt.guess = 0;
+	if (nf)
+		spd_solve(&A, b, x, 3, &sopt);
+	for (g = 0; g < 3; g++) {
+		double phi_p, phi_q;
+		for (k = 0; k < N->ne; k++) {
+			int32_t p = N->ei[k], q = N->ej[k];
+			double l[3], dT, qf;
+			if (!keep[p] || !keep[q])
+				continue;
+			for (a = 0; a < 3; a++)
+				l[a] = d[k] * n[a][k];
+			if (periodic) {
+				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : 0;
+				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : 0;
+				dT = l[g] + phi_p - phi_q;
+			} else {
+				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : -(N->xyz[g][p] - c[g]);
+				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : -(N->xyz[g][q] - c[g]);
+				dT = phi_p - phi_q;
+			}
+			qf = N->g[k] * dT;
+			for (a = 0; a < 3; a++)
+				res->K[a][g] += qf * l[a] / V;
+		}
+	}
+	res->residual = nf ? sopt.residual : 0;
+	res->seconds = now_seconds() - t0;
+	free(A.colp); free(A.rowi); free(A.val);
+	free(T); free(b); free(x); free(keep); free(role); free(fi);
+}
+
+static void
+print_tensor(long frame, const char *ts, const tresult *r)
+{
+	double S[3][3], w[3], v[3][3], asym = 0, kmax = 0;
+	int i, j;
+
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++) {
+			S[i][j] = 0.5 * (r->K[i][j] + r->K[j][i]);
+			asym = fmax(asym, fabs(r->K[i][j] - r->K[j][i]));
+			kmax = fmax(kmax, fabs(r->K[i][j]));
+		}
+	sym3_eigen(S, w, v);
+	if (!header_done++)
+		fprintf(out, "frame\ttimestep\tmethod\tk_xx\tk_xy\tk_xz\tk_yy\tk_yz\tk_zz\t"
+		    "k_1\tk_2\tk_3\tv1_x\tv1_y\tv1_z\tv2_x\tv2_y\tv2_z\tv3_x\tv3_y\tv3_z\t"
+		    "anisotropy\tasymmetry\tn_removed\tsolver\tresidual\tseconds\n");
+	fprintf(out, "%ld\t%s\t%s", frame, ts ? ts : "0", r->method);
+	fprintf(out, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", S[0][0], S[0][1],
+	    S[0][2], S[1][1], S[1][2], S[2][2]);
+	fprintf(out, "\t%.17g\t%.17g\t%.17g", w[0], w[1], w[2]);
+	for (j = 0; j < 3; j++)
+		fprintf(out, "\t%.17g\t%.17g\t%.17g", v[0][j], v[1][j], v[2][j]);
+	fprintf(out, "\t%.17g\t%.3g\t%zu\t%s\t%.3g\t%.6f\n", w[2] > 0 ? w[0] / w[2] : 0,
+	    kmax > 0 ? asym / kmax : 0, r->nremoved,
+	    sopt.method == SOLVE_CG ? "cg" : "cholmod", r->residual, r->seconds);
+}
+
 static void
 print_row(long frame, const char *ts, int ax, const result *r)
 {
@@ -232,6 +396,36 @@ print_row(long frame, const char *ts, int ax, const result *r)
 	    r->iterations);
 }
 
+/* A periodic cell has no plates: k_eff along an axis is K_aa of the
+ * periodic tensor, and q_in = q_out the heat through the cell's face for
+ * the gradient asked for. */
+static void
+periodic_rows(gh_frame *f, long frameno, const tresult *tr, const double box[6])
+{
+	const char *dom = gh_meta_get(f, "domain");
+	double d[6];
+	int ax;
+
+	if (!dom || sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2], &d[3],
+	    &d[4], &d[5]) != 6)
+		memcpy(d, box, sizeof d);
+	for (ax = 0; ax < 3; ax++) {
+		result r;
+		if (!axes[ax])
+			continue;
+		memset(&r, 0, sizeof r);
+		r.k = tr->K[ax][ax];
+		r.L = d[2 * ax + 1] - d[2 * ax];
+		r.area = (d[2 * ((ax + 1) % 3) + 1] - d[2 * ((ax + 1) % 3)]) *
+		    (d[2 * ((ax + 2) % 3) + 1] - d[2 * ((ax + 2) % 3)]);
+		r.qin = r.qout = r.k * gradient * r.area;
+		r.nremoved = tr->nremoved;
+		r.residual = tr->residual;
+		r.seconds = tr->seconds;
+		print_row(frameno, gh_meta_get(f, "timestep"), ax, &r);
+	}
+}
+
 static void
 process(gh_frame *f, long frameno)
 {
@@ -239,7 +433,7 @@ process(gh_frame *f, long frameno)
 	double *R = gh_f64(et, "R"), box[6];
 	net N;
 	size_t k;
-	int ax;
+	int ax, pmask;
 	signed char *role;
 
 	N.np = pt->nrows;
@@ -261,6 +455,23 @@ process(gh_frame *f, long frameno)
 	if (!N.np)
 		eprintf("frame %ld: no particles", frameno);
 	sample_box(&plates, N.np, N.xyz, N.r, box);
+	pmask = periodic_mask(f);
+	if (tensor || pmask) {
+		tresult tr;
+		if (pmask && pmask != 7)
+			eprintf("frame %ld: partially periodic samples are not supported "
+			    "(periodic axes %s%s%s)", frameno, pmask & 1 ? "x" : "",
+			    pmask & 2 ? "y" : "", pmask & 4 ? "z" : "");
+		conductivity_tensor(&N, et, pmask == 7, box,
+		    pmask == 7 ? domain_volume(f, box) : (box[1] - box[0]) *
+		    (box[3] - box[2]) * (box[5] - box[4]), &tr);
+		if (tensor)
+			print_tensor(frameno, gh_meta_get(f, "timestep"), &tr);
+		else
+			periodic_rows(f, frameno, &tr, box);
+		free(N.g);
+		return;
+	}
 	role = emalloc(N.np);
 	for (ax = 0; ax < 3; ax++) {
 		result res;
@@ -344,11 +555,16 @@ main(int argc, char **argv)
 			i++;
 		} else if (!strcmp(a, "--mem-limit")) { sopt.mem_limit = opt_double(a, v); i++; }
 		else if (!strcmp(a, "--temps")) temps = 1;
+		else if (!strcmp(a, "--tensor")) tensor = 1;
+		else if (!strcmp(a, "--periodic")) force_periodic = 1;
+		else if (!strcmp(a, "--walls")) force_periodic = 0;
 		else if (!strcmp(a, "-o") && v) { ofile = v; i++; }
 		else usage_error("unknown option '%s'", a);
 	}
-	if (!any)
-		usage_error("give an axis: -x, -y, -z or -a");
+	if (!any && !tensor)
+		usage_error("give an axis (-x, -y, -z or -a) or --tensor");
+	if (tensor && (any || temps))
+		usage_error("--tensor goes without axes and --temps");
 	if (!(sopt.tol > 0))
 		usage_error("--tol must be positive");
 	if (have_tout ? !(tout < tin) : !(gradient > 0))
