@@ -153,11 +153,11 @@ cmp_key_asc(const void *a, const void *b)
 
 /* Least path from every node to any outlet: one sweep against the
  * direction of the edges (ascending coordinate).  nxt: next node. */
-static void
+static int32_t *
 least_to_outlet(const dag *G, const double *x, const signed char *role,
     double *dist, int32_t *nxt)
 {
-	int32_t *order = emalloc(G->n * sizeof *order);
+	int32_t *order = emalloc((G->n ? G->n : 1) * sizeof *order);
 	size_t m, k;
 
 	for (m = 0; m < G->n; m++)
@@ -179,7 +179,118 @@ least_to_outlet(const dag *G, const double *x, const signed char *role,
 			}
 		}
 	}
-	free(order);
+	return order;           /* the sweep order, for the caller */
+}
+
+/* The least paths to the unclaimed outlets, kept as a forest rooted at the
+ * free outlets (nxt: the next particle, dist: the resistance still to
+ * come).  Claiming an outlet recomputes only its subtree, in sweep order:
+ * the particles whose least path ended there. */
+typedef struct {
+	const dag *G;
+	double *dist;
+	int32_t *nxt, *head, *sib, *rank, *stack, *sub;
+	size_t visited;          /* particles recomputed, for the cost */
+} forest;
+
+static void
+forest_link(forest *F, int32_t v)
+{
+	int32_t p = F->nxt[v];
+
+	if (p >= 0) {
+		F->sib[v] = F->head[p];
+		F->head[p] = v;
+	}
+}
+
+static void
+forest_init(forest *F, const dag *G, const double *dist, const int32_t *nxt,
+    const int32_t *order)
+{
+	size_t n = G->n ? G->n : 1, i;
+
+	F->G = G;
+	F->visited = 0;
+	F->dist = emalloc(n * sizeof *F->dist);
+	F->nxt = emalloc(n * sizeof *F->nxt);
+	F->head = emalloc(n * sizeof *F->head);
+	F->sib = emalloc(n * sizeof *F->sib);
+	F->rank = emalloc(n * sizeof *F->rank);
+	F->stack = emalloc(n * sizeof *F->stack);
+	F->sub = emalloc(n * sizeof *F->sub);
+	memcpy(F->dist, dist, G->n * sizeof *dist);
+	memcpy(F->nxt, nxt, G->n * sizeof *nxt);
+	for (i = 0; i < G->n; i++) {
+		F->head[i] = -1;
+		F->rank[order[i]] = (int32_t)i;
+	}
+	for (i = 0; i < G->n; i++)
+		forest_link(F, (int32_t)i);
+}
+
+/* the subtree in sweep order: LSD radix sort on the rank, 3 x 11 bits */
+static void
+sort_by_rank(forest *F, size_t n)
+{
+	int32_t *a = F->sub, *b = F->stack, *t;
+	size_t cnt[2048], i, pass;
+
+	for (pass = 0; pass < 3; pass++) {
+		int sh = 11 * (int)pass;
+		memset(cnt, 0, sizeof cnt);
+		for (i = 0; i < n; i++)
+			cnt[(F->rank[a[i]] >> sh) & 2047]++;
+		for (i = 1; i < 2048; i++)
+			cnt[i] += cnt[i - 1];
+		for (i = n; i-- > 0;)
+			b[--cnt[(F->rank[a[i]] >> sh) & 2047]] = a[i];
+		t = a; a = b; b = t;
+	}
+	if (a != F->sub)
+		memcpy(F->sub, a, n * sizeof *a);
+}
+
+static void
+forest_claim(forest *F, int32_t o)
+{
+	const dag *G = F->G;
+	size_t n = 0, top = 0, m, k;
+	int32_t v, c;
+
+	F->stack[top++] = o;
+	while (top) {
+		v = F->stack[--top];
+		F->sub[n++] = v;
+		for (c = F->head[v]; c >= 0; c = F->sib[c])
+			F->stack[top++] = c;
+		F->head[v] = -1;
+	}
+	sort_by_rank(F, n);
+	F->visited += n;
+	for (m = 0; m < n; m++) {
+		double best = INFINITY;
+		int32_t nx = -1;
+		v = F->sub[m];
+		for (k = G->op[v]; k < G->op[v + 1]; k++) {
+			int32_t w = G->oj[k];
+			double cost = G->rho[w] + F->dist[w];
+			if (cost < best) {
+				best = cost;
+				nx = w;
+			}
+		}
+		F->dist[v] = best;
+		F->nxt[v] = nx;
+		forest_link(F, v);
+	}
+}
+
+static void
+forest_free(forest *F)
+{
+	free(F->dist); free(F->nxt); free(F->head); free(F->sib);
+	free(F->rank); free(F->stack); free(F->sub);
 }
 
 typedef struct {          /* per-search scratch, reset through `touched` */
@@ -231,44 +342,53 @@ search_free(search *S)
 }
 
 static void
-relax(search *S, int32_t v, double c, int32_t from)
+relax(search *S, int32_t v, double c, double hv, int32_t from)
 {
 	if (c < S->cost[v]) {
 		if (S->cost[v] == INFINITY && !S->done[v])
 			S->touched[S->nt++] = v;
 		S->cost[v] = c;
 		S->pred[v] = from;
-		heap_push(&S->h, c, v);
+		heap_push(&S->h, c + hv, v);
 	}
 }
 
-/* Dijkstra from src, forward (cost of entering w: rho_w) or backward
+/* Least path from src, forward (cost of entering w: rho_w) or backward
  * (cost of stepping back from w to v: rho_w).  Returns the first settled
- * node other than src with target(node) true, or -1. */
+ * node other than src with target(node) true, or -1.  h, if given, is a
+ * consistent lower bound of the cost still to come (A*): forward to an
+ * outlet, the least resistance to any outlet bounds that to an unclaimed
+ * one, so the search follows the least paths instead of flooding the
+ * sample.  Nodes with h = inf cannot reach a target and are not entered. */
 static int32_t
-dijkstra(const dag *G, search *S, int32_t src, int forward,
+dijkstra(const dag *G, search *S, int32_t src, int forward, const double *h,
     int (*target)(int32_t, const void *), const void *arg)
 {
-	double c;
+	double key;
 
 	search_reset(S);
 	S->touched[S->nt++] = src;
 	S->cost[src] = 0;
-	heap_push(&S->h, 0, src);
+	heap_push(&S->h, h ? h[src] : 0, src);
 	while (S->h.n) {
-		int32_t v = heap_pop(&S->h, &c);
+		int32_t v = heap_pop(&S->h, &key);
+		double c = S->cost[v];
 		size_t k;
-		if (S->done[v] || c > S->cost[v])
+		if (S->done[v] || key > c + (h ? h[v] : 0))
 			continue;
 		S->done[v] = 1;
 		if (v != src && target(v, arg))
 			return v;
-		if (forward)
-			for (k = G->op[v]; k < G->op[v + 1]; k++)
-				relax(S, G->oj[k], c + G->rho[G->oj[k]], v);
-		else
+		if (forward) {
+			for (k = G->op[v]; k < G->op[v + 1]; k++) {
+				int32_t w = G->oj[k];
+				if (!h || isfinite(h[w]))
+					relax(S, w, c + G->rho[w], h ? h[w] : 0, v);
+			}
+		} else {
 			for (k = G->ip[v]; k < G->ip[v + 1]; k++)
-				relax(S, G->ii[k], c + G->rho[v], v);
+				relax(S, G->ii[k], c + G->rho[v], 0, v);
+		}
 	}
 	return -1;
 }
@@ -326,14 +446,6 @@ path_from_pred(path *p, const search *S, int32_t v, int reverse)
 }
 
 static int
-is_free_outlet(int32_t v, const void *arg)
-{
-	const signed char *claim = arg;
-
-	return claim[v] == 1;
-}
-
-static int
 on_resistor(int32_t v, const void *arg)
 {
 	return ((const int32_t *)arg)[v] >= 0;
@@ -350,7 +462,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 {
 	double t0 = now_seconds(), *xyz[3], *r = gh_f64(pt, "r"), *dist, sum = 0;
 	size_t np = pt->nrows, i, m, k, hops = 0;
-	int32_t *nxt, *ins;
+	int32_t *nxt, *ins, *order;
 	signed char *role = emalloc(np ? np : 1);
 	static const char *nn[3] = { "nx", "ny", "nz" };
 	dag G;
@@ -362,7 +474,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 	    gh_f64(et, "R"), gh_f64(et, nn[ax]), xyz[ax], gh_f64(et, "d"), period);
 	dist = emalloc((np ? np : 1) * sizeof *dist);
 	nxt = emalloc((np ? np : 1) * sizeof *nxt);
-	least_to_outlet(&G, xyz[ax], role, dist, nxt);
+	order = least_to_outlet(&G, xyz[ax], role, dist, nxt);
 
 	ins = emalloc((res->nin ? res->nin : 1) * sizeof *ins);
 	for (i = 0, m = 0; i < np; i++)
@@ -388,7 +500,10 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 		size_t maxpairs = res->nin < res->nout ? res->nin : res->nout, nres;
 		search S;
 
+		forest F;
+
 		search_init(&S, np ? np : 1);
+		forest_init(&F, &G, dist, nxt, order);
 		for (i = 0; i < np; i++) {
 			claim[i] = role[i] < 0;
 			owner[i] = -1;
@@ -396,22 +511,18 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 		for (m = 0; m < res->nin && P->n < maxpairs && isfinite(dist[ins[m]]); m++) {
 			int32_t u = ins[m], v, end = u;
 			path *p;
-			while (nxt[end] >= 0)
-				end = nxt[end];
-			if (claim[end] == 1) {
-				p = path_new(P, 1, -1, dist[u]);
-				for (v = u; v >= 0; v = nxt[v])
-					path_add(p, v);
-			} else {
-				end = dijkstra(&G, &S, u, 1, is_free_outlet, claim);
-				if (end < 0)
-					continue;
-				p = path_new(P, 1, -1, S.cost[end]);
-				path_from_pred(p, &S, end, 0);
-			}
+			if (!isfinite(F.dist[u]))
+				continue;           /* no unclaimed outlet reachable */
+			p = path_new(P, 1, -1, F.dist[u]);
+			for (v = u; v >= 0; v = F.nxt[v])
+				path_add(p, end = v);
 			claim[end] = 2;
 			paired[u] = 1;
+			forest_claim(&F, end);
 		}
+		if (getenv("GH_DEBUG"))
+			weprintf("paired: %zu particles recomputed for %zu claims", F.visited, P->n);
+		forest_free(&F);
 		nres = P->n;
 		for (k = nres; k-- > 0;)
 			for (i = 0; i < P->p[k].n; i++)
@@ -424,7 +535,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 				continue;
 			if (owner[i] >= 0)
 				continue;   /* already on a resistor's path */
-			v = dijkstra(&G, &S, (int32_t)i, role[i] > 0, on_resistor, owner);
+			v = dijkstra(&G, &S, (int32_t)i, role[i] > 0, NULL, on_resistor, owner);
 			if (v < 0) {
 				res->nunreached += role[i] < 0 || isfinite(dist[i]);
 				continue;
@@ -453,7 +564,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 	if (!res->nres)
 		weprintf("axis %c: no directed path from inlet to outlet: R = inf", 'x' + ax);
 	res->seconds = now_seconds() - t0;
-	free(ins); free(dist); free(nxt); free(role);
+	free(ins); free(dist); free(nxt); free(role); free(order);
 	dag_free(&G);
 }
 
