@@ -38,4 +38,18 @@ tbl "$R/modes.tsv"
 echo
 tbl "$R/modes_fit.tsv"
 echo
+echo "## Reading dumps"
+echo
+tbl "$R/read.tsv"
+echo
+echo "## Memory over many frames (6000 spheres a frame, whole pipeline)"
+echo
+tbl "$R/frames.tsv"
+echo
+if [ -f "$R/huge.tsv" ]; then
+	echo "## 1e7 spheres (iterative solver)"
+	echo
+	tbl "$R/huge.tsv"
+	echo
+fi
 echo "Plots: stages.png, memory.png, accuracy.png."

@@ -3,11 +3,15 @@
 # and what accuracy costs in time.  Writes bench/results/ (TSV, PNG, report).
 #   BENCH_MAX   largest tiling to run (default 1000000 particles)
 #   BENCH_QUICK=1  only the small sizes (a smoke run)
+#   BENCH_HUGE=1   also 1e7 spheres with the iterative solver (about 5 minutes)
 set -e
 B=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd)
 PATH=$top/$B:$PATH
 R=$top/bench/results
+# work files in memory where there is a tmpfs: stage times then measure the
+# tools, not the disk
+[ -z "$TMPDIR" ] && [ -d /dev/shm ] && [ -w /dev/shm ] && TMPDIR=/dev/shm
 W=$(mktemp -d "${TMPDIR:-/tmp}/ghbench.XXXXXX")
 trap 'rm -rf "$W"' EXIT INT TERM
 mkdir -p "$R"
@@ -99,6 +103,8 @@ printf 'n\tsolver\tgranheat_s\tscipy_s\tratio\tk_granheat_x\tk_scipy_x\trel_diff
 for n in $sizes; do
 	[ "$n" -le 100000 ] || continue
 	for solver in direct cg; do
+		# SciPy's direct solver (SuperLU) takes minutes past 3e4 spheres
+		[ $solver = direct ] && [ "$n" -gt 30000 ] && continue
 		gs=cholmod; [ $solver = cg ] && gs="cg --tol 1e-10"
 		t0=$(date +%s.%N)
 		gh-read -f xyzr "$W/p$n.xyzr" | gh-neighbors | gh-resist | gh-solve -a --solver $gs > "$W/g.tsv"
@@ -127,7 +133,7 @@ acc() {   # N KNOB SETTING REFK REFNAME CMD
 }
 for n in $sizes; do
 	[ "$n" -ge 6000 ] || continue
-	case $n in 6000|96000|1080000|384000) ;; *) continue ;; esac
+	case $n in 6000|96000|1080000) ;; *) continue ;; esac
 	e=$W/e$n.gh
 	# the solver: reference = CHOLMOD where it fits, else CG at 1e-12
 	if [ "$n" -le 100000 ]; then
@@ -173,6 +179,53 @@ awk -F'\t' 'NR>1 { for (a = 0; a < 2; a++) { y = 1 / $(2+a); xa = $(4+a); xp = $
 	END { printf "mode\tcorrelation_R_vs_1/k\nall\t%.4f\npaired\t%.4f\n",
 	(n*say - sa*sy) / sqrt((n*saa - sa*sa) * (n*syy - sy*sy)),
 	(n*spy - sp*sy) / sqrt((n*spp - sp*sp) * (n*syy - sy*sy)) }' "$M" > "$R/modes_fit.tsv"
+
+# ---- reading text: MB/s, plain and gzip (the 1e6 sample as a 12-column dump)
+T=$R/read.tsv
+printf 'input\tmegabytes\tseconds\tMB_per_s\n' > "$T"
+big=$(echo $sizes | awk '{print $NF}')
+awk -v n="$(wc -l < "$W/p$big.xyzr")" 'BEGIN { print "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" n
+	print "ITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\nITEM: ATOMS id type x y z radius vx vy vz fx fy fz" }
+	{ printf "%d 1 %.10e %.10e %.10e %.10e 1.2345e-02 -2.3456e-02 3.4567e-02 -1.234567e-03 2.345678e-03 -3.456789e-03\n", NR, $1, $2, $3, $4 }' \
+	"$W/p$big.xyzr" > "$W/big.dump"
+gzip -c "$W/big.dump" > "$W/big.dump.gz"
+for f in big.dump big.dump.gz; do
+	mb=$(du -m "$W/$f" | cut -f1)
+	t0=$(date +%s.%N); gh-read "$W/$f" > /dev/null; t1=$(date +%s.%N)
+	t2=$(date +%s.%N); zcat -f "$W/$f" > /dev/null; t3=$(date +%s.%N)
+	awk -v f=$f -v mb=$mb -v a=$t0 -v b=$t1 'BEGIN { printf "gh-read %s\t%d\t%.3f\t%.1f\n", f, mb, b-a, mb/(b-a) }' >> "$T"
+	awk -v f=$f -v mb=$mb -v a=$t2 -v b=$t3 'BEGIN { printf "zcat -f %s\t%d\t%.3f\t%.1f\n", f, mb, b-a, mb/(b-a) }' >> "$T"
+done
+rm -f "$W/big.dump" "$W/big.dump.gz"
+
+# ---- memory over many frames: 100 and 1000 frames of 6000 spheres ------------
+F=$R/frames.tsv
+printf 'frames\tstage\tmaxrss_kb\twall_s\n' > "$F"
+for nf in 100 1000; do
+	set --; i=0; while [ $i -lt $nf ]; do set -- "$@" "$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz"; i=$((i+1)); done
+	t0=$(date +%s.%N)
+	/usr/bin/time -f "%M" -o "$W/m1" gh-read "$@" | /usr/bin/time -f "%M" -o "$W/m2" gh-neighbors |
+	    /usr/bin/time -f "%M" -o "$W/m3" gh-resist | /usr/bin/time -f "%M" -o "$W/m4" gh-solve -a --solver cg --tol 1e-8 > "$W/fr.tsv"
+	t1=$(date +%s.%N)
+	for k in 1:gh-read 2:gh-neighbors 3:gh-resist 4:gh-solve; do
+		printf '%s\t%s\t%s\t%.2f\n' $nf ${k#*:} "$(cat "$W/m${k%%:*}")" "$(echo "$t1 - $t0" | bc)" >> "$F"
+	done
+done
+
+# ---- 1e7 spheres, iterative solver (BENCH_HUGE=1) -------------------------
+if [ -n "$BENCH_HUGE" ]; then
+	H=$R/huge.tsv
+	printf 'n\tstage\twall_s\tuser_s\tsys_s\tmaxrss_kb\n' > "$H"
+	hd=/tmp; "$W/tile" 12 12 12 "$wbox" < "$W/s6000.gh" > "$hd/gh_huge_p.gh"
+	n=$((6000 * 1728))
+	timed "$H" neighbors $n "gh-neighbors < $hd/gh_huge_p.gh > $hd/gh_huge_n.gh"
+	rm -f "$hd/gh_huge_p.gh"
+	timed "$H" resist $n "gh-resist < $hd/gh_huge_n.gh > $hd/gh_huge_e.gh"
+	rm -f "$hd/gh_huge_n.gh"
+	timed "$H" solve_cg_z $n "gh-solve -z --solver cg --tol 1e-8 < $hd/gh_huge_e.gh > $R/huge_k.tsv"
+	timed "$H" directed_all_z $n "gh-directed -z --mode all < $hd/gh_huge_e.gh > $R/huge_R.tsv"
+	rm -f "$hd/gh_huge_e.gh"
+fi
 
 # ---- plots ----------------------------------------------------------------
 if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/dev/null 2>&1; then

@@ -170,9 +170,13 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	perc = res->nin && res->nout ? connectivity(N, role, keep) : 0;
 	if (!res->nin || !res->nout)
 		memset(keep, 0, N->np);
+	/* solved for theta = (T - T_out) / (T_in - T_out) in [0, 1]: near the
+	 * plates its digits are those of 1 and 0, not of 293 K, so the heat
+	 * through strongly coupled plate particles keeps 1000 times more of
+	 * its digits */
 	for (i = 0; i < N->np; i++) {
 		fi[i] = -1;
-		T[i] = role[i] > 0 ? tin : Tout;
+		T[i] = role[i] > 0;
 		if (!keep[i] && !role[i])
 			res->nremoved++;
 		else if (!role[i])
@@ -183,6 +187,8 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 		    "particles): k_eff = 0", 'x' + ax, res->nin, res->nout);
 		for (k = 0; k < N->ne; k++)
 			if (q) q[k] = 0;
+		for (i = 0; i < N->np; i++)
+			T[i] = Tout + dT * T[i];
 		res->seconds = now_seconds() - t0;
 		free(keep); free(fi);
 		return;
@@ -194,7 +200,7 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	for (i = 0; i < N->np; i++)
 		if (fi[i] >= 0) {
 			double u = (N->xyz[ax][i] - cin[1]) / (cin[0] - cin[1]);
-			x[fi[i]] = Tout + (tin - Tout) * fmin(1, fmax(0, u));
+			x[fi[i]] = fmin(1, fmax(0, u));
 		}
 	sopt.guess = 1;
 	spd_solve(&A, b, x, 1, &sopt);
@@ -204,7 +210,7 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	/* heat into the inlet particles' neighbours, out of the outlet's */
 	for (k = 0; k < N->ne; k++) {
 		int32_t a = N->ei[k], c = N->ej[k];
-		double flow = keep[a] && keep[c] ? N->g[k] * (T[a] - T[c]) : 0;
+		double flow = keep[a] && keep[c] ? N->g[k] * (T[a] - T[c]) * dT : 0;
 		if (q) q[k] = flow;
 		if (role[a] > 0 && role[c] <= 0) res->qin += flow;
 		if (role[c] > 0 && role[a] <= 0) res->qin -= flow;
@@ -212,6 +218,8 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 		if (role[a] < 0 && role[c] >= 0) res->qout -= flow;
 	}
 	res->k = res->qin / res->area / (dT / res->L);
+	for (i = 0; i < N->np; i++)
+		T[i] = Tout + dT * T[i];
 	res->residual = sopt.residual;
 	res->iterations = sopt.iterations;
 	res->seconds = now_seconds() - t0;
