@@ -20,11 +20,11 @@ CFLAGS = -std=c11 -Wall -Wextra -pedantic $(OPT) $(SAN_$(SANITIZE))
 LDLIBS = $(SS_LIBS) -lz -lm
 GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib
 
-TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats
+TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk
 LIBSRC = lib/util.c lib/stream.c lib/dump.c lib/cells.c lib/physics.c \
 	lib/plates.c lib/solver.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
-	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1
+	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1
 MAN5 = man/gh-format.5 man/gh-scene.5
 
 all: tools

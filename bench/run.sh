@@ -7,13 +7,16 @@
 set -e
 B=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd)
-PATH=$top/$B:$PATH
 R=$top/bench/results
 # work files in memory where there is a tmpfs: stage times then measure the
 # tools, not the disk
 [ -z "$TMPDIR" ] && [ -d /dev/shm ] && [ -w /dev/shm ] && TMPDIR=/dev/shm
 W=$(mktemp -d "${TMPDIR:-/tmp}/ghbench.XXXXXX")
 trap 'rm -rf "$W"' EXIT INT TERM
+# a private copy of the tools: a rebuild during the run cannot touch it
+mkdir -p "$W/bin"
+cp "$top/$B"/gh-* "$W/bin/"
+PATH=$W/bin:$PATH
 mkdir -p "$R"
 MAX=${BENCH_MAX:-1000000}
 [ -n "$BENCH_QUICK" ] && MAX=30000

@@ -192,6 +192,8 @@ check_particles(gh_text *t, gh_table *p, long line0)
 	gh_col *idc = gh_col_get(p, "id");
 	size_t i, *ord;
 
+	if (!p->nrows)
+		terr(t, "a frame with no particles");
 	for (i = 0; i < p->nrows; i++)
 		if (!(r[i] > 0)) {
 			t->lineno = line0 + (long)i;
@@ -261,6 +263,8 @@ dump_frame(gh_text *t, gh_frame *f)
 	natoms = field_int(t, skipws(need_line(t, "atom count")), "NUMBER OF ATOMS");
 	if (natoms < 0)
 		terr(t, "negative number of atoms");
+	if (natoms == 0)
+		terr(t, "a frame with no particles");
 	dump_item(t, "BOX BOUNDS");
 	nf = split(t->line + 16, fld, 8);
 	if (nf > 3 || (nf >= 1 && !strcmp(fld[0], "xy")))

@@ -50,3 +50,40 @@ gh-solve -x < "$T/a.gh" > /dev/full 2> "$T/err"; rc=$?
 ( gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz"; echo $? > "$T/rc" ) 2>/dev/null | head -c 100 > /dev/null
 rc=$(cat "$T/rc")
 [ "$rc" != 0 ] && ok "gh-read | head -c 100: non-zero ($rc)" || fail "gh-read | head" "rc 0"
+
+# ---- malformed frames for the stages downstream
+tsvf() { printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n1\t1\t0\t0\t0\t1\n2\t1\t2\t0\t0\t1\n'; }
+{ tsvf; printf '# table edges\n# types i32 i32 f64 f64 f64 f64 f64 f64 u8 f64\ni\tj\td\th\trc\tnx\tny\tnz\tkind\tR\n0\t9\t2\t0\t0\t1\t0\t0\t2\t1\n'; } | gh-read -f tsv > "$T/oob.gh"
+expect_error "edge index out of range (gh-solve)" 1 "frame 0: edge 0: particle index out of range" gh-solve -x < "$T/oob.gh"
+expect_error "edge index out of range (gh-resist)" 1 "frame 0: edge 0: particle index out of range" gh-resist < "$T/oob.gh"
+expect_error "edge index out of range (gh-directed)" 1 "frame 0: edge 0: particle index out of range" gh-directed -x < "$T/oob.gh"
+{ tsvf; printf '# table edges\n# types i32 i32 f64 f64 f64 f64 f64 f64 u8 f64\ni\tj\td\th\trc\tnx\tny\tnz\tkind\tR\n0\t1\t2\t0\t0\t1\t0\t0\t2\t-1\n'; } | gh-read -f tsv > "$T/negR.gh"
+expect_error "negative resistance" 1 "edge 0: resistance must be positive" gh-solve -x < "$T/negR.gh"
+tsvf | gh-read -f tsv | gh-neighbors | gh-cat | sed 's/^# types i32 i32 f64 f64 f64 f64 f64 f64 u8$/# types f64 i32 f64 f64 f64 f64 f64 f64 u8/' | gh-read -f tsv > "$T/ftype.gh"
+expect_error "edge column of the wrong type" 1 "column 'i' is f64, expected i32" gh-resist < "$T/ftype.gh"
+tsvf | gh-read -f tsv > "$T/noedges.gh"
+expect_error "a stage missing upstream" 1 "frame has no 'edges' table" gh-solve -x < "$T/noedges.gh"
+tsvf | gh-read -f tsv | gh-neighbors > "$T/noR.gh"
+expect_error "no R column (gh-resist missing)" 1 "table 'edges' has no column 'R'" gh-solve -x < "$T/noR.gh"
+printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n' > "$T/zero.tsv"
+expect_error "zero-particle frame (tsv)" 1 "zero.tsv:.*a frame with no particles" gh-read -f tsv "$T/zero.tsv"
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n' > "$T/zero.dump"
+expect_error "zero-particle frame (dump)" 1 "zero.dump:4: a frame with no particles" gh-read "$T/zero.dump"
+# a column of an unknown type in the binary stream: header CRC made right
+python3 - "$T/a.gh" "$T/utype.gh" <<'PY'
+import sys, struct, zlib
+b = bytearray(open(sys.argv[1], "rb").read())
+k = b.index(b"particles") + len("particles")
+ncols = struct.unpack("<I", b[k + 8:k + 12])[0]
+p = k + 12
+n = struct.unpack("<H", b[p:p + 2])[0]
+b[p + 2 + n] = 77                      # the first column's type
+for _ in range(ncols):
+    n = struct.unpack("<H", b[p:p + 2])[0]; p += 2 + n + 1
+start = b.index(b"particles") - 2
+b[p:p + 4] = struct.pack("<I", zlib.crc32(bytes(b[start:p])))
+open(sys.argv[2], "wb").write(bytes(b))
+PY
+expect_error "column of an unknown type" 1 "frame 0, table 'particles': column of unknown type" gh-cat < "$T/utype.gh"
+: | gh-cat > "$T/out" 2>&1; rc=$?
+[ $rc = 0 ] && [ ! -s "$T/out" ] && ok "empty stream: no frames, exit 0" || fail "empty stream" "rc $rc"

@@ -216,6 +216,8 @@ process(gh_frame *f, long frameno)
 	r = gh_f64(pt, "r");
 	if (np > INT32_MAX)
 		eprintf("frame %ld: too many particles for 32-bit edge indices", frameno);
+	if (!np)
+		eprintf("frame %ld: no particles", frameno);
 	for (k = 0; k < np; k++) {
 		if (!(r[k] > 0))
 			eprintf("frame %ld: particle %zu: radius must be positive", frameno, k);
