@@ -1,7 +1,7 @@
 #!/bin/sh
 # make bench: speed, memory and scale of every stage, the SciPy baseline,
 # and what accuracy costs in time.  Writes bench/results/ (TSV, PNG, report).
-#   BENCH_MAX   largest tiling to run (default 1000000 particles)
+#   BENCH_MAX   largest tiling to run (default 1100000 particles)
 #   BENCH_QUICK=1  only the small sizes (a smoke run)
 #   BENCH_HUGE=1   also 1e7 spheres with the iterative solver (about 5 minutes)
 set -e
@@ -18,7 +18,7 @@ mkdir -p "$W/bin"
 cp "$top/$B"/gh-* "$W/bin/"
 PATH=$W/bin:$PATH
 mkdir -p "$R"
-MAX=${BENCH_MAX:-1000000}
+MAX=${BENCH_MAX:-1100000}
 [ -n "$BENCH_QUICK" ] && MAX=30000
 CFLAGS="-std=c11 -O2 -I$top/lib `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
 LIBS="$top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"

@@ -24,9 +24,9 @@
 /* ---- util.c ---------------------------------------------------------- */
 extern const char *argv0;            /* program name for messages */
 void setprogname(const char *);
-void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
+_Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */
-void usage_error(const char *fmt, ...); /* message + exit 2 */
+_Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
 void *emalloc(size_t n);
 void *ecalloc(size_t n, size_t size);
 void *ereallocarray(void *p, size_t n, size_t size);

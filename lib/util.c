@@ -33,7 +33,7 @@ vmsg(const char *fmt, va_list ap)
 	fputc('\n', stderr);
 }
 
-void
+_Noreturn void
 eprintf(const char *fmt, ...)
 {
 	va_list ap;
@@ -54,7 +54,7 @@ weprintf(const char *fmt, ...)
 	va_end(ap);
 }
 
-void
+_Noreturn void
 usage_error(const char *fmt, ...)
 {
 	va_list ap;
