@@ -39,6 +39,8 @@ void std_options(int argc, char **argv, const char *usage); /* -h, -V */
 void close_stdout(void);             /* check stdout at exit */
 double now_seconds(void);            /* monotonic clock */
 void refuse_tty_stdout(void);        /* binary to a terminal: refuse */
+FILE *report_open(const char *path, int stream_on_stdout); /* -o FILE */
+void report_close(FILE *, const char *path);
 
 /* ---- stream.c -------------------------------------------------------- */
 enum gh_type { GH_F64 = 1, GH_F32 = 2, GH_I64 = 3, GH_I32 = 4, GH_U8 = 5 };
@@ -187,6 +189,7 @@ void plates_roles(const gh_plates *, int axis, size_t np, double *const xyz[3],
     const double *r, const double box[6], signed char *role,
     size_t *nin, size_t *nout);
 int axis_parse(int c);     /* 'x' -> 0 */
+int axes_option(const char *arg, int axes[3]); /* -x -y -z -a -xz ... */
 int frame_periodic(gh_frame *); /* periodic axes, bit a for axis a */
 
 /* ---- solver.c -------------------------------------------------------- */

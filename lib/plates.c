@@ -12,6 +12,22 @@ axis_parse(int c)
 	return c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
 }
 
+/* -x, -y, -z, -a, or several at once (-xz): 1 if arg is such an option */
+int
+axes_option(const char *arg, int axes[3])
+{
+	if (arg[0] != '-' || !arg[1] || arg[1] == '-' ||
+	    strspn(arg + 1, "xyza") != strlen(arg + 1))
+		return 0;
+	for (arg++; *arg; arg++) {
+		if (*arg == 'a')
+			axes[0] = axes[1] = axes[2] = 1;
+		else
+			axes[axis_parse(*arg)] = 1;
+	}
+	return 1;
+}
+
 void
 plates_option(gh_plates *p, const char *opt, const char *arg)
 {

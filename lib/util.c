@@ -212,3 +212,24 @@ refuse_tty_stdout(void)
 		usage_error("refusing to write a binary stream to a terminal "
 		    "(pipe it into gh-cat)");
 }
+
+/* Where a tool's TSV report goes: FILE, or stdout, or stderr when stdout
+ * carries the stream on. */
+FILE *
+report_open(const char *path, int stream_on_stdout)
+{
+	FILE *fp;
+
+	if (!path)
+		return stream_on_stdout ? stderr : stdout;
+	if (!(fp = fopen(path, "w")))
+		eprintf("%s: cannot open:", path);
+	return fp;
+}
+
+void
+report_close(FILE *fp, const char *path)
+{
+	if (path && (ferror(fp) || fclose(fp) == EOF))
+		eprintf("%s: write error:", path);
+}

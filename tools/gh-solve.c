@@ -532,11 +532,7 @@ main(int argc, char **argv)
 	std_options(argc, argv, usage);
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-		if (a[0] == '-' && a[1] && a[1] != '-' && strspn(a + 1, "xyza") == strlen(a + 1)) {
-			for (a++; *a; a++) {
-				if (*a == 'a') axes[0] = axes[1] = axes[2] = 1;
-				else axes[axis_parse(*a)] = 1;
-			}
+		if (axes_option(a, axes)) {
 			any = 1;
 		} else if (!strcmp(a, "--boundary") || !strcmp(a, "--box")) {
 			plates_option(&plates, a, v); i++;
@@ -579,9 +575,7 @@ main(int argc, char **argv)
 		usage_error("need T_out < T_in (a positive gradient)");
 	if (temps)
 		refuse_tty_stdout();
-	out = ofile ? fopen(ofile, "w") : temps ? stderr : stdout;
-	if (!out)
-		eprintf("%s: cannot open:", ofile);
+	out = report_open(ofile, temps);
 	gh_reader_open(&rd, stdin, "<stdin>");
 	while (gh_frame_read(&rd, &f)) {
 		process(&f, rd.frameno - 1);
@@ -589,10 +583,9 @@ main(int argc, char **argv)
 			gh_frame_write(stdout, &f);
 		gh_frame_free(&f);
 		if (fflush(out) == EOF)
-			eprintf("write error:");
+			eprintf("write error on the report:");
 	}
-	if (ofile && fclose(out) == EOF)
-		eprintf("%s: write error:", ofile);
+	report_close(out, ofile);
 	close_stdout();
 	return 0;
 }
