@@ -70,6 +70,10 @@ bench: deps
 	@$(MAKE) tools
 	@sh bench/run.sh $(B)
 
+# AFL++ on every reader, FUZZ_SECONDS each (default 60)
+fuzz:
+	@sh tests/fuzz/run.sh
+
 install: tools
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
 	for t in $(TOOLS); do cp $(B)/$$t $(DESTDIR)$(PREFIX)/bin/; done
@@ -80,6 +84,6 @@ uninstall:
 	for t in $(TOOLS); do rm -f $(DESTDIR)$(PREFIX)/bin/$$t; done
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-fuzz
 
-.PHONY: all tools deps test test-san demo bench install uninstall clean
+.PHONY: all tools deps test test-san demo bench fuzz install uninstall clean

@@ -23,7 +23,7 @@ set xlabel "seconds"
 set ylabel "relative error in k_z"
 set logscale xy
 set yrange [1e-16:1]
-plot for [n in "6000 96000 384000 1080000"] for [k in "solver cutoff effects"] \
+plot for [n in "6000 96000 1080000"] for [k in "solver cutoff effects"] \
     R."/accuracy.tsv" using 4:(strcol(1) eq n && strcol(2) eq k ? ($6 > 1e-16 ? $6 : 1e-16) : 1/0) \
     with points pointsize 1.5 title k." N=".n, \
     for [n in "6000 96000"] R."/accuracy.tsv" using 4:(strcol(1) eq n && strcol(2) eq "solver" ? ($6 > 1e-16 ? $6 : 1e-16) : 1/0):3 \

@@ -165,7 +165,7 @@ done
 # ---- R: paired against all, and how each predicts 1 / k_eff --------------
 M=$R/modes.tsv
 printf 'sample\tk_x\tk_z\tR_all_x\tR_all_z\tR_paired_x\tR_paired_z\tt_all_s\tt_paired_s\n' > "$M"
-for d in "$top"/tests/data/iso_N6000_s3_iso1500kPa.dump.gz "$top"/examples/data/*.dump.gz; do
+for d in "$top"/examples/data/*.dump.gz; do
 	gh-read "$d" | gh-neighbors | gh-resist > "$W/m.gh"
 	k=$(gh-solve -xz < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
 	t0=$(date +%s.%N)
@@ -176,12 +176,17 @@ for d in "$top"/tests/data/iso_N6000_s3_iso1500kPa.dump.gz "$top"/examples/data/
 	printf '%s\t%s%s%s%.4f\t%.4f\n' "$(basename "$d" .dump.gz)" "$k" "$ra" "$rp" \
 		"$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" >> "$M"
 done
-# Pearson correlation of R with 1/k over all samples and both axes
-awk -F'\t' 'NR>1 { for (a = 0; a < 2; a++) { y = 1 / $(2+a); xa = $(4+a); xp = $(6+a);
-	n++; sy += y; syy += y*y; sa += xa; saa += xa*xa; sp += xp; spp += xp*xp; say += xa*y; spy += xp*y } }
-	END { printf "mode\tcorrelation_R_vs_1/k\nall\t%.4f\npaired\t%.4f\n",
-	(n*say - sa*sy) / sqrt((n*saa - sa*sa) * (n*syy - sy*sy)),
-	(n*spy - sp*sy) / sqrt((n*spp - sp*sp) * (n*syy - sy*sy)) }' "$M" > "$R/modes_fit.tsv"
+# Pearson correlation of R with 1/k, both axes, per experiment (R is a
+# sample-scale resistance: it compares only within one sample size)
+modes_fit() {
+	awk -F'\t' 'NR>1 { e = $1; sub(/_s.*/, "", e); for (a = 0; a < 2; a++) { y = 1 / $(2+a);
+		xa = $(4+a); xp = $(6+a); n[e]++; sy[e] += y; syy[e] += y*y; sa[e] += xa; saa[e] += xa*xa;
+		sp[e] += xp; spp[e] += xp*xp; say[e] += xa*y; spy[e] += xp*y } }
+		END { print "experiment\tpoints\tr_all\tr_paired"; for (e in n) printf "%s\t%d\t%.4f\t%.4f\n", e, n[e],
+		(n[e]*say[e] - sa[e]*sy[e]) / sqrt((n[e]*saa[e] - sa[e]*sa[e]) * (n[e]*syy[e] - sy[e]*sy[e])),
+		(n[e]*spy[e] - sp[e]*sy[e]) / sqrt((n[e]*spp[e] - sp[e]*sp[e]) * (n[e]*syy[e] - sy[e]*sy[e])) }' "$1"
+}
+modes_fit "$M" > "$R/modes_fit.tsv"
 
 # ---- reading text: MB/s, plain and gzip (the 1e6 sample as a 12-column dump)
 T=$R/read.tsv

@@ -32,9 +32,17 @@ run() {  # NAME SEEDS CMD...
 	return 0
 }
 n=0
-for t in "dump dump $F/gh-read -f dump @@" "xyzr xyzr $F/gh-read -f xyzr @@" \
-    "tsv tsv $F/gh-read -f tsv @@" "stream stream $F/gh-cat @@" \
-    "solve stream $F/gh-solve -a" "directed stream $F/gh-directed -a"; do
+targets=${FUZZ_TARGETS:-dump xyzr tsv stream solve directed}
+for name in $targets; do
+	case $name in
+	dump) t="dump dump $F/gh-read -f dump @@" ;;
+	xyzr) t="xyzr xyzr $F/gh-read -f xyzr @@" ;;
+	tsv) t="tsv tsv $F/gh-read -f tsv @@" ;;
+	stream) t="stream stream $F/gh-cat @@" ;;
+	solve) t="solve stream $F/gh-solve -a" ;;
+	directed) t="directed stream $F/gh-directed -a" ;;
+	*) echo "fuzz: unknown target $name" >&2; exit 2 ;;
+	esac
 	set -- $t
 	run "$@" &
 	n=$((n + 1))
