@@ -70,6 +70,11 @@ bench: deps
 	@$(MAKE) tools
 	@sh bench/run.sh $(B)
 
+valgrind: deps
+	@$(MAKE) tools
+	@command -v valgrind >/dev/null || apt-get install -y -qq valgrind >/dev/null
+	@sh tests/valgrind.sh $(B)
+
 # AFL++ on every reader, FUZZ_SECONDS each (default 60)
 fuzz:
 	@sh tests/fuzz/run.sh
@@ -86,4 +91,4 @@ uninstall:
 clean:
 	rm -rf build build-san build-fuzz
 
-.PHONY: all tools deps test test-san demo bench fuzz install uninstall clean
+.PHONY: all tools deps test test-san demo bench fuzz valgrind install uninstall clean

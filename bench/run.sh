@@ -76,9 +76,10 @@ for n in $sizes; do
 	f=$W/p$n.gh
 	gh-cat "$f" | awk -F'\t' '/^# table/{t=$0} t ~ /particles/ && NF >= 6 && $1 != "id" && $1 !~ /^#/ {print $3, $4, $5, $6}' > "$W/p$n.xyzr"
 	timed "$S" read "$n" "gh-read -f xyzr $W/p$n.xyzr > $W/r.gh"
-	timed "$S" pipe "$n" "$W/passthru < $W/r.gh > /dev/null"
 	timed "$S" neighbors "$n" "gh-neighbors < $f > $W/n.gh"
 	timed "$S" resist "$n" "gh-resist < $W/n.gh > $W/e$n.gh"
+	# what one stage pays to read and write the whole network frame
+	timed "$S" pipe "$n" "$W/passthru < $W/e$n.gh > /dev/null"
 	for ax in x y z; do
 		if [ "$n" -le 100000 ]; then
 			timed "$S" "solve_cholmod_$ax" "$n" "gh-solve -$ax < $W/e$n.gh > $W/k_$ax.tsv"

@@ -33,12 +33,27 @@ plot S using 23:(1/$12) with points pt 7 title "x", S using 24:(1/$13) with poin
 unset multiplot
 
 set output O."/fig10_k_stress.png"
-set title "k_x, k_y, k_z against the mean wall stress, per experiment"
-set xlabel "mean wall stress (kPa)"
+set title "k_x, k_y, k_z against the vertical wall stress (stress paths)"
+set xlabel "sigma_z (kPa)"
 set ylabel "k (W/(m K))"
-plot for [e in "iso_N6000 k0_N1000"] S using (strcol(1) eq e ? $11/1000 : 1/0):12 with linespoints title e." k_x", \
-     for [e in "iso_N6000 k0_N1000"] S using (strcol(1) eq e ? $11/1000 : 1/0):13 with linespoints title e." k_y", \
-     for [e in "iso_N6000 k0_N1000"] S using (strcol(1) eq e ? $11/1000 : 1/0):14 with linespoints title e." k_z"
+SP = "iso_N6000 k0_N1000 paper_iso paper_k0"
+plot for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):12 with linespoints pt 7 title e." k_x", \
+     for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):13 with linespoints pt 5 title e." k_y", \
+     for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):14 with linespoints pt 9 title e." k_z"
+
+set output O."/fig14_k_strain.png"
+set multiplot layout 2,2 title "triaxial tests: k_x, k_y, k_z against the strain of the moving walls (%)"
+set key inside top left font ",8"
+set xlabel "strain (%)"
+do for [e in "paper_triax_dense paper_triax_loose paper_latext paper_latcomp"] {
+	set title e
+	col = (e eq "paper_latext" || e eq "paper_latcomp") ? 5 : 7
+	plot S using (strcol(1) eq e ? 100*column(col) : 1/0):12 with linespoints pt 7 title "k_x", \
+	     S using (strcol(1) eq e ? 100*column(col) : 1/0):13 with linespoints pt 5 title "k_y", \
+	     S using (strcol(1) eq e ? 100*column(col) : 1/0):14 with linespoints pt 9 title "k_z"
+}
+unset multiplot
+set key outside right font ""
 
 set output O."/fig13_anisotropy.png"
 set title "k_z / k_x against R_z / R_x"

@@ -19,11 +19,18 @@ for walls in "$here"/data/*_walls_at_stages.txt; do
 	first=1
 	# the stages in the order of the run (the walls file), where a dump exists
 	for stage in $(awk '{print $1}' "$walls"); do
-		dump=$here/data/${exp}_$stage.dump.gz
-		[ -f "$dump" ] || continue
 		line=$(awk -v s="$stage" '$1 == s' "$walls")
+		step=$(echo "$line" | awk '{print $3}')
+		# one dump per stage, or one multi-timestep dump: the frame of that step
+		if [ -f "$here/data/${exp}_$stage.dump.gz" ]; then
+			read="gh-read $here/data/${exp}_$stage.dump.gz"
+		elif [ -f "$here/data/$exp.dump.gz" ]; then
+			read="gh-read --from $step --to $step $here/data/$exp.dump.gz"
+		else
+			continue
+		fi
 		box=$(echo "$line" | awk '{printf "%s,%s,%s,%s,%s,%s", $5, $7, $9, $11, $13, $15}')
-		gh-read "$dump" | gh-neighbors | gh-resist > "$O/net.gh"
+		$read | gh-neighbors | gh-resist > "$O/net.gh"
 		gh-solve -a --box "$box" < "$O/net.gh" > "$O/k.tsv"
 		gh-directed -a --box "$box" < "$O/net.gh" > "$O/R.tsv"
 		gh-directed -a --mode all --box "$box" < "$O/net.gh" > "$O/Ra.tsv"
