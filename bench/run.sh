@@ -189,6 +189,25 @@ modes_fit() {
 }
 modes_fit "$M" > "$R/modes_fit.tsv"
 
+# ---- polydisperse neighbour search: radius ratio 1:10 stays linear ------
+P=$R/poly.tsv
+printf 'n\tseconds\tmaxrss_kb\tedges\n' > "$P"
+for n in 10000 100000 400000; do
+	$PY - "$n" "$W/poly.xyzr" <<'PY'
+import math, random, sys
+n = int(sys.argv[1]); rnd = random.Random(n)
+r = [math.exp(rnd.uniform(math.log(0.01), math.log(0.1))) for _ in range(n)]
+L = (sum(4 / 3 * math.pi * x ** 3 for x in r) / 0.3) ** (1 / 3)
+with open(sys.argv[2], "w") as f:
+    for x in r:
+        f.write("%.9g %.9g %.9g %.9g\n" % (rnd.uniform(0, L), rnd.uniform(0, L), rnd.uniform(0, L), x))
+PY
+	gh-read -f xyzr "$W/poly.xyzr" > "$W/poly.gh"
+	/usr/bin/time -f "%e %M" -o "$W/time" gh-neighbors < "$W/poly.gh" 2>/dev/null > "$W/polyn.gh"
+	printf '%s\t%s\t%s\t%s\n' "$n" "$(cut -d' ' -f1 "$W/time")" "$(cut -d' ' -f2 "$W/time")" \
+		"$(gh-cat -m "$W/polyn.gh" | sed -n 's/.*contacts=\([0-9]*\) near=\([0-9]*\).*/\1 \2/p' | awk '{print $1 + $2}')" >> "$P"
+done
+
 # ---- reading text: MB/s, plain and gzip (the 1e6 sample as a 12-column dump)
 T=$R/read.tsv
 printf 'input\tmegabytes\tseconds\tMB_per_s\n' > "$T"
