@@ -17,12 +17,12 @@ B = $(B_$(SANITIZE))
 SS_CFLAGS = `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`
 SS_LIBS = `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig`
 CFLAGS = -std=c11 -Wall -Wextra -pedantic $(OPT) $(SAN_$(SANITIZE))
-LDLIBS = $(SS_LIBS) -lz -lm
+LDLIBS = -lz -lm
 GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib
 
 TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk
 LIBSRC = lib/util.c lib/stream.c lib/dump.c lib/cells.c lib/physics.c \
-	lib/plates.c lib/solver.c
+	lib/plates.c lib/solver.c lib/linalg.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1
 MAN5 = man/gh-format.5 man/gh-scene.5
@@ -35,11 +35,11 @@ tools: $(LIBSRC) lib/gh.h
 	  if [ ! -f $$o ] || [ $$f -nt $$o ] || [ lib/gh.h -nt $$o ]; then \
 	    echo "$(CC) -c $$f"; $(CC) $(GH_CFLAGS) -c $$f -o $$o || exit 1; fi; done
 	@ar rcs $(B)/libgh.a $(B)/util.o $(B)/stream.o $(B)/dump.o $(B)/cells.o \
-	  $(B)/physics.o $(B)/plates.o $(B)/solver.o
+	  $(B)/physics.o $(B)/plates.o $(B)/solver.o $(B)/linalg.o
 	@for t in $(TOOLS); do \
 	  if [ ! -f $(B)/$$t ] || [ tools/$$t.c -nt $(B)/$$t ] || [ $(B)/libgh.a -nt $(B)/$$t ]; then \
-	    echo "$(CC) tools/$$t.c"; \
-	    $(CC) $(GH_CFLAGS) tools/$$t.c $(B)/libgh.a $(LDLIBS) -o $(B)/$$t || exit 1; fi; done
+	    echo "$(CC) tools/$$t.c"; ss=""; [ $$t = gh-solve ] && ss="$(SS_LIBS)"; \
+	    $(CC) $(GH_CFLAGS) tools/$$t.c $(B)/libgh.a $$ss $(LDLIBS) -o $(B)/$$t || exit 1; fi; done
 
 # Install the build dependencies on Debian when their headers are missing;
 # OpenBLAS (CHOLMOD's supernodal kernels) when no optimised BLAS is there.
@@ -56,7 +56,7 @@ deps:
 
 test: deps
 	@$(MAKE) tools SANITIZE=$(SANITIZE)
-	@$(CC) $(GH_CFLAGS) tests/unit.c $(B)/libgh.a $(LDLIBS) -o $(B)/unit
+	@$(CC) $(GH_CFLAGS) tests/unit.c $(B)/libgh.a $(SS_LIBS) $(LDLIBS) -o $(B)/unit
 	@sh tests/run.sh $(B)
 
 test-san:

@@ -7,6 +7,7 @@
  *   physics.c  scenes, effects, edge resistances, theoretical bounds
  *   plates.c   sample box and inlet/outlet particles of an axis
  *   solver.c   sparse SPD solver: CHOLMOD wrapper and preconditioned CG
+ *   linalg.c   symmetric 3x3 eigen-decomposition
  */
 #ifndef GH_H
 #define GH_H
@@ -19,6 +20,10 @@
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
+/* ---- linalg.c ------------------------------------------------------- */
+/* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
+void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
+
 #endif
 
 /* ---- util.c ---------------------------------------------------------- */
@@ -214,6 +219,9 @@ typedef struct {
 
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);     /* 0 ok; errors exit */
+
+
+/* ---- linalg.c ------------------------------------------------------- */
 /* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
 void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
 
