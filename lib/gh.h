@@ -85,6 +85,8 @@ int gh_frame_read(gh_reader *, gh_frame *); /* 1 frame, 0 clean EOF; errors exit
 void gh_frame_write(FILE *, const gh_frame *);
 void gh_frame_free(gh_frame *);
 void gh_frame_init(gh_frame *);
+/* the stage loop: process every frame of stdin, pass it on if asked */
+void gh_filter(void (*process)(gh_frame *, long), int pass_on, FILE *report);
 
 const char *gh_meta_get(const gh_frame *, const char *key);
 void gh_meta_set(gh_frame *, const char *key, const char *val);

@@ -621,3 +621,22 @@ gh_table_keep_rows(gh_table *t, const unsigned char *keep)
 		n += keep[i] != 0;
 	t->nrows = n;
 }
+
+/* The loop of every stage: read each frame from stdin, process it, pass it
+ * on to stdout (when the stage passes the stream on), flush the report. */
+void
+gh_filter(void (*process)(gh_frame *, long), int pass_on, FILE *report)
+{
+	gh_reader rd;
+	gh_frame f;
+
+	gh_reader_open(&rd, stdin, "<stdin>");
+	while (gh_frame_read(&rd, &f)) {
+		process(&f, rd.frameno - 1);
+		if (pass_on)
+			gh_frame_write(stdout, &f);
+		gh_frame_free(&f);
+		if (report && fflush(report) == EOF)
+			eprintf("write error on the report:");
+	}
+}

@@ -690,8 +690,6 @@ int
 main(int argc, char **argv)
 {
 	const char *ofile = NULL;
-	gh_reader rd;
-	gh_frame f;
 	int i, any = 0;
 
 	std_options(argc, argv, usage);
@@ -716,15 +714,7 @@ main(int argc, char **argv)
 	if (want_paths)
 		refuse_tty_stdout();
 	out = report_open(ofile, want_paths);
-	gh_reader_open(&rd, stdin, "<stdin>");
-	while (gh_frame_read(&rd, &f)) {
-		process(&f, rd.frameno - 1);
-		if (want_paths)
-			gh_frame_write(stdout, &f);
-		gh_frame_free(&f);
-		if (fflush(out) == EOF)
-			eprintf("write error on the report:");
-	}
+	gh_filter(process, want_paths, out);
 	report_close(out, ofile);
 	close_stdout();
 	return 0;

@@ -67,8 +67,6 @@ process(gh_frame *f, long frameno)
 int
 main(int argc, char **argv)
 {
-	gh_reader rd;
-	gh_frame f;
 	int i;
 
 	std_options(argc, argv, usage);
@@ -79,12 +77,7 @@ main(int argc, char **argv)
 		else usage_error("unknown option '%s'", argv[i]);
 	}
 	refuse_tty_stdout();
-	gh_reader_open(&rd, stdin, "<stdin>");
-	while (gh_frame_read(&rd, &f)) {
-		process(&f, rd.frameno - 1);
-		gh_frame_write(stdout, &f);
-		gh_frame_free(&f);
-	}
+	gh_filter(process, 1, NULL);
 	close_stdout();
 	return 0;
 }

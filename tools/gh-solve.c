@@ -524,8 +524,6 @@ process(gh_frame *f, long frameno)
 int
 main(int argc, char **argv)
 {
-	gh_reader rd;
-	gh_frame f;
 	int i, any = 0;
 	const char *ofile = NULL;
 
@@ -576,15 +574,7 @@ main(int argc, char **argv)
 	if (temps)
 		refuse_tty_stdout();
 	out = report_open(ofile, temps);
-	gh_reader_open(&rd, stdin, "<stdin>");
-	while (gh_frame_read(&rd, &f)) {
-		process(&f, rd.frameno - 1);
-		if (temps)
-			gh_frame_write(stdout, &f);
-		gh_frame_free(&f);
-		if (fflush(out) == EOF)
-			eprintf("write error on the report:");
-	}
+	gh_filter(process, temps, out);
 	report_close(out, ofile);
 	close_stdout();
 	return 0;

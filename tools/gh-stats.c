@@ -340,8 +340,6 @@ process(gh_frame *f, long fr)
 int
 main(int argc, char **argv)
 {
-	gh_reader rd;
-	gh_frame f;
 	int i, t;
 
 	std_options(argc, argv, usage);
@@ -378,11 +376,7 @@ main(int argc, char **argv)
 		if (!(tout[t] = fopen(path, "w")))
 			eprintf("%s: cannot open:", path);
 	}
-	gh_reader_open(&rd, stdin, "<stdin>");
-	while (gh_frame_read(&rd, &f)) {
-		process(&f, rd.frameno - 1);
-		gh_frame_free(&f);
-	}
+	gh_filter(process, 0, NULL);
 	for (t = 0; t < NTAB; t++)
 		if (tout[t] != stdout && (fflush(tout[t]) == EOF || fclose(tout[t]) == EOF))
 			eprintf("write error on %s tsv:", tname[t]);

@@ -2,7 +2,8 @@
 # make -C examples dem: the six numerical experiments with Debian's LIGGGHTS
 # (reduced: see ../README.md), each one multi-timestep gzip dump at the
 # checkpoints plus its wall table, into ../data/.  N particles (default 1000),
-# JOBS experiments at a time (default 2), one MPI rank each.
+# JOBS experiments at a time (default 2), one MPI rank each; ONLY a list of
+# experiment names to run only those.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 N=${N:-1000}
@@ -34,6 +35,8 @@ set -- \
 	"paper_latcomp lateral.in -var mu_prep 0 -var mu_shear 0.5 -var sgn 1"
 n=0
 for e in "$@"; do
+	# ONLY="paper_iso paper_k0": run only those
+	[ -z "$ONLY" ] || case " $ONLY " in *" ${e%% *} "*) ;; *) continue ;; esac
 	exp $e &
 	n=$((n + 1))
 	[ $((n % JOBS)) -eq 0 ] && wait
