@@ -60,13 +60,13 @@ gh-read "$here/data/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist 
 # ParaView files of the K0 path, one per stage, as an animation
 for d in "$here"/data/k0_N1000_*.dump.gz; do gh-read "$d"; done | gh-neighbors | gh-resist |
 	gh-solve -z --temps -o /dev/null | gh-vtk -o "$O/k0_path" > /dev/null
-# R against 1/k_eff: per experiment (one sample size) the Pearson r of R
-# with 1/k, and across all with R normalised by the box (R A / L)
-awk -F'\t' 'NR > 1 { for (a = 0; a < 3; a++) { x = 1 / $(12 + a); y = $(15 + a); z = $(23 + a);
+# R against 1/k_eff: the Pearson r of R normalised by the box (R A / L,
+# so that axes of unequal length compare) with 1/k, per experiment and over all
+awk -F'\t' 'NR > 1 { for (a = 0; a < 3; a++) { x = 1 / $(12 + a); y = $(23 + a); z = $(23 + a);
 	e = $1; n[e]++; sx[e] += x; sy[e] += y; sxx[e] += x*x; syy[e] += y*y; sxy[e] += x*y;
 	N++; X += x; Z += z; XX += x*x; ZZ += z*z; XZ += x*z } }
 	END { print "fit\tpoints\tpearson_r\tslope"
-	for (e in n) printf "%s: R against 1/k\t%d\t%.4f\t%.4g\n", e, n[e],
+	for (e in n) printf "%s: R A/L against 1/k\t%d\t%.4f\t%.4g\n", e, n[e],
 		(n[e]*sxy[e] - sx[e]*sy[e]) / sqrt((n[e]*sxx[e] - sx[e]*sx[e]) * (n[e]*syy[e] - sy[e]*sy[e])),
 		(n[e]*sxy[e] - sx[e]*sy[e]) / (n[e]*sxx[e] - sx[e]*sx[e])
 	printf "all: R A/L against 1/k\t%d\t%.4f\t%.4g\n", N, (N*XZ - X*Z) / sqrt((N*XX - X*X) * (N*ZZ - Z*Z)),
