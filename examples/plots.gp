@@ -56,11 +56,15 @@ unset multiplot
 set key outside right font ""
 
 set output O."/fig13_anisotropy.png"
-set title "k_z / k_x against R_z / R_x"
-set xlabel "R_z / R_x"
+set title "k_z / k_x against (R A/L)_z / (R A/L)_x (paired; R normalised by the box)"
+set xlabel "(R A/L)_z / (R A/L)_x"
 set ylabel "k_z / k_x"
-plot S using ($17/$15):($14/$12) with points pt 7 ps 1.5 title "paired", \
-     S using ($20/$18):($14/$12) with points pt 6 ps 1.5 title "all", x**-1 with lines dt 2 title "k_z/k_x = R_x/R_z"
+set xrange [0.5:2]
+set yrange [0.5:2]
+plot for [e in "iso_N6000 k0_N1000 paper_iso paper_k0 paper_triax_dense paper_triax_loose paper_latext paper_latcomp"] \
+     S using (strcol(1) eq e ? $25/$23 : 1/0):($14/$12) with points pt 7 ps 1.2 title e, \
+     1/x with lines dt 2 lc rgb "gray" title "k_z/k_x = R_x/R_z"
+set autoscale
 
 set output O."/rose_contacts.png"
 set multiplot layout 2,2 title "contact normals: density per solid angle (1 = isotropic); x axis horizontal, z vertical"

@@ -24,6 +24,10 @@ exp() {  # NAME INPUT VARS...
 		{ echo "dem: $name failed, see $W/$name/screen.txt" >&2; tail -5 "$W/$name/screen.txt" >&2; return 1; }
 	gzip -9 -c "$W/$name/$name.dump" > "$here/../data/$name.dump.gz"
 	cp "$W/$name/${name}_walls_at_stages.txt" "$here/../data/"
+	# the same as a TSV with a header line, for gnuplot and awk
+	awk 'BEGIN { OFS = "\t"; print "stage", "step", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "sx", "sy", "sz" }
+		{ print $1, $3, $5, $7, $9, $11, $13, $15, $19, $21, $23 }' \
+		"$W/$name/${name}_walls_at_stages.txt" > "$here/../data/${name}_walls.tsv"
 	echo "dem: $name done ($(grep -c 'ITEM: TIMESTEP' "$W/$name/$name.dump") checkpoints)"
 }
 set -- \
