@@ -38,6 +38,12 @@ tbl "$R/modes.tsv"
 echo
 tbl "$R/modes_fit.tsv"
 echo
+if [ -f "$R/pipe.tsv" ]; then
+	echo "## Moving the stream (reading, checking and writing a network frame)"
+	echo
+	tbl "$R/pipe.tsv"
+	echo
+fi
 if [ -f "$R/poly.tsv" ]; then
 	echo "## Polydisperse neighbour search (radii log-uniform over 1:10, solid fraction 0.3)"
 	echo

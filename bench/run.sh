@@ -189,6 +189,16 @@ modes_fit() {
 }
 modes_fit "$M" > "$R/modes_fit.tsv"
 
+# ---- the share of the time spent moving the stream (largest sample) --------
+big=$(echo $sizes | awk '{print $NF}')
+PS=$R/pipe.tsv
+printf 'n\tframe_MB\tpassthru_s\tpipeline_s\tframes_moved\tshare\n' > "$PS"
+t0=$(date +%s.%N); "$W/passthru" < "$W/e$big.gh" > /dev/null; t1=$(date +%s.%N)
+gh-neighbors < "$W/p$big.gh" | gh-resist | gh-solve -a --solver cg --tol 1e-8 > /dev/null; t2=$(date +%s.%N)
+# neighbors -> resist -> solve moves about two network frames
+awk -v n=$big -v mb=$(du -m "$W/e$big.gh" | cut -f1) -v a=$t0 -v b=$t1 -v c=$t2 'BEGIN {
+	printf "%d\t%d\t%.2f\t%.2f\t2\t%.2f\n", n, mb, b-a, c-b, 2*(b-a)/(c-b) }' >> "$PS"
+
 # ---- polydisperse neighbour search: radius ratio 1:10 stays linear ------
 P=$R/poly.tsv
 printf 'n\tseconds\tmaxrss_kb\tedges\n' > "$P"
