@@ -33,6 +33,7 @@ _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */
 _Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
 void *emalloc(size_t n);
+void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */
 void *ecalloc(size_t n, size_t size);
 void *ereallocarray(void *p, size_t n, size_t size);
 char *estrdup(const char *);

@@ -24,6 +24,12 @@ to_stderr(const char *fmt, ...)
 	return n;
 }
 
+/* CHOLMOD's memory, in huge pages where large (see bigpages): the factor
+ * is touched once, and its page faults were most of a solve's time */
+static void *ss_malloc(size_t n) { return bigpages(malloc(n), n); }
+static void *ss_calloc(size_t n, size_t k) { return bigpages(calloc(n, k), n * k); }
+static void *ss_realloc(void *p, size_t n) { return bigpages(realloc(p, n), n); }
+
 static void
 cholmod_error_handler(int status, const char *file, int line, const char *msg)
 {
@@ -101,6 +107,10 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 
 	cholmod_start(&c);
 	SuiteSparse_config.printf_func = to_stderr;
+	SuiteSparse_config.malloc_func = ss_malloc;
+	SuiteSparse_config.calloc_func = ss_calloc;
+	SuiteSparse_config.realloc_func = ss_realloc;
+	SuiteSparse_config.free_func = free;
 	c.print = 0;
 	c.error_handler = cholmod_error_handler;
 	c.supernodal = getenv("GH_SIMPLICIAL") ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;

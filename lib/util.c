@@ -72,14 +72,14 @@ usage_error(const char *fmt, ...)
  * the kernel offers them: a first touch then faults once per 2 MiB, not
  * once per 4 KiB, which on virtual machines is most of the cost of moving
  * a frame (measured: gh-resist of a 1e6-sphere frame, 5.2 s -> 1.6 s). */
-static void *
+void *
 bigpages(void *p, size_t n)
 {
 #ifdef MADV_HUGEPAGE
 	uintptr_t a = ((uintptr_t)p + 4095) & ~(uintptr_t)4095,
 	    e = ((uintptr_t)p + n) & ~(uintptr_t)4095;
 
-	if (n >= ((size_t)4 << 20) && e > a)
+	if (p && n >= ((size_t)4 << 20) && e > a)
 		madvise((void *)a, e - a, MADV_HUGEPAGE);
 #else
 	(void)n;
