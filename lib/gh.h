@@ -216,12 +216,14 @@ typedef struct {
 	int ordering;           /* 0 amd, 1 metis */
 	double mem_limit;       /* bytes the factor may take; 0: physical memory */
 	int guess;              /* CG: start from the x passed in, not from 0 */
+	const int32_t *perm;    /* CHOLMOD: an ordering to use, or NULL */
 	long iterations;        /* out */
 	double residual;        /* out: ||b - Ax|| / ||b|| */
 } gh_solve_opts;
 
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);     /* 0 ok; errors exit */
+int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* fill-reducing */
 
 
 /* ---- linalg.c ------------------------------------------------------- */

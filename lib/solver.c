@@ -94,6 +94,59 @@ phys_bytes(void)
 	return pages > 0 && size > 0 ? (double)pages * size : 1e18;
 }
 
+/* CHOLMOD started with its output on stderr, our allocator, the
+ * ordering asked for; A copied in as its lower triangle */
+static cholmod_sparse *
+ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
+{
+	cholmod_sparse *S;
+	size_t j, n = A->n;
+
+	cholmod_start(c);
+	SuiteSparse_config.printf_func = to_stderr;
+	SuiteSparse_config.malloc_func = ss_malloc;
+	SuiteSparse_config.calloc_func = ss_calloc;
+	SuiteSparse_config.realloc_func = ss_realloc;
+	SuiteSparse_config.free_func = free;
+	c->print = 0;
+	c->error_handler = cholmod_error_handler;
+	c->supernodal = CHOLMOD_SUPERNODAL;
+	if (o->ordering == 2) {
+		c->nmethods = 0;    /* CHOLMOD's default: AMD, then METIS if AMD fills badly */
+	} else {
+		c->nmethods = 1;
+		c->method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
+	}
+	c->postorder = 1;
+	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, c);
+	check_status(c, "cholmod_allocate_sparse");
+	for (j = 0; j <= n; j++)
+		((int *)S->p)[j] = (int)A->colp[j];
+	memcpy(S->i, A->rowi, A->colp[n] * sizeof(int));
+	memcpy(S->x, A->val, A->colp[n] * sizeof(double));
+	return S;
+}
+
+/* A fill-reducing ordering of A's pattern (CHOLMOD's choice, as for a
+ * solve): computed once for a frame's whole network, it serves every axis's
+ * free block, restricted to it. */
+int32_t *
+spd_order(const gh_spd *A, const gh_solve_opts *o)
+{
+	cholmod_common c;
+	cholmod_sparse *S = ss_start(&c, A, o);
+	cholmod_factor *L;
+	int32_t *perm = emalloc((A->n ? A->n : 1) * sizeof *perm);
+
+	L = cholmod_analyze(S, &c);
+	check_status(&c, "cholmod_analyze");
+	memcpy(perm, L->Perm, A->n * sizeof *perm);
+	cholmod_free_factor(&L, &c);
+	cholmod_free_sparse(&S, &c);
+	cholmod_finish(&c);
+	return perm;
+}
+
 static void
 solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
     gh_solve_opts *o)
@@ -102,44 +155,29 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	cholmod_sparse *S;
 	cholmod_factor *L;
 	cholmod_dense *B, *X;
-	double need, limit;
-	size_t j, n = A->n;
+	double need, limit, t0, t1, t2;
+	size_t n = A->n;
 
-	cholmod_start(&c);
-	SuiteSparse_config.printf_func = to_stderr;
-	SuiteSparse_config.malloc_func = ss_malloc;
-	SuiteSparse_config.calloc_func = ss_calloc;
-	SuiteSparse_config.realloc_func = ss_realloc;
-	SuiteSparse_config.free_func = free;
-	c.print = 0;
-	c.error_handler = cholmod_error_handler;
-	c.supernodal = getenv("GH_SIMPLICIAL") ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
-	if (o->ordering == 2) {
-		c.nmethods = 0;     /* CHOLMOD's default: AMD, then METIS if AMD fills badly */
-	} else {
+	S = ss_start(&c, A, o);
+	t0 = now_seconds();
+	if (o->perm) {             /* an ordering computed once for the frame */
 		c.nmethods = 1;
-		c.method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
+		c.method[0].ordering = CHOLMOD_GIVEN;
+		L = cholmod_analyze_p(S, (int *)o->perm, NULL, 0, &c);
+	} else {
+		L = cholmod_analyze(S, &c);
 	}
-	c.postorder = 1;
-
-	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, &c);
-	check_status(&c, "cholmod_allocate_sparse");
-	for (j = 0; j <= n; j++)
-		((int *)S->p)[j] = (int)A->colp[j];
-	memcpy(S->i, A->rowi, A->colp[n] * sizeof(int));
-	memcpy(S->x, A->val, A->colp[n] * sizeof(double));
-
-	L = cholmod_analyze(S, &c);
 	check_status(&c, "cholmod_analyze");
+	t1 = now_seconds();
 	/* the factor: lnz doubles and about as many row indices */
 	need = c.lnz * (sizeof(double) + sizeof(int)) + 64.0 * n;
 	limit = o->mem_limit > 0 ? o->mem_limit : 0.8 * phys_bytes();
 	if (need > limit)
 		eprintf("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
 		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
-	if (getenv("GH_DEBUG")) weprintf("lnz %g fl %g", c.lnz, c.fl);
 	cholmod_factorize(S, L, &c);
 	check_status(&c, "cholmod_factorize");
+	t2 = now_seconds();
 	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n)
 		eprintf("matrix not positive definite at column %zu (a bug: "
 		    "unconnected particles should have been removed)", (size_t)L->minor);
@@ -150,6 +188,9 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	X = cholmod_solve(CHOLMOD_A, L, B, &c);
 	check_status(&c, "cholmod_solve");
 	memcpy(x, X->x, n * nrhs * sizeof(double));
+	if (getenv("GH_DEBUG"))
+		weprintf("analyze %.3f s, factorize %.3f s, solve %.3f s", t1 - t0, t2 - t1,
+		    now_seconds() - t2);
 	cholmod_free_dense(&X, &c);
 	cholmod_free_dense(&B, &c);
 	cholmod_free_factor(&L, &c);

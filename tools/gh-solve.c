@@ -18,6 +18,7 @@ static gh_plates plates = { BND_TOUCH, 0.5, 0, { 0 } };
 static gh_solve_opts sopt = { .method = SOLVE_CHOLMOD, .tol = 1e-10, .ordering = 2 };
 static FILE *out;
 static int header_done;
+static int32_t *frame_perm;  /* one ordering of the frame's network for all axes */
 
 typedef struct {          /* the network of one frame */
 	size_t np, ne;
@@ -203,7 +204,17 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 			x[fi[i]] = fmin(1, fmax(0, u));
 		}
 	sopt.guess = 1;
+	if (frame_perm) {         /* the frame's ordering, restricted to the free block */
+		int32_t *p = emalloc((nf ? nf : 1) * sizeof *p);
+		size_t m = 0;
+		for (k = 0; k < N->np; k++)
+			if (fi[frame_perm[k]] >= 0)
+				p[m++] = fi[frame_perm[k]];
+		sopt.perm = p;
+	}
 	spd_solve(&A, b, x, 1, &sopt);
+	free((void *)sopt.perm);
+	sopt.perm = NULL;
 	for (i = 0; i < N->np; i++)
 		if (fi[i] >= 0)
 			T[i] = x[fi[i]];
@@ -225,6 +236,30 @@ solve_axis(net *N, int ax, const double box[6], result *res, double *T,
 	res->seconds = now_seconds() - t0;
 	free(A.colp); free(A.rowi); free(A.val);
 	free(b); free(x); free(keep); free(fi);
+}
+
+/* A fill-reducing ordering of the whole network, computed once per frame
+ * for the direct solver: every axis's free block is this network less its
+ * plates, and the ordering restricted to it serves as well (measured: the
+ * same factor size within a few percent, and two orderings saved). */
+static int32_t *
+network_order(net *N)
+{
+	size_t np = N->np ? N->np : 1, i;
+	unsigned char *keep = emalloc(np);
+	signed char *role = ecalloc(np, 1);
+	double *T = ecalloc(np, sizeof *T), *b = ecalloc(np, sizeof *b);
+	int32_t *fi = emalloc(np * sizeof *fi), *perm;
+	gh_spd A;
+
+	memset(keep, 1, np);
+	for (i = 0; i < N->np; i++)
+		fi[i] = (int32_t)i;
+	assemble(N, role, keep, T, fi, N->np, &A, b);
+	perm = spd_order(&A, &sopt);
+	free(A.colp); free(A.rowi); free(A.val);
+	free(keep); free(role); free(T); free(b); free(fi);
+	return perm;
 }
 
 /* ---- the conductivity tensor (periodic cells, or affine walls) -------- */
@@ -481,6 +516,8 @@ process(gh_frame *f, long frameno)
 		return;
 	}
 	role = emalloc(N.np);
+	if (sopt.method == SOLVE_CHOLMOD && axes[0] + axes[1] + axes[2] > 1)
+		frame_perm = network_order(&N);
 	for (ax = 0; ax < 3; ax++) {
 		result res;
 		double *T = NULL, *q = NULL;
@@ -517,6 +554,8 @@ process(gh_frame *f, long frameno)
 	}
 	free(role);
 	free(N.g);
+	free(frame_perm);
+	frame_perm = NULL;
 	if (temps)
 		gh_history_add(f, "temps");
 }
