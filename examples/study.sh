@@ -54,6 +54,18 @@ for walls in "$here"/data/*_walls_at_stages.txt; do
 		awk -F'\t' -v e="$exp" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$O/st.orient.tsv" >> "$O/orient.tsv"
 	done
 done
+# the wall effect: on the periodic cell, the periodic tensor (no plates,
+# no walls) against plates on the same cell cut open at its faces
+if [ -f "$here/data/paper_periodic.dump.gz" ]; then
+	gh-read "$here/data/paper_periodic.dump.gz" | gh-neighbors | gh-resist | gh-solve --tensor > "$O/per_K.tsv"
+	gh-read "$here/data/paper_periodic.dump.gz" | gh-neighbors --periodic none | gh-resist | gh-solve -a > "$O/per_k.tsv"
+	awk -F'\t' 'FILENAME ~ /per_K/ && FNR == 2 { K["x"] = $4; K["y"] = $7; K["z"] = $9 }
+		FILENAME ~ /per_k/ && FNR > 1 { k[$3] = $4 }
+		END { print "axis\tK_periodic\tk_plates_cut_cell\tplates_over_periodic"
+		for (a = 0; a < 3; a++) { ax = substr("xyz", a + 1, 1); printf "%s\t%.6f\t%.6f\t%.4f\n", ax, K[ax], k[ax], k[ax] / K[ax] } }' \
+		"$O/per_K.tsv" "$O/per_k.tsv" > "$O/wall_effect.tsv"
+	rm -f "$O/per_K.tsv" "$O/per_k.tsv"
+fi
 # the temperature field of one sample, for a 3D picture
 gh-read "$here/data/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist |
 	gh-solve -z --temps -o /dev/null | gh-cat -t particles > "$O/temps.tsv"
@@ -77,3 +89,4 @@ if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/de
 fi
 column -t -s "$(printf '\t')" "$S" | cut -c1-200
 cat "$O/fit.tsv"
+[ -f "$O/wall_effect.tsv" ] && cat "$O/wall_effect.tsv"

@@ -23,6 +23,7 @@ exp() {  # NAME INPUT VARS...
 		-echo none -log "$W/$name/log.lammps" > "$W/$name/screen.txt" 2>&1 ||
 		{ echo "dem: $name failed, see $W/$name/screen.txt" >&2; tail -5 "$W/$name/screen.txt" >&2; return 1; }
 	gzip -9 -c "$W/$name/$name.dump" > "$here/../data/$name.dump.gz"
+	[ -f "$W/$name/${name}_walls_at_stages.txt" ] || { echo "dem: $name done (periodic)"; return 0; }
 	cp "$W/$name/${name}_walls_at_stages.txt" "$here/../data/"
 	# the same as a TSV with a header line, for gnuplot and awk
 	awk 'BEGIN { OFS = "\t"; print "stage", "step", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "sx", "sy", "sz" }
@@ -36,7 +37,8 @@ set -- \
 	"paper_triax_dense axial.in -var mu_prep 0 -var mu_shear 0.5" \
 	"paper_triax_loose axial.in -var mu_prep 0.95 -var mu_shear 0.5" \
 	"paper_latext lateral.in -var mu_prep 0 -var mu_shear 0.5 -var sgn -1" \
-	"paper_latcomp lateral.in -var mu_prep 0 -var mu_shear 0.5 -var sgn 1"
+	"paper_latcomp lateral.in -var mu_prep 0 -var mu_shear 0.5 -var sgn 1" \
+	"paper_periodic periodic.in"
 n=0
 for e in "$@"; do
 	# ONLY="paper_iso paper_k0": run only those
