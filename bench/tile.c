@@ -22,6 +22,8 @@ main(int argc, char **argv)
 	long n[3];
 	size_t np, k, m = 0;
 	int a, i, j, l;
+	gh_plates pl = { 0 };
+	double box[6];
 
 	setprogname(argv[0]);
 	if (argc != 4 && argc != 5)
@@ -35,20 +37,13 @@ main(int argc, char **argv)
 	np = pt->nrows;
 	x[0] = gh_f64(pt, "x"); x[1] = gh_f64(pt, "y"); x[2] = gh_f64(pt, "z");
 	r = gh_f64(pt, "r");
+	/* the tight box of the spheres, or the walls' box given */
+	if (argc == 5)
+		plates_option(&pl, "--box", argv[4]);
+	sample_box(&pl, np, x, r, box);
 	for (a = 0; a < 3; a++) {
-		lo[a] = INFINITY; hi[a] = -INFINITY;
-		for (k = 0; k < np; k++) {
-			lo[a] = fmin(lo[a], x[a][k] - r[k]);
-			hi[a] = fmax(hi[a], x[a][k] + r[k]);
-		}
-	}
-	if (argc == 5) {
-		gh_plates p = { 0 };
-		plates_option(&p, "--box", argv[4]);
-		for (a = 0; a < 3; a++) {
-			lo[a] = p.box[2 * a];
-			hi[a] = p.box[2 * a + 1];
-		}
+		lo[a] = box[2 * a];
+		hi[a] = box[2 * a + 1];
 	}
 	gh_frame_init(&g);
 	gh_meta_set(&g, "timestep", gh_meta_get(&f, "timestep") ? gh_meta_get(&f, "timestep") : "0");

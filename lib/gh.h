@@ -199,6 +199,7 @@ void plates_roles(const gh_plates *, int axis, size_t np, double *const xyz[3],
 int axis_parse(int c);     /* 'x' -> 0 */
 int axes_option(const char *arg, int axes[3]); /* -x -y -z -a -xz ... */
 int frame_periodic(gh_frame *); /* periodic axes, bit a for axis a */
+int frame_domain(gh_frame *, double d[6]); /* BOX BOUNDS; 1 if present */
 
 /* ---- solver.c -------------------------------------------------------- */
 typedef struct {          /* symmetric matrix, lower triangle, CSC */

@@ -143,3 +143,14 @@ frame_periodic(gh_frame *f)
 		m |= (b[3 * a] == 'p') << a;
 	return m;
 }
+
+/* the frame's simulation domain (the dump's BOX BOUNDS, xlo xhi ... zhi):
+ * 1 if the frame has one */
+int
+frame_domain(gh_frame *f, double d[6])
+{
+	const char *dom = gh_meta_get(f, "domain");
+
+	return dom && sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2],
+	    &d[3], &d[4], &d[5]) == 6;
+}

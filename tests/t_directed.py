@@ -86,6 +86,17 @@ for ax in "xyz":
            abs(rows[0]["R"] - want) <= 1e-12 * want and rows[0]["n_resistors"] == nres,
            (rows[0]["R"], want, rows[0]["n_resistors"], nres))
 
+# --paths on all three axes: every resistor starts at an inlet particle of
+# its axis (the rule of ref.roles), and its nodes are its own
+fr = frames("gh-read %s | gh-neighbors | gh-resist | gh-directed -a --paths 2>/dev/null" % REAL)[0]
+pt, pn = fr["tables"]["paths"], fr["tables"]["path_nodes"]
+roles = [ref.roles(xyz, p["r"], c) for c in range(3)]
+first = {(a, q): v for a, q, pos, v in zip(pn["axis"], pn["path"], pn["pos"], pn["particle"]) if pos == 0}
+ok("--paths -a: each resistor starts at an inlet of its axis",
+   set(pt["axis"]) == {0, 1, 2} and
+   all(roles[a][i] == 1 and first[(a, q)] == i
+       for a, q, k, i in zip(pt["axis"], pt["path"], pt["kind"], pt["inlet"]) if k == 1))
+
 # relabelling axes permutes (R_x, R_y, R_z)
 perm = [(q[1], q[2], q[0]) for q in xyz]
 text = tsv_frame([ghtsv.particles(perm, p["r"], p["id"])], {"timestep": "1"})

@@ -39,8 +39,6 @@ ok("vacuum gh-resist drops near-contacts it cannot carry", set(fr["tables"]["edg
 fr = frames("gh-read %s | gh-neighbors --contacts-only | gh-resist --set young.sim=1e7 "
             "--set young.real=8e9" % REAL)[0]
 e = fr["tables"]["edges"]
-worst = max(abs(e["rc_eff"][k] - e["rc"][k] / 20 ** (2 / 3) * (1e7 / 1e7)) / e["rc_eff"][k]
-            for k in range(len(e["i"])))
 # (1e7 / 8e9)^(1/3) = 1 / (800^(1/3)) = 1 / 9.283
 worst = max(abs(e["rc_eff"][k] - e["rc"][k] * (1e7 / 8e9) ** (1 / 3)) / e["rc_eff"][k]
             for k in range(len(e["i"])))

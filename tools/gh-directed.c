@@ -342,53 +342,44 @@ search_free(search *S)
 }
 
 static void
-relax(search *S, int32_t v, double c, double hv, int32_t from)
+relax(search *S, int32_t v, double c, int32_t from)
 {
 	if (c < S->cost[v]) {
 		if (S->cost[v] == INFINITY && !S->done[v])
 			S->touched[S->nt++] = v;
 		S->cost[v] = c;
 		S->pred[v] = from;
-		heap_push(&S->h, c + hv, v);
+		heap_push(&S->h, c, v);
 	}
 }
 
-/* Least path from src, forward (cost of entering w: rho_w) or backward
+/* Dijkstra from src, forward (cost of entering w: rho_w) or backward
  * (cost of stepping back from w to v: rho_w).  Returns the first settled
- * node other than src with target(node) true, or -1.  h, if given, is a
- * consistent lower bound of the cost still to come (A*): forward to an
- * outlet, the least resistance to any outlet bounds that to an unclaimed
- * one, so the search follows the least paths instead of flooding the
- * sample.  Nodes with h = inf cannot reach a target and are not entered. */
+ * node other than src with target(node) true, or -1. */
 static int32_t
-dijkstra(const dag *G, search *S, int32_t src, int forward, const double *h,
+dijkstra(const dag *G, search *S, int32_t src, int forward,
     int (*target)(int32_t, const void *), const void *arg)
 {
-	double key;
+	double c;
 
 	search_reset(S);
 	S->touched[S->nt++] = src;
 	S->cost[src] = 0;
-	heap_push(&S->h, h ? h[src] : 0, src);
+	heap_push(&S->h, 0, src);
 	while (S->h.n) {
-		int32_t v = heap_pop(&S->h, &key);
-		double c = S->cost[v];
+		int32_t v = heap_pop(&S->h, &c);
 		size_t k;
-		if (S->done[v] || key > c + (h ? h[v] : 0))
+		if (S->done[v] || c > S->cost[v])
 			continue;
 		S->done[v] = 1;
 		if (v != src && target(v, arg))
 			return v;
-		if (forward) {
-			for (k = G->op[v]; k < G->op[v + 1]; k++) {
-				int32_t w = G->oj[k];
-				if (!h || isfinite(h[w]))
-					relax(S, w, c + G->rho[w], h ? h[w] : 0, v);
-			}
-		} else {
+		if (forward)
+			for (k = G->op[v]; k < G->op[v + 1]; k++)
+				relax(S, G->oj[k], c + G->rho[G->oj[k]], v);
+		else
 			for (k = G->ip[v]; k < G->ip[v + 1]; k++)
-				relax(S, G->ii[k], c + G->rho[v], 0, v);
-		}
+				relax(S, G->ii[k], c + G->rho[v], v);
 	}
 	return -1;
 }
@@ -535,7 +526,7 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 				continue;
 			if (owner[i] >= 0)
 				continue;   /* already on a resistor's path */
-			v = dijkstra(&G, &S, (int32_t)i, role[i] > 0, NULL, on_resistor, owner);
+			v = dijkstra(&G, &S, (int32_t)i, role[i] > 0, on_resistor, owner);
 			if (v < 0) {
 				res->nunreached += role[i] < 0 || isfinite(dist[i]);
 				continue;
@@ -568,65 +559,38 @@ directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
 	dag_free(&G);
 }
 
+/* the resistors of every axis as the tables paths and path_nodes */
 static void
-append_paths(gh_frame *f, int ax, const paths *P)
+write_paths(gh_frame *f, const paths P[3])
 {
-	gh_table *t = gh_table_get(f, "paths"), *tn = gh_table_get(f, "path_nodes");
-	size_t n0 = t ? t->nrows : 0, m0 = tn ? tn->nrows : 0, k, i, m;
+	gh_table *t, *tn;
 	int32_t *pa, *pp, *pk, *pj, *pi, *po, *na, *nb, *nc, *nd;
-	double *pr, *oldr = NULL;
-	int32_t *old[5] = { 0 }, *oldn[4] = { 0 };
-	static const char *pc[] = { "axis", "path", "kind", "joins", "hops" };
-	static const char *nc_[] = { "axis", "path", "pos", "particle" };
-	int c;
+	size_t n = 0, m = 0, row = 0, node = 0, k, i;
+	double *pr;
+	int ax;
 
-	/* tables grow by axis: copy the previous rows, then append */
-	if (t) {
-		for (c = 0; c < 5; c++) {
-			old[c] = emalloc(n0 * 4 + 1);
-			memcpy(old[c], gh_i32(t, pc[c]), n0 * 4);
-		}
-		oldr = emalloc(n0 * 8 + 1);
-		memcpy(oldr, gh_f64(t, "R"), n0 * 8);
-	}
-	if (tn)
-		for (c = 0; c < 4; c++) {
-			oldn[c] = emalloc(m0 * 4 + 1);
-			memcpy(oldn[c], gh_i32(tn, nc_[c]), m0 * 4);
-		}
-	for (k = 0, m = 0; k < P->n; k++)
-		m += P->p[k].n;
-	t = gh_table_add(f, "paths", n0 + P->n);
+	for (ax = 0; ax < 3; ax++)
+		for (k = 0, n += P[ax].n; k < P[ax].n; k++)
+			m += P[ax].p[k].n;
+	t = gh_table_add(f, "paths", n);
 	pa = gh_col_add(t, "axis", GH_I32); pp = gh_col_add(t, "path", GH_I32);
 	pk = gh_col_add(t, "kind", GH_I32); pj = gh_col_add(t, "joins", GH_I32);
 	pi = gh_col_add(t, "hops", GH_I32); pr = gh_col_add(t, "R", GH_F64);
 	po = gh_col_add(t, "inlet", GH_I32);
-	tn = gh_table_add(f, "path_nodes", m0 + m);
+	tn = gh_table_add(f, "path_nodes", m);
 	na = gh_col_add(tn, "axis", GH_I32); nb = gh_col_add(tn, "path", GH_I32);
 	nc = gh_col_add(tn, "pos", GH_I32); nd = gh_col_add(tn, "particle", GH_I32);
-	for (k = 0; k < n0; k++) {
-		pa[k] = old[0][k]; pp[k] = old[1][k]; pk[k] = old[2][k];
-		pj[k] = old[3][k]; pi[k] = old[4][k]; pr[k] = oldr[k];
-		po[k] = -1;
-	}
-	for (k = 0; k < m0; k++) {
-		na[k] = oldn[0][k]; nb[k] = oldn[1][k]; nc[k] = oldn[2][k]; nd[k] = oldn[3][k];
-	}
-	for (k = 0, m = m0; k < P->n; k++) {
-		const path *p = &P->p[k];
-		size_t row = n0 + k;
-		pa[row] = ax; pp[row] = (int32_t)k; pk[row] = p->kind;
-		pj[row] = p->joins; pi[row] = (int32_t)p->n - 1; pr[row] = p->R;
-		po[row] = p->nodes[0];
-		for (i = 0; i < p->n; i++, m++) {
-			na[m] = ax; nb[m] = (int32_t)k; nc[m] = (int32_t)i; nd[m] = p->nodes[i];
+	for (ax = 0; ax < 3; ax++)
+		for (k = 0; k < P[ax].n; k++, row++) {
+			const path *p = &P[ax].p[k];
+			pa[row] = ax; pp[row] = (int32_t)k; pk[row] = p->kind;
+			pj[row] = p->joins; pi[row] = (int32_t)p->n - 1; pr[row] = p->R;
+			po[row] = p->nodes[0];
+			for (i = 0; i < p->n; i++, node++) {
+				na[node] = ax; nb[node] = (int32_t)k;
+				nc[node] = (int32_t)i; nd[node] = p->nodes[i];
+			}
 		}
-	}
-	for (c = 0; c < 5; c++)
-		free(old[c]);
-	for (c = 0; c < 4; c++)
-		free(oldn[c]);
-	free(oldr);
 }
 
 static void
@@ -637,6 +601,7 @@ process(gh_frame *f, long frameno)
 	size_t k, np = pt->nrows;
 	int32_t *ei = gh_i32(et, "i"), *ej = gh_i32(et, "j");
 	double *R = gh_f64(et, "R");
+	paths P[3] = { { 0 } };
 	int ax;
 
 	for (k = 0; k < et->nrows; k++) {
@@ -651,7 +616,6 @@ process(gh_frame *f, long frameno)
 	gh_table_remove(f, "path_nodes");
 	for (ax = 0; ax < 3; ax++) {
 		dresult res;
-		paths P = { 0 };
 		if (!axes[ax])
 			continue;
 		pt = gh_table_need(f, "particles");
@@ -660,15 +624,13 @@ process(gh_frame *f, long frameno)
 		sample_box(&plates, np, xyz, gh_f64(pt, "r"), box);
 		period = 0;
 		if (frame_periodic(f) >> ax & 1) {
-			const char *dom = gh_meta_get(f, "domain");
 			double dm[6];
-			if (!dom || sscanf(dom, "%lf %lf %lf %lf %lf %lf", &dm[0], &dm[1],
-			    &dm[2], &dm[3], &dm[4], &dm[5]) != 6)
+			if (!frame_domain(f, dm))
 				eprintf("frame %ld: periodic axis %c needs the frame's domain",
 				    frameno, 'x' + ax);
 			period = dm[2 * ax + 1] - dm[2 * ax];
 		}
-		directed_axis(pt, et, ax, box, period, &res, &P);
+		directed_axis(pt, et, ax, box, period, &res, &P[ax]);
 		if (!header_done++)
 			fprintf(out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
 			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\n");
@@ -676,14 +638,16 @@ process(gh_frame *f, long frameno)
 		    frameno, gh_meta_get(f, "timestep") ? gh_meta_get(f, "timestep") : "0",
 		    'x' + ax, res.R, res.nres, res.nin, res.nout, res.nunreached,
 		    res.mean_hops, res.seconds, mode == MODE_ALL ? "all" : "paired");
-		if (want_paths && P.n)
-			append_paths(f, ax, &P);
-		for (k = 0; k < P.n; k++)
-			free(P.p[k].nodes);
-		free(P.p);
 	}
-	if (want_paths)
+	if (want_paths) {
+		write_paths(f, P);
 		gh_history_add(f, "mode=%s paths", mode == MODE_ALL ? "all" : "paired");
+	}
+	for (ax = 0; ax < 3; ax++) {
+		for (k = 0; k < P[ax].n; k++)
+			free(P[ax].p[k].nodes);
+		free(P[ax].p);
+	}
 }
 
 int

@@ -17,7 +17,8 @@ typedef struct {
 
 static gh_scene scene;
 static int contacts_only, periodic_opt = -1;   /* -1: from the dump */
-static double cutoff_opt = -1;
+static int have_cutoff;
+static double cutoff;
 
 typedef struct {
 	edge *e;
@@ -174,14 +175,10 @@ static void
 frame_box(gh_frame *f, const int per[3], size_t np, double *const p[3],
     double lo[3], double hi[3])
 {
-	const char *dom = gh_meta_get(f, "domain");
 	double d[6];
 	size_t i;
-	int a;
+	int a, dom = frame_domain(f, d);
 
-	if (dom && sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2],
-	    &d[3], &d[4], &d[5]) != 6)
-		dom = NULL;
 	for (a = 0; a < 3; a++) {
 		if (per[a]) {
 			if (!dom)
@@ -275,7 +272,11 @@ main(int argc, char **argv)
 	scene_default(&scene);
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
-		if (!strcmp(a, "--cutoff")) cutoff_opt = opt_double(a, argv[++i]);
+		if (!strcmp(a, "--cutoff")) {
+			if ((cutoff = opt_double(a, argv[++i])) < 0)
+				usage_error("--cutoff must be >= 0");
+			have_cutoff = 1;
+		}
 		else if (!strcmp(a, "--contacts-only")) contacts_only = 1;
 		else if (scene_option(&scene, argc, argv, &i)) continue;
 		else if (!strcmp(a, "--periodic") && i + 1 < argc) {
@@ -289,10 +290,8 @@ main(int argc, char **argv)
 				}
 		} else usage_error("unknown option '%s'", a);
 	}
-	if (cutoff_opt >= 0)
-		scene.cutoff = cutoff_opt;
-	if (cutoff_opt < -1 || (cutoff_opt < 0 && cutoff_opt != -1))
-		usage_error("--cutoff must be >= 0");
+	if (have_cutoff)          /* --cutoff wins over any scene's cutoff */
+		scene.cutoff = cutoff;
 	refuse_tty_stdout();
 	gh_filter(process, 1, NULL);
 	close_stdout();

@@ -270,18 +270,6 @@ periodic_mask(gh_frame *f)
 	return force_periodic >= 0 ? (force_periodic ? 7 : 0) : frame_periodic(f);
 }
 
-static double
-domain_volume(gh_frame *f, const double box[6])
-{
-	const char *dom = gh_meta_get(f, "domain");
-	double d[6];
-
-	if (dom && sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2], &d[3],
-	    &d[4], &d[5]) == 6)
-		return (d[1] - d[0]) * (d[3] - d[2]) * (d[5] - d[4]);
-	return (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4]);
-}
-
 typedef struct {
 	double K[3][3];          /* <q>_i = K_ij G_j, T = -G . x (+ phi) */
 	double residual, seconds;
@@ -443,15 +431,10 @@ print_row(long frame, const char *ts, int ax, const result *r)
  * periodic tensor, and q_in = q_out the heat through the cell's face for
  * the gradient asked for. */
 static void
-periodic_rows(gh_frame *f, long frameno, const tresult *tr, const double box[6])
+periodic_rows(gh_frame *f, long frameno, const tresult *tr, const double d[6])
 {
-	const char *dom = gh_meta_get(f, "domain");
-	double d[6];
 	int ax;
 
-	if (!dom || sscanf(dom, "%lf %lf %lf %lf %lf %lf", &d[0], &d[1], &d[2], &d[3],
-	    &d[4], &d[5]) != 6)
-		memcpy(d, box, sizeof d);
 	for (ax = 0; ax < 3; ax++) {
 		result r;
 		if (!axes[ax])
@@ -505,13 +488,15 @@ process(gh_frame *f, long frameno)
 			eprintf("frame %ld: partially periodic samples are not supported "
 			    "(periodic axes %s%s%s)", frameno, pmask & 1 ? "x" : "",
 			    pmask & 2 ? "y" : "", pmask & 4 ? "z" : "");
-		conductivity_tensor(&N, et, pmask == 7, box,
-		    pmask == 7 ? domain_volume(f, box) : (box[1] - box[0]) *
-		    (box[3] - box[2]) * (box[5] - box[4]), &tr);
+		double cell[6];   /* a periodic cell is the domain, else the box */
+		if (pmask != 7 || !frame_domain(f, cell))
+			memcpy(cell, box, sizeof cell);
+		conductivity_tensor(&N, et, pmask == 7, box, (cell[1] - cell[0]) *
+		    (cell[3] - cell[2]) * (cell[5] - cell[4]), &tr);
 		if (tensor)
 			print_tensor(frameno, gh_meta_get(f, "timestep"), &tr);
 		else
-			periodic_rows(f, frameno, &tr, box);
+			periodic_rows(f, frameno, &tr, cell);
 		free(N.g);
 		return;
 	}
