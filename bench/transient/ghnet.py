@@ -1,0 +1,297 @@
+"""Independent reference implementation of the transient thermal network.
+
+Used by bench/transient/*.py and tests/pending/t_transient.py.  Only numpy and
+scipy; nothing here calls the granheat tools.
+
+The network: particles i with heat capacity C_i = rho_i cp_i (4/3) pi r_i^3,
+edges with conductance g_ij (W/K).  The free particles obey
+
+    C dT/dt = -L T          (L the weighted graph Laplacian)
+
+and the held particles keep their temperature (Dirichlet).  With the free
+block F and held block H:  C_F dT_F/dt = -L_FF T_F - L_FH T_H.
+"""
+import gzip
+import math
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
+
+
+# ---------------------------------------------------------------- input
+
+def read_dump(path):
+    """LIGGGHTS/LAMMPS text dump (plain or .gz) -> list of (timestep, dict of
+    column -> numpy array), rows in file order."""
+    op = gzip.open if path.endswith(".gz") else open
+    frames = []
+    with op(path, "rt") as f:
+        lines = f.read().splitlines()
+    k = 0
+    while k < len(lines):
+        if not lines[k].startswith("ITEM: TIMESTEP"):
+            k += 1
+            continue
+        step = int(lines[k + 1])
+        n = int(lines[k + 3])
+        cols = lines[k + 8].split()[2:]
+        rows = [lines[k + 9 + q].split() for q in range(n)]
+        data = {}
+        for c, name in enumerate(cols):
+            if name in ("id", "type"):
+                data[name] = np.array([int(r[c]) for r in rows])
+            else:
+                data[name] = np.array([float(r[c]) for r in rows])
+        frames.append((step, data))
+        k += 9 + n
+    return frames
+
+
+# ---------------------------------------------------------------- networks
+
+def liggghts_edges(x, r, k):
+    """Edges and conductances of LIGGGHTS 3.8.0 fix heat/gran/conduction,
+    contact_area overlap, area_correction no
+    (src/fix_heat_gran_conduction.cpp lines 442-488):
+      contact iff d^2 < (r_i + r_j)^2;
+      A = pi min(r_i, r_j)^2                          if d < max(r_i, r_j),
+      A = -pi/4 (d-ri-rj)(d+ri-rj)(d-ri+rj)(d+ri+rj)/d^2  otherwise;
+      g = 4 k_i k_j / (k_i + k_j) sqrt(A)   (0 if k_i or k_j < 1e-15... SMALL).
+    x (n,3), r (n,), k (n,) per-particle conductivity.  Brute force O(n^2)
+    (the reference must not share the tools' cell list)."""
+    n = len(r)
+    I, J, G = [], [], []
+    for i in range(n):
+        d2 = ((x[i + 1:] - x[i]) ** 2).sum(axis=1)
+        rs = r[i] + r[i + 1:]
+        for q in np.nonzero(d2 < rs * rs)[0]:
+            j = i + 1 + q
+            d = math.sqrt(d2[q])
+            ri, rj = r[i], r[j]
+            if d < max(ri, rj):
+                A = math.pi * min(ri, rj) ** 2
+            else:
+                A = -math.pi / 4.0 * ((d - ri - rj) * (d + ri - rj) *
+                                      (d - ri + rj) * (d + ri + rj)) / (d * d)
+            g = 4.0 * k[i] * k[j] / (k[i] + k[j]) * math.sqrt(A)
+            I.append(i)
+            J.append(j)
+            G.append(g)
+    return np.array(I, dtype=int), np.array(J, dtype=int), np.array(G)
+
+
+def laplacian(n, I, J, G):
+    """weighted graph Laplacian, scipy CSR"""
+    rows = np.concatenate([I, J, I, J])
+    cols = np.concatenate([J, I, I, J])
+    vals = np.concatenate([-G, -G, G, G])
+    return scipy.sparse.csr_matrix((vals, (rows, cols)), shape=(n, n))
+
+
+def capacity(r, rho, cp):
+    """rho cp (4/3) pi r^3 (J/K); rho, cp scalars or per-particle arrays"""
+    return rho * cp * 4.0 / 3.0 * math.pi * r ** 3
+
+
+# ---------------------------------------------------------------- the system
+
+class System:
+    """Free block of C dT/dt = -L T with held (Dirichlet) particles.
+
+    free: boolean mask of the particles that evolve; T_held: temperatures of
+    all particles (only the held entries are used).  Exposes A = C_F^-1 L_FF
+    and the forcing b = -C_F^-1 L_FH T_H, so dT_F/dt = -A T_F + b."""
+
+    def __init__(self, L, C, free, T_held):
+        L = scipy.sparse.csr_matrix(L)
+        self.n = L.shape[0]
+        self.free = np.asarray(free, dtype=bool)
+        self.F = np.nonzero(self.free)[0]
+        self.H = np.nonzero(~self.free)[0]
+        self.LFF = L[self.F][:, self.F].tocsc()
+        self.LFH = L[self.F][:, self.H]
+        self.CF = np.asarray(C, dtype=float)[self.F]
+        self.TH = np.asarray(T_held, dtype=float)[self.H]
+        self.f = -(self.LFH @ self.TH)          # W: heat from the held particles
+        self.T_held_full = np.asarray(T_held, dtype=float)
+
+    def full(self, TF):
+        T = self.T_held_full.copy()
+        T[self.F] = TF
+        return T
+
+    def rhs(self, TF):
+        """dT_F/dt"""
+        return (self.f - self.LFF @ TF) / self.CF
+
+    # ----- exact solutions
+
+    def steady(self):
+        """T_F at t = infinity where it exists: L_FF T = f on the components
+        connected to a held particle; components with no held particle and
+        isolated particles keep their initial temperature (handled by caller
+        through exact())."""
+        return scipy.sparse.linalg.spsolve(self.LFF, self.f)
+
+    def eig(self):
+        """symmetric form: S = C^-1/2 L_FF C^-1/2 = V diag(w) V^T (dense)"""
+        if not hasattr(self, "_w"):
+            s = 1.0 / np.sqrt(self.CF)
+            S = (self.LFF.toarray() * s[:, None]) * s[None, :]
+            S = 0.5 * (S + S.T)
+            self._w, self._V = scipy.linalg.eigh(S)
+            self._s = s
+        return self._w, self._V, self._s
+
+    def exact(self, TF0, times):
+        """exact T_F(t) for each t (eigen-decomposition of the symmetric
+        form; the zero modes of floating components are handled exactly:
+        their projection of the forcing is 0 because f only reaches
+        components that contain a held neighbour)."""
+        w, V, s = self.eig()
+        # y = C^1/2 T ; dy/dt = -S y + C^-1/2 f
+        y0 = V.T @ (TF0 / s)
+        g = V.T @ (self.f * s)
+        out = []
+        tol = 1e-12 * max(w.max(), 1e-300)
+        for t in times:
+            c = np.empty_like(w)
+            zero = np.abs(w) <= tol
+            nz = ~zero
+            c[nz] = y0[nz] * np.exp(-w[nz] * t) + g[nz] / w[nz] * (-np.expm1(-w[nz] * t))
+            c[zero] = y0[zero] + g[zero] * t
+            out.append(s * (V @ c))
+        return out
+
+    def exact_expm(self, TF0, t):
+        """the same by scipy.linalg.expm of the augmented matrix
+        [[-A, b], [0, 0]] (independent of eig())"""
+        m = len(self.F)
+        A = self.LFF.toarray() / self.CF[:, None]
+        b = self.f / self.CF
+        M = np.zeros((m + 1, m + 1))
+        M[:m, :m] = -A
+        M[:m, m] = b
+        E = scipy.linalg.expm(M * t)
+        return E[:m, :m] @ TF0 + E[:m, m]
+
+    def lambda_max(self):
+        w, _, _ = self.eig()
+        return w.max()
+
+    # ----- time steppers
+
+    def euler(self, TF0, dt, nsteps, every=None):
+        """forward Euler as LIGGGHTS: T += (sum of fluxes) dt / (m c)"""
+        T = TF0.copy()
+        snaps = []
+        for q in range(1, nsteps + 1):
+            T = T + dt * self.rhs(T)
+            if every and q % every == 0:
+                snaps.append(T.copy())
+        return T, snaps
+
+    def _factor(self, a):
+        """factor (C/dt' + L_FF) with dt' = dt/a as the scaled matrix
+        diag(C) * a_over_dt + L_FF; here a is the coefficient of C."""
+        M = scipy.sparse.diags(self.CF * a) + self.LFF
+        return scipy.sparse.linalg.splu(M.tocsc())
+
+    def integrate(self, scheme, TF0, times, dt):
+        """backward Euler ('be'), Crank-Nicolson ('cn') or BDF2 ('bdf2', first
+        step by BE... see below) at a fixed step dt, landing exactly on every
+        output time (the last step before an output is shortened; a new step
+        size means a new factorisation).  Returns (list of T_F, number of
+        factorisations, number of steps)."""
+        T = TF0.copy()
+        t = 0.0
+        out = []
+        facs = {}
+        nfac = 0
+        nsteps = 0
+        Tprev = None        # for BDF2
+        hprev = None
+        C = self.CF
+
+        def fac(key, a):
+            nonlocal nfac
+            if key not in facs:
+                facs[key] = self._factor(a)
+                nfac += 1
+            return facs[key]
+
+        for tout in times:
+            while t < tout * (1 - 1e-14):
+                h = min(dt, tout - t)
+                if tout - t - h < 1e-9 * dt:
+                    h = tout - t
+                if scheme == "be" or (scheme == "bdf2" and Tprev is None):
+                    # (C/h + L) T1 = C/h T0 + f
+                    lu = fac(("be", h), 1.0 / h)
+                    T1 = lu.solve(C / h * T + self.f)
+                elif scheme == "cn":
+                    # (C/h + L/2) T1 = (C/h - L/2) T0 + f
+                    lu = fac(("cn", h), 2.0 / h)
+                    T1 = lu.solve(2.0 * C / h * T - self.LFF @ T + 2.0 * self.f)
+                elif scheme == "bdf2":
+                    # variable-step BDF2, w = h/hprev:
+                    # (1+2w)/(1+w) T1 - (1+w) T0 + w^2/(1+w) Tm1 = h (-A T1 + b)
+                    w = h / hprev
+                    a1 = (1 + 2 * w) / (1 + w)
+                    lu = fac(("bdf2", h, hprev), a1 / h)
+                    rhs = C / h * ((1 + w) * T - w * w / (1 + w) * Tprev) + self.f
+                    T1 = lu.solve(rhs)
+                else:
+                    raise ValueError(scheme)
+                Tprev, T = T, T1
+                hprev = h
+                t += h
+                nsteps += 1
+            out.append(T.copy())
+        return out, nfac, nsteps
+
+
+# ---------------------------------------------------------------- holds
+
+def hold_mask(x, r, rules):
+    """rules: list of (axis 0..2, '<' or '>', value, T).  '<': lower surface
+    x_a - r below value; '>': upper surface x_a + r above value.  Returns
+    (held mask, T_hold per particle, NaN where not held).  A later rule wins
+    where two apply (the tool's order: the last --hold given)."""
+    n = len(r)
+    held = np.zeros(n, dtype=bool)
+    Th = np.full(n, np.nan)
+    for a, op, v, T in rules:
+        if op == "<":
+            m = x[:, a] - r < v
+        else:
+            m = x[:, a] + r > v
+        held |= m
+        Th[m] = T
+    return held, Th
+
+
+def chain(n, g, C):
+    """a 1-D chain of n particles, conductance g between neighbours, capacity
+    C each: (I, J, G)"""
+    I = np.arange(n - 1)
+    return I, I + 1, np.full(n - 1, float(g))
+
+
+def chain_exact(m, g, C, Tl, Tr, T0, t):
+    """Exact solution of the chain of m free particles between two held ends
+    at Tl (left) and Tr (right), all free starting at T0: the eigenvectors of
+    the tridiagonal Dirichlet Laplacian are sin(k pi i/(m+1)), eigenvalues
+    (2g/C)(1 - cos(k pi/(m+1))).  Independent of numpy.linalg."""
+    i = np.arange(1, m + 1)
+    Ts = Tl + (Tr - Tl) * i / (m + 1.0)          # steady state: linear
+    u0 = T0 - Ts
+    T = Ts.copy()
+    for kk in range(1, m + 1):
+        phi = np.sin(kk * math.pi * i / (m + 1.0))
+        lam = 2.0 * g / C * (1.0 - math.cos(kk * math.pi / (m + 1.0)))
+        coef = (u0 @ phi) / (phi @ phi)
+        T += coef * math.exp(-lam * t) * phi
+    return T
