@@ -1,5 +1,6 @@
 # make -C examples: the study over the bundled DEM samples, with plots
-# (examples/out/).  make -C examples dem: regenerate the samples (LIGGGHTS).
+# (examples/out/).  make -C examples dem: the paper-scale DEM runs (LIGGGHTS,
+# hours; resumes from the last restart); quick-dem: the 1000-sphere set.
 .POSIX:
 B = build
 
@@ -10,7 +11,10 @@ all:
 dem:
 	@sh liggghts/run.sh
 
+quick-dem:
+	@sh liggghts/quick/run.sh
+
 clean:
 	rm -rf out
 
-.PHONY: all dem clean
+.PHONY: all dem quick-dem clean

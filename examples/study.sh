@@ -56,9 +56,9 @@ for walls in "$here"/data/*_walls_at_stages.txt; do
 done
 # the wall effect: on the periodic cell, the periodic tensor (no plates,
 # no walls) against plates on the same cell cut open at its faces
-if [ -f "$here/data/paper_periodic.dump.gz" ]; then
-	gh-read "$here/data/paper_periodic.dump.gz" | gh-neighbors | gh-resist | gh-solve --tensor > "$O/per_K.tsv"
-	gh-read "$here/data/paper_periodic.dump.gz" | gh-neighbors --periodic none | gh-resist | gh-solve -a > "$O/per_k.tsv"
+if [ -f "$here/data/quick_periodic.dump.gz" ]; then
+	gh-read "$here/data/quick_periodic.dump.gz" | gh-neighbors | gh-resist | gh-solve --tensor > "$O/per_K.tsv"
+	gh-read "$here/data/quick_periodic.dump.gz" | gh-neighbors --periodic none | gh-resist | gh-solve -a > "$O/per_k.tsv"
 	awk -F'\t' 'FILENAME ~ /per_K/ && FNR == 2 { K["x"] = $4; K["y"] = $7; K["z"] = $9 }
 		FILENAME ~ /per_k/ && FNR > 1 { k[$3] = $4 }
 		END { print "axis\tK_periodic\tk_plates_cut_cell\tplates_over_periodic"
