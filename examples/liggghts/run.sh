@@ -16,6 +16,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 D=${DEM:-/work/dem}
 S=$D/scripts
 NICE=${NICE:-15}
+DT=${DT:-5e-7}   # time step, s: 19 % of the Rayleigh time of the smallest sphere
 mkdir -p "$S"
 cp "$here"/paper/*.in "$here"/paper/walls.sh "$S"/
 command -v liggghts >/dev/null 2>&1 || {
@@ -33,10 +34,14 @@ stage() {
 	if [ -f "$dir/$name.mid.restart" ]; then init=resume.in rs=$dir/$name.mid.restart
 	elif [ -n "$prev" ]; then init=resume.in rs=$prev
 	else init=fresh.in rs=none; fi
+	# the step and simulated time of the starting state (older restarts
+	# without a .time file were written at dt 2.5e-7)
+	s0=0 t0=0
+	[ $rs = none ] || { s0=$(cat "$rs.step"); t0=$(cat "$rs.time" 2>/dev/null || awk -v s=$s0 'BEGIN { printf "%.10g", s * 2.5e-7 }'); }
 	log "$dir $name start from $rs"
-	t0=$(date +%s)
+	w0=$(date +%s)
 	(cd "$S" && nice -n "$NICE" liggghts -in "$script" -var dir "$dir" -var stage "$name" \
-		-var init $init -var rs "$rs" -var ch "${ch_:-500}" -var nmid "${nmid_:-40}" "$@" \
+		-var init $init -var rs "$rs" -var s0 $s0 -var t0 $t0 -var dt $DT -var ch "${ch_:-500}" -var nmid "${nmid_:-40}" "$@" \
 		-echo none -log "$dir/$name.log" > "$dir/$name.screen" 2>&1)
 	rc=$?
 	if [ $rc -ne 0 ] || [ ! -f "$dir/$name.restart" ]; then
@@ -44,13 +49,13 @@ stage() {
 		return 1
 	fi
 	touch "$dir/$name.done"
-	rm -f "$dir/$name.mid.restart" "$dir/$name.mid.restart.step"
-	log "$dir $name done in $(( $(date +%s) - t0 )) s, step $(cat "$dir/$name.restart.step")"
+	rm -f "$dir/$name.mid.restart" "$dir/$name.mid.restart.step" "$dir/$name.mid.restart.time"
+	log "$dir $name done in $(( $(date +%s) - w0 )) s, step $(cat "$dir/$name.restart.step")"
 }
-# hold DIR NAME PREV NSTEPS CKPT SX SY SZ V MU MUR: servo-hold the stresses for NSTEPS
+# hold DIR NAME PREV TIME CKPT SX SY SZ V MU MUR: servo-hold the stresses for TIME (s)
 hold() {
 	[ -f "$1/$2.done" ] && return 0
-	end=$(( $(cat "$3.step") + $4 ))
+	end=$(awk -v s=$(cat "$3.step") -v T=$4 -v dt=$DT 'BEGIN { printf "%d", s + T / dt + 0.5 }')
 	stage "$1" "$2" hold.in "$3" -var end $end -var ckpt $5.in -var Sx $6 -var Sy $7 -var Sz $8 \
 		-var Vx $9 -var Vy $9 -var Vz $9 -var Kp 0.5 -var Ki 0 -var mu ${10} -var mur ${11}
 }
@@ -61,33 +66,34 @@ hold() {
 prep() {
 	stage "$1" prep prepA.in "" -var N $2 -var Lx $3 -var Ly $4 -var Lz $5 -var zf $6 \
 		-var mu $7 -var mur $8 -var phistop $9 -var seedset ${10} -var vA 0.2 -var pstop 1e4 || return 1
-	hold "$1" prepB "$1/prep.restart" 40000 save ${11} ${11} ${11} 0.2 $7 $8 || return 1
-	hold "$1" s0 "$1/prepB.restart" 12000 checkpoint ${11} ${11} ${11} 0.2 ${12} 0
+	hold "$1" prepB "$1/prep.restart" 0.010 save ${11} ${11} ${11} 0.2 $7 $8 || return 1
+	hold "$1" s0 "$1/prepB.restart" 0.003 checkpoint ${11} ${11} ${11} 0.2 ${12} 0
 }
 # path NAME RATIO: nine stress steps of sigma_z (100 to 1500 kPa), sigma_x =
-# sigma_y = sigma_z / RATIO, frictionless, 30000 steps (7.5 ms) each
+# sigma_y = sigma_z / RATIO, frictionless, 7.5 ms each
 path() {
 	d=$D/$1 p=$D/prep_cube/s0.restart
 	mkdir -p "$d"; cp "$D/prep_cube/s0.walls" "$D/prep_cube/s0.dump" "$d/"
 	for k in 1 2 3 4 5 6 7 8 9; do
 		sz=$((100000 + 175000 * (k - 1)))
 		sx=$(awk -v s=$sz -v r=$2 'BEGIN { printf "%.10g", s / r }')
-		hold "$d" s$k "$p" 30000 checkpoint $sx $sx $sz 0.2 0 0 || return 1
+		hold "$d" s$k "$p" 0.0075 checkpoint $sx $sx $sz 0.2 0 0 || return 1
 		p=$d/s$k.restart
 	done
 }
 # shear NAME PREPDIR AX AXN SG RATE: a triaxial test from PREPDIR/s0 at 100 kPa
-# confinement, strain rate RATE (1/s) of axis AX (sign SG: 1 compression)
+# confinement, strain rate RATE (1/s) of axis AX (sign SG: 1 compression); the
+# confining walls: PI servo, top speed VC (1 m/s), kp KP (0.5), ki KI (1000 /s)
 shear() {
 	d=$D/$1 p=$2/s0.restart
 	mkdir -p "$d"; cp "$2/s0.walls" "$2/s0.dump" "$d/"
 	L0=$(awk -F'\t' -v a=$3 '{ print (a == "z") ? $9 - $8 : $5 - $4 }' "$d/s0.walls")
 	Vm=$(awk -v r=$6 -v L=$L0 'BEGIN { printf "%.6g", r * L }')
-	# chunks of 1000 / RATE steps (0.025 % strain): the checkpoint overshoot
-	ch_=$(awk -v r=$6 'BEGIN { print int(1000 / r) }'); nmid_=$((20000 / ch_))
+	# chunks of 0.025 % strain (the checkpoint overshoot), a restart every 20000 steps
+	ch_=$(awk -v r=$6 -v dt=$DT 'BEGIN { print int(2.5e-4 / (r * dt)) }'); nmid_=$((20000 / ch_))
 	for e in 0.25 0.5 0.75 1 2 3 4 5 10 15 20 25 30; do
 		stage "$d" e$e shear.in "$p" -var ax $3 -var axn $4 -var sg $5 -var L0 $L0 -var e $e \
-			-var Vm $Vm -var Vc ${VC:-1.0} -var Kp ${KP:-0.5} -var Ki ${KI:-0} -var Sc 1e5 \
+			-var Vm $Vm -var Vc ${VC:-1.0} -var Kp ${KP:-0.5} -var Ki ${KI:-1000} -var Sc 1e5 \
 			-var mu 0.5 -var mur 0 || return 1
 		p=$d/e$e.restart
 	done
