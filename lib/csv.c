@@ -252,6 +252,15 @@ gh_csv_read(const char *path, const gh_pread_opts *o, gh_frame *f, char *msg,
 			/* the header */
 			int ncomma = count_outside_quotes(line, ','),
 			    nsemi = count_outside_quotes(line, ';');
+			{
+				int nq = 0;
+				for (e = line; *e; e++)
+					nq += *e == '"';
+				if (nq % 2) {
+					rc = cerr(&c, "header: a quote does not close");
+					goto out;
+				}
+			}
 			if (!ncomma && !nsemi) {
 				rc = cerr(&c, "header line without ',' or ';' (a CSV header "
 				    "of column names expected)");

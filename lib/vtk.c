@@ -304,6 +304,18 @@ lline_end(P *p)
 	p->pos++;
 }
 
+/* can count values of type t still be in the file?  Checked before any
+ * allocation, so that a hostile count cannot allocate terabytes */
+static void
+lroom(P *p, int binary, const vtype *t, size_t count, const char *name)
+{
+	size_t left = p->n - p->pos;
+
+	if (binary ? count > left / t->size : count > left / 2 + 1)
+		fail(p, "truncated: array '%.60s' has %zu values, the file is "
+		    "shorter", name, count);
+}
+
 /* count values of type t (ASCII tokens or big-endian binary) into d or iv */
 static void
 lvalues(P *p, int binary, const vtype *t, size_t count, double *d,
@@ -341,6 +353,7 @@ lints(P *p, int binary, const vtype *t, size_t count, const char *name)
 
 	if (t->kind == T_FLOAT)
 		fail(p, "%s: integer type expected, got floating point", name);
+	lroom(p, binary, t, count, name);
 	iv = palloc_n(p, count, sizeof *iv);
 	lvalues(p, binary, t, count, d, iv, name);
 	return iv;
@@ -416,6 +429,9 @@ lattr(P *p, int binary, const char *name, int ncomp, size_t ntup,
 	const vtype *t = type_legacy(p, type);
 	arr *a;
 
+	if (ntup && (size_t)ncomp > SIZE_MAX / 16 / ntup)
+		fail(p, "array '%.60s': bad size %d x %zu", name, ncomp, ntup);
+	lroom(p, binary, t, ntup * (size_t)ncomp, name);
 	if (!keep) {
 		size_t cnt = ntup * (size_t)ncomp;
 		double *d = t->kind == T_FLOAT ? palloc_n(p, cnt, 8) : NULL;
@@ -433,7 +449,7 @@ static void
 lfield(P *p, int binary, int where, size_t n)
 {
 	char name[256], t[64];
-	size_t k, nar;
+	size_t k, nar, nc;
 
 	ltok_need(p, name, sizeof name, "the FIELD name");
 	nar = lcount(p, "FIELD array count");
@@ -443,7 +459,10 @@ lfield(P *p, int binary, int where, size_t n)
 		ltok_need(p, name, sizeof name, "a FIELD array name");
 		if (!strcmp(name, "NULL_ARRAY"))
 			continue;
-		ncomp = (int)lcount(p, "FIELD array components");
+		nc = lcount(p, "FIELD array components");
+		if (nc < 1 || nc > 1024)
+			fail(p, "array '%.60s': %zu components", name, nc);
+		ncomp = (int)nc;
 		ntup = lcount(p, "FIELD array tuples");
 		ltok_need(p, t, sizeof t, "a FIELD array type");
 		if (where == 1 && ntup != n)
@@ -548,6 +567,7 @@ parse_legacy(P *p)
 			if (ty->kind != T_FLOAT)
 				fail(p, "POINTS must be float or double, got %s", t);
 			p->single = ty->size == 4;
+			lroom(p, binary, ty, 3 * p->np, "POINTS");
 			p->xyz = palloc_n(p, p->np, 3 * sizeof *p->xyz);
 			lvalues(p, binary, ty, 3 * p->np, p->xyz, NULL, "POINTS");
 			p->have_points = 1;

@@ -55,8 +55,8 @@ pair_style      gran model hertz tangential history
 pair_coeff      * *
 timestep        2.5e-7
 reset_timestep  208911
-dump            d1 all custom 1 pack.dump id type x y z radius
-dump_modify     d1 sort id format "%d %d %.17g %.17g %.17g %.17g"
+dump            d1 all custom 1 pack.dump id type x y z radius mass
+dump_modify     d1 sort id format "%d %d %.17g %.17g %.17g %.17g %.17g"
 dump            d2 all custom/vtk 1 pack_*.vtk id type x y z radius mass
 dump_modify     d2 sort id
 dump            d3 all custom/vtk 1 packbin_*.vtk id type x y z radius mass
@@ -65,9 +65,11 @@ dump            d4 all custom/vtk 1 pack_*.vtp id type x y z radius mass
 dump_modify     d4 sort id
 dump            d5 all custom/vtk 1 pack_*.vtu id type x y z radius mass
 dump_modify     d5 sort id
+dump            d6 all custom/vtk 1 packb64_*.vtp id type x y z radius mass
+dump_modify     d6 sort id binary yes
 run             0
 IN
 cd "$out"
 nice -n 15 liggghts -in vtk.in -log none -screen none
-rm -f vtk.in
+rm -f vtk.in packing.data
 ls -l "$out"
