@@ -1587,10 +1587,12 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 			p.msg = msg;
 			p.msglen = msglen;
 			if (parse_any(&p) || !p.isbox) {
+				char inner[600];
 				if (!p.isbox && !msg[0])
-					snprintf(msg, msglen, "%s: not a bounding box", cand);
-				else if (!p.isbox)
-					snprintf(msg, msglen, "%s: not a bounding box", cand);
+					snprintf(inner, sizeof inner, "%s: not a bounding box", cand);
+				else
+					snprintf(inner, sizeof inner, "%s", msg);
+				snprintf(msg, msglen, "%s: bounding box %s", path, inner);
 				pfree_all(&p);
 				free(b);
 				free(cand);

@@ -1,6 +1,6 @@
 /* vtk_driver: VTK and CSV particle files into the granheat stream through
  * lib/vtk.c and lib/csv.c, as gh-read will once they are hooked in:
- *   vtk_driver [--periodic AXES] [--radius R] [--fuzz] FILE...
+ *   vtk_driver [-f vtk|csv] [--periodic AXES] [--radius R] [--fuzz] FILE...
  * .csv / .csv.gz files go to the CSV reader, everything else to the VTK
  * reader (which checks the content).  A bounding-box file is skipped.  A
  * bad file: one line "vtk_driver: FILE: what is wrong", exit 1, nothing
@@ -26,7 +26,7 @@ main(int argc, char **argv)
 	gh_pread_opts o = { 0 };
 	char msg[1024];
 	gh_frame f;
-	int i, rc, flags, fuzz = 0;
+	int i, rc, flags, fuzz = 0, csv = -1;
 
 	setprogname(getenv("GH_DRIVER_NAME") ? getenv("GH_DRIVER_NAME") : "gh-read");
 	for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1]; i++) {
@@ -39,6 +39,11 @@ main(int argc, char **argv)
 			}
 		} else if (!strcmp(argv[i], "--radius") && i + 1 < argc) {
 			o.radius = opt_double("--radius", argv[++i]);
+		} else if (!strcmp(argv[i], "-f") && i + 1 < argc) {
+			i++;
+			if (!strcmp(argv[i], "csv")) csv = 1;
+			else if (!strcmp(argv[i], "vtk")) csv = 0;
+			else usage_error("-f: vtk or csv, not '%s'", argv[i]);
 		} else if (!strcmp(argv[i], "--fuzz")) {
 			fuzz = 1;
 		} else
@@ -57,7 +62,7 @@ main(int argc, char **argv)
 	refuse_tty_stdout();
 	for (; i < argc; i++) {
 		flags = 0;
-		if (is_csv(argv[i]))
+		if (csv == 1 || (csv < 0 && is_csv(argv[i])))
 			rc = gh_csv_read(argv[i], &o, &f, msg, sizeof msg);
 		else
 			rc = gh_vtk_read(argv[i], &o, &f, &flags, msg, sizeof msg);
