@@ -253,6 +253,113 @@ class System:
         return out, nfac, nsteps
 
 
+    def adaptive_bdf2(self, TF0, times, tol, span, F=4.0, hmin_frac=1e-12):
+        """Variable-step BDF2 with the proposed error control of gh-transient.
+
+        - steps h0 * 2^k only, so that only a few distinct matrices
+          (a C/h + L_FF) are ever factorised (cached by (h, w));
+        - the local tolerance ltol = F tol sqrt(tol / span), span the
+          temperature span of the problem (max |T_hold - T_0|): a per-step
+          control gives a global error that grows as ltol^(2/3) (the number
+          of steps grows as ltol^(-1/3)); this scaling makes the global
+          error proportional to tol (measured, adaptive.py: 0.23 to 0.62
+          tol with F = 4 on four problems, tol from 1e-6 to 1e-2 span);
+        - h0 from the second derivative at t = 0:
+          BE's local error h^2/2 |T''| = ltol, T'' = -C^-1 L_FF T';
+        - step 1 backward Euler, then BDF2 of ratio w = h/h_prev; from step 3
+          the local error by Milne's device against the quadratic
+          extrapolation through the last three solutions:
+            est = c h^3 / (h H1 H2 / 6 - c h^3) |T - T_pred|_inf,
+            c = (1+w)^2 / (6 w (1+2w)),  H1 = h + h_prev, H2 = H1 + h_prev2;
+        - reject and halve when est > ltol; double when the doubled
+          step's error (8 est) stays below it; never step past the last time;
+        - outputs by quadratic interpolation through the last three
+          solutions (dense output), so outputs do not perturb the steps.
+        Returns (list of T_F at times, dict of counters)."""
+        times = list(times)
+        tend = times[-1]
+        C = self.CF
+        ltol = F * tol * math.sqrt(tol / span)
+        T = TF0.copy()
+        d1 = self.rhs(T)
+        d2 = -(self.LFF @ d1) / C
+        m2 = np.abs(d2).max()
+        h = math.sqrt(2 * ltol / m2) if m2 > 0 else tend
+        h = min(h, tend)
+        # snap to h0 = tend / 2^j
+        j = max(0, math.ceil(math.log2(tend / h)))
+        h = tend / 2.0 ** j
+        facs = {}
+        cnt = {"steps": 0, "rejected": 0, "factorisations": 0}
+
+        def solve(a, rhs, key):
+            if key not in facs:
+                facs[key] = self._factor(a)
+                cnt["factorisations"] += 1
+            return facs[key].solve(rhs)
+
+        hist = [(0.0, T.copy())]          # (t, T) of the last accepted steps
+        hprev = None
+        t = 0.0
+        out = []
+        q = 0                              # next output
+        while q < len(times) and times[q] <= 0.0:
+            out.append(T.copy())
+            q += 1
+        while t < tend * (1 - 1e-13):
+            h = min(h, tend - t)
+            if hprev is None:
+                T1 = solve(1.0 / h, C / h * T + self.f, ("be", h))
+                est = 0.0
+            else:
+                w = h / hprev
+                a1 = (1 + 2 * w) / (1 + w)
+                T1 = solve(a1 / h, C / h * ((1 + w) * T - w * w / (1 + w) * hist[-2][1])
+                           + self.f, ("bdf2", h, w))
+                if len(hist) >= 3:
+                    (ta, Ta), (tb, Tb), (tc, Tc) = hist[-3], hist[-2], hist[-1]
+                    tn = t + h
+                    la = (tn - tb) * (tn - tc) / ((ta - tb) * (ta - tc))
+                    lb = (tn - ta) * (tn - tc) / ((tb - ta) * (tb - tc))
+                    lc = (tn - ta) * (tn - tb) / ((tc - ta) * (tc - tb))
+                    Tp = la * Ta + lb * Tb + lc * Tc
+                    c = (1 + w) ** 2 / (6 * w * (1 + 2 * w))
+                    H1 = tn - tb
+                    H2 = tn - ta
+                    est = c * h ** 3 / (h * H1 * H2 / 6 - c * h ** 3) * np.abs(T1 - Tp).max()
+                else:
+                    est = 0.0
+            if est > ltol and h > hmin_frac * tend:
+                h /= 2
+                cnt["rejected"] += 1
+                continue
+            tn = t + h
+            hist.append((tn, T1.copy()))
+            if len(hist) > 3:
+                hist.pop(0)
+            while q < len(times) and times[q] <= tn * (1 + 1e-13):
+                to = times[q]
+                if len(hist) >= 3:
+                    (ta, Ta), (tb, Tb), (tc, Tc) = hist
+                    la = (to - tb) * (to - tc) / ((ta - tb) * (ta - tc))
+                    lb = (to - ta) * (to - tc) / ((tb - ta) * (tb - tc))
+                    lc = (to - ta) * (to - tb) / ((tc - ta) * (tc - tb))
+                    out.append(la * Ta + lb * Tb + lc * Tc)
+                else:
+                    s = (to - t) / h
+                    out.append((1 - s) * T + s * T1)
+                q += 1
+            T = T1
+            t = tn
+            hprev = h
+            cnt["steps"] += 1
+            if len(hist) >= 3 and 8 * est < ltol:
+                h *= 2
+        cnt["h0"] = tend / 2.0 ** j
+        cnt["hlast"] = hprev
+        return out, cnt
+
+
 # ---------------------------------------------------------------- holds
 
 def hold_mask(x, r, rules):
