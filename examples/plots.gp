@@ -1,10 +1,14 @@
-# gnuplot -e "O='examples/out'" examples/plots.gp: the paper's figures
+# gnuplot -e "O='examples/out'; P='EXPERIMENTS'" examples/plots.gp: the paper's
+# figures; P lists the experiments present in summary.tsv (the others are skipped)
 set terminal pngcairo size 900,650 noenhanced
 set datafile separator "\t"
 set key outside right
 set grid
 S = O."/summary.tsv"
 Bd = O."/bounds.tsv"
+if (!exists("P")) P = ""
+P = " ".P." "
+here(e) = strstrt(P, " ".e." ") > 0
 
 set output O."/fig8_keff_porosity_bounds.png"
 set title "k_eff (network, mean of x y z) against porosity, with the theoretical models"
@@ -36,23 +40,31 @@ set output O."/fig10_k_stress.png"
 set title "k_x, k_y, k_z against the vertical wall stress (stress paths)"
 set xlabel "sigma_z (kPa)"
 set ylabel "k (W/(m K))"
-SP = "iso_N6000 k0_N1000 paper_iso paper_k0"
+SP = ""
+do for [e in "paper_iso paper_k0 quick_iso quick_k0 iso_N6000 k0_N1000"] { if (here(e)) { SP = SP." ".e } }
+if (SP eq "") { set xrange [0:1500]; set yrange [0:1]; plot 1/0 notitle; set autoscale } else {
 plot for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):12 with linespoints pt 7 title e." k_x", \
      for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):13 with linespoints pt 5 title e." k_y", \
      for [e in SP] S using (strcol(1) eq e ? $10/1000 : 1/0):14 with linespoints pt 9 title e." k_z"
+}
 
-set output O."/fig14_k_strain.png"
-set multiplot layout 2,2 title "triaxial tests: k_x, k_y, k_z against the strain of the moving walls (%)"
+do for [set in "paper quick"] {
+set output O."/fig14_k_strain".(set eq "paper" ? "" : "_quick").".png"
+set multiplot layout 2,2 title "triaxial tests (".set."_*): k_x, k_y, k_z against the strain of the moving walls (%)"
 set key inside top left font ",8"
 set xlabel "strain (%)"
-do for [e in "paper_triax_dense paper_triax_loose paper_latext paper_latcomp"] {
+do for [t in "triax_dense triax_loose latext latcomp"] {
+	e = set."_".t
 	set title e
-	col = (e eq "paper_latext" || e eq "paper_latcomp") ? 5 : 7
-	plot S using (strcol(1) eq e ? 100*column(col) : 1/0):12 with linespoints pt 7 title "k_x", \
-	     S using (strcol(1) eq e ? 100*column(col) : 1/0):13 with linespoints pt 5 title "k_y", \
-	     S using (strcol(1) eq e ? 100*column(col) : 1/0):14 with linespoints pt 9 title "k_z"
+	col = (t eq "latext" || t eq "latcomp") ? 5 : 7
+	sg = (t eq "latext") ? -100 : 100
+	if (!here(e)) { set xrange [0:30]; set yrange [0:1]; set label 1 "not run yet" at 10,0.5; plot 1/0 notitle; unset label 1; set autoscale } else {
+	plot S using (strcol(1) eq e ? sg*column(col) : 1/0):12 with linespoints pt 7 title "k_x", \
+	     S using (strcol(1) eq e ? sg*column(col) : 1/0):13 with linespoints pt 5 title "k_y", \
+	     S using (strcol(1) eq e ? sg*column(col) : 1/0):14 with linespoints pt 9 title "k_z" }
 }
 unset multiplot
+}
 set key outside right font ""
 
 set output O."/fig13_anisotropy.png"
@@ -61,7 +73,9 @@ set xlabel "(R A/L)_z / (R A/L)_x"
 set ylabel "k_z / k_x"
 set xrange [0.5:2]
 set yrange [0.5:2]
-plot for [e in "iso_N6000 k0_N1000 paper_iso paper_k0 paper_triax_dense paper_triax_loose paper_latext paper_latcomp"] \
+AN = ""
+do for [e in "paper_iso paper_k0 paper_triax_dense paper_triax_loose paper_latext paper_latcomp quick_iso quick_k0 quick_triax_dense quick_triax_loose quick_latext quick_latcomp iso_N6000 k0_N1000"] { if (here(e)) { AN = AN." ".e } }
+plot for [e in AN] \
      S using (strcol(1) eq e ? $25/$23 : 1/0):($14/$12) with points pt 7 ps 1.2 title e, \
      1/x with lines dt 2 lc rgb "gray" title "k_z/k_x = R_x/R_z"
 set autoscale
@@ -80,7 +94,9 @@ set rrange [0:1.6]
 Or = O."/orient.tsv"
 dens(f, lo, hi) = f / (cos(lo) - cos(hi))
 pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol(8) eq "contact" && strcol(5) eq ax
-do for [st in "iso_N6000:s1_compacted iso_N6000:s3_iso1500kPa k0_N1000:s2_iso100kPa k0_N1000:sB_K0_end"] {
+RO = "iso_N6000:s1_compacted iso_N6000:s3_iso1500kPa k0_N1000:s2_iso100kPa k0_N1000:sB_K0_end"
+if (here("paper_iso") && here("paper_k0")) { RO = "paper_iso:s1 paper_iso:s9 paper_k0:s1 paper_k0:s9" }
+do for [st in RO] {
 	e = st[1:strstrt(st, ":")-1]; s = st[strstrt(st, ":")+1:]
 	set title e." ".s
 	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
@@ -94,6 +110,53 @@ unset polar
 set size nosquare
 set autoscale
 set key outside right
+
+set output O."/rose_triaxial.png"
+set multiplot layout 2,2 title "contact normals: density per solid angle (1 = isotropic); x axis horizontal, z vertical"
+set polar
+set angles degrees
+set size square
+unset xlabel
+unset ylabel
+set key bottom right font ",8"
+set xrange [-1.6:1.6]
+set yrange [-1.6:1.6]
+set rrange [0:1.6]
+Or = O."/orient.tsv"
+dens(f, lo, hi) = f / (cos(lo) - cos(hi))
+pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol(8) eq "contact" && strcol(5) eq ax
+RO = "quick_triax_dense:e30 quick_triax_loose:e30 quick_latext:e30 quick_latcomp:e30"
+if (here("paper_triax_dense")) { RO = "paper_triax_dense:s0 paper_triax_dense:e30 paper_triax_loose:e30 paper_latext:e30" }
+do for [st in RO] {
+	e = st[1:strstrt(st, ":")-1]; s = st[strstrt(st, ":")+1:]
+	set title e." ".s
+	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
+	     for [q in "0 180"] Or using (pick(e, s, "x") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 notitle, \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 title (q eq "90" ? "from z" : ""), \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 notitle, \
+	     1 with lines dt 2 lc rgb "gray" title "isotropic"
+}
+unset multiplot
+unset polar
+set size nosquare
+set autoscale
+set key outside right
+
+set output O."/fig_R_k_one_curve.png"
+set multiplot layout 1,2 title "does R fall on one curve with 1/k across paths and directions? (paired R, normalised by the box: R A / L)"
+set key inside top left font ",8"
+set xlabel "R A / L (m K / W)"
+set ylabel "1 / k (m K / W)"
+do for [set in "paper quick"] {
+	set title set."_* (".(set eq "paper" ? "5968 / 9549 spheres, quasi-static" : "1000 spheres, walls at 0.2 m/s").")"
+	L = ""
+	do for [t in "iso k0 triax_dense triax_loose latext latcomp"] { if (here(set."_".t)) { L = L." ".set."_".t } }
+	if (L eq "") { set xrange [0:0.3]; set yrange [0:3]; set label 1 "not run yet" at 0.1,1.5; plot 1/0 notitle; unset label 1; set autoscale } else {
+	plot for [e in L] S using (strcol(1) eq e ? $23 : 1/0):(1/$12) with points pt 7 title e." x", \
+	     for [e in L] S using (strcol(1) eq e ? $25 : 1/0):(1/$14) with points pt 9 title e." z" }
+}
+unset multiplot
+set key outside right font ""
 
 set output O."/temperature_field.png"
 set title "temperature field, heat flowing along z (iso 1500 kPa, 6000 spheres)"
