@@ -1051,6 +1051,25 @@ xdecode(P *p, xarr *a, const xfile *x, const unsigned char *app0,
 	if (a->kind == 2)
 		coords_count(p, a, x, app0, app1, app_b64);
 	cnt = a->ntup * (size_t)a->ncomp;
+	if (a->ntup && (size_t)a->ncomp > SIZE_MAX / 16 / a->ntup)
+		fail(p, "array '%.60s': bad size %d x %zu", a->name, a->ncomp, a->ntup);
+	/* can the values be in the file?  Checked before allocating them */
+	if (a->fmt == 0) {
+		if (cnt > (a->c1 - a->c0) / 2 + 1)
+			fail(p, "array '%.60s': %zu values expected, the text is "
+			    "shorter", a->name, cnt);
+	} else {
+		src s;
+		src_setup(p, &s, a, app0, app1, app_b64);
+		if ((!x->zlib && cnt * a->t->size > src_left(&s)) ||
+		    cnt * a->t->size / ZLIB_MAX_RATIO > src_left(&s))
+			fail(p, "truncated: array '%.60s': %zu values cannot be in the "
+			    "file", a->name, cnt);
+	}
+	if (a->kind == 0)
+		a->dst = new_array(p, a->name, a->ncomp, a->ntup, a->t);
+	else if (a->kind == 1)
+		a->pts = p->xyz = palloc_n(p, p->np, 3 * sizeof *p->xyz);
 	d = a->dst ? a->dst->d : a->pts;
 	iv = a->dst ? a->dst->i : NULL;
 
@@ -1260,7 +1279,6 @@ parse_xml(P *p)
 					fail(p, "point data before <Piece>");
 				a->ntup = p->np;
 				a->kind = 0;
-				a->dst = new_array(p, a->name, a->ncomp, p->np, a->t);
 			} else if (sec == S_POINTS) {
 				if (p->have_points)
 					fail(p, "two Points arrays");
@@ -1273,8 +1291,6 @@ parse_xml(P *p)
 				p->single = a->t->size == 4;
 				a->ntup = p->np;
 				a->kind = 1;
-				p->xyz = palloc_n(p, p->np, 3 * sizeof *p->xyz);
-				a->pts = p->xyz;
 				p->have_points = 1;
 			} else if (sec == S_COORDS) {
 				if (ncoords >= 3)
@@ -1341,12 +1357,14 @@ parse_xml(P *p)
 			}
 		}
 	}
-	/* keep the point arrays only */
+	/* keep the point arrays only, in the file's order */
 	{
+		arr *keep = palloc_n(p, MAX_ARRAYS, sizeof *keep);
 		int w = 0;
 		for (k = 0; k < nxa; k++)
 			if (xa[k].kind == 0)
-				p->a[w++] = *xa[k].dst;
+				keep[w++] = *xa[k].dst;
+		memcpy(p->a, keep, (size_t)w * sizeof *keep);
 		p->na = w;
 	}
 	if (p->isbox) {
