@@ -200,8 +200,9 @@ class System:
         return scipy.sparse.linalg.splu(M.tocsc())
 
     def integrate(self, scheme, TF0, times, dt):
-        """backward Euler ('be'), Crank-Nicolson ('cn') or BDF2 ('bdf2', first
-        step by BE... see below) at a fixed step dt, landing exactly on every
+        """backward Euler ('be'), Crank-Nicolson ('cn': Rannacher start, the
+        first step as two BE half steps; 'cn-plain' without) or BDF2 ('bdf2',
+        the first step by BE, then variable-step BDF2) at a fixed step dt, landing exactly on every
         output time (the last step before an output is shortened; a new step
         size means a new factorisation).  Returns (list of T_F, number of
         factorisations, number of steps)."""
@@ -231,7 +232,14 @@ class System:
                     # (C/h + L) T1 = C/h T0 + f
                     lu = fac(("be", h), 1.0 / h)
                     T1 = lu.solve(C / h * T + self.f)
-                elif scheme == "cn":
+                elif scheme == "cn" and nsteps == 0:
+                    # Rannacher start: the first step as two backward Euler
+                    # half steps (the same matrix C/(h/2) + L as CN's), so
+                    # the jump at the held particles does not ring
+                    lu = fac(("cn", h), 2.0 / h)
+                    T1 = lu.solve(2.0 * C / h * T + self.f)
+                    T1 = lu.solve(2.0 * C / h * T1 + self.f)
+                elif scheme in ("cn", "cn-plain"):
                     # (C/h + L/2) T1 = (C/h - L/2) T0 + f
                     lu = fac(("cn", h), 2.0 / h)
                     T1 = lu.solve(2.0 * C / h * T - self.LFF @ T + 2.0 * self.f)

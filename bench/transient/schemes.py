@@ -85,7 +85,7 @@ def main():
         lmax = S.lambda_max()
         print("# %s: %d free, tau = %.6g s, lambda_max = %.6g 1/s (explicit limit %.3g s)"
               % (name, len(TF0), tau, lmax, 2 / lmax))
-        for scheme in ("be", "cn", "bdf2"):
+        for scheme in ("be", "cn-plain", "cn", "bdf2"):
             prev = None
             for k in range(1, 12):
                 dt = tau * 2.0 ** -k
@@ -104,7 +104,8 @@ def stiff():
     of big packings (lambda_max tau grows as the sample's side squared).
     Crank-Nicolson is A- but not L-stable: the modes excited by the jump at
     the held particles decay as |(1 - h lambda/2)/(1 + h lambda/2)|^n, about
-    1 for h lambda >> 1, and ring."""
+    1 for h lambda >> 1, and ring; the Rannacher start ('cn': the first
+    step as two backward Euler half steps) damps them."""
     print("# stiff: outputs at tau/4, tau/2, tau only")
     print("problem\tscheme\tdt_over_tau\th_lambda_max\tsteps\tmax_err")
     for name, mk in (("chain200", lambda: chain(200)), ("block", block)):
@@ -114,7 +115,7 @@ def stiff():
             ex = S.exact(TF0, late)
         else:
             ex = [ghnet.chain_exact(200, 1e-3, 2.26e-4, 393.0, 293.0, 293.0, t) for t in late]
-        for sch in ("be", "cn", "bdf2"):
+        for sch in ("be", "cn-plain", "cn", "bdf2"):
             for k in (3, 5, 7, 9):
                 dt = tau * 2.0 ** -k
                 out, nf, ns = S.integrate(sch, TF0, late, dt)
