@@ -411,8 +411,8 @@ def deinit():  # AFL++ 4.04 needs it, although its message calls it optional
 
 
 def fuzz(buf, add_buf, max_size):
-    out = mutate(buf)
-    return bytearray(out[:max_size])
+    out = mutate(buf)[:max_size]
+    return bytearray(out if out else b"\n")  # AFL aborts on an empty result
 
 
 def post_process(buf):

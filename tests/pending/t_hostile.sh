@@ -1,0 +1,495 @@
+# Issue 14: hostile input, family by family.  Every check wants either a
+# clear refusal (exit 1, or 2 for a usage error, one line on stderr, nothing
+# on stdout) or a correct finite result computed independently (the same
+# packing without the outlier, wrapped instead of unwrapped, scaled by an
+# exact power of two, ...).  Every command runs under `timeout 20`: a check
+# fails on a timeout, never on a measured time (speed belongs in bench/).
+. "$top/tests/lib.sh"
+E=$top/examples/data
+# a walled LIGGGHTS sample of 1000 spheres, and a periodic LIGGGHTS cell of
+# 1000 (bundled examples; the 6000-sphere test sample and a jittered FCC
+# cell generated here stand in if they move)
+k0=$E/k0_N1000_s2_iso100kPa.dump.gz
+[ -f "$k0" ] || k0=$D/iso_N6000_s3_iso1500kPa.dump.gz
+per=
+for f in "$E/quick_periodic.dump.gz" "$E/paper_periodic.dump.gz"; do [ -f "$f" ] && per=$f && break; done
+TO="timeout 20"
+
+# ---- helpers ---------------------------------------------------------------
+# chain IN STAGE...: the shell commands STAGE one after the other, each
+# reading the previous one's output (the first reads IN); stops at the first
+# that fails.  Sets crc (its exit, 0 if all passed), cstage; leaves $T/c.out
+# (the last output) and $T/c.err (the last stage's stderr).
+chain() {
+	cp "$1" "$T/c.in"; shift
+	crc=0 cstage=0
+	for s in "$@"; do
+		cstage=$((cstage + 1))
+		$TO sh -c "$s" < "$T/c.in" > "$T/c.out" 2> "$T/c.err"
+		crc=$?
+		[ "$crc" -ne 0 ] && return 0
+		cp "$T/c.out" "$T/c.in"
+	done
+}
+_why() { head -c 300 "$1" | tr -c '[:print:]\n\t' '?' | tr '\n\t' '|  '; }
+# _refusal CODES PAT: was the chain's failure a proper refusal? sets why
+_refusal() {
+	why=
+	case " $1 " in *" $crc "*) ;; *)
+		if [ "$crc" -eq 124 ]; then why="timeout (20 s) in stage $cstage"
+		else why="stage $cstage: exit $crc, want $1: $(_why "$T/c.err")"; fi
+		return 1 ;;
+	esac
+	if [ "$(wc -l < "$T/c.err")" -ne 1 ]; then
+		why="stage $cstage: $(wc -l < "$T/c.err") lines on stderr: $(_why "$T/c.err")"; return 1; fi
+	if ! grep -q -- "$2" "$T/c.err"; then why="stage $cstage: '$(_why "$T/c.err")' lacks '$2'"; return 1; fi
+	if [ -s "$T/c.out" ]; then why="stage $cstage: wrote $(wc -c < "$T/c.out") bytes to stdout"; return 1; fi
+	return 0
+}
+# refused NAME CODES PAT IN STAGE...: some stage refuses (exit in CODES, one
+# line matching PAT, empty stdout)
+refused() {
+	n=$1 codes=$2 pat=$3 in=$4; shift 4
+	chain "$in" "$@"
+	if [ "$crc" -eq 0 ]; then fail "$n" "accepted (exit 0): $(_why "$T/c.out")"
+	elif _refusal "$codes" "$pat"; then ok "$n"; else fail "$n" "$why"; fi
+}
+# accepted NAME IN CHECK STAGE...: every stage exits 0 and CHECK (a shell
+# function of the last output file) holds
+accepted() {
+	n=$1 in=$2 chk=$3; shift 3
+	chain "$in" "$@"
+	why=
+	if [ "$crc" -ne 0 ]; then fail "$n" "stage $cstage: exit $crc: $(_why "$T/c.err")"
+	elif $chk "$T/c.out"; then ok "$n"; else fail "$n" "${why:-check $chk failed}: $(_why "$T/c.out")"; fi
+}
+# either NAME IN CHECK STAGE...: a refusal (exit 1 or 2, one line), or
+# exit 0 with CHECK holding: never a crash, a timeout, or a wrong number
+either() {
+	n=$1 in=$2 chk=$3; shift 3
+	chain "$in" "$@"
+	why=
+	if [ "$crc" -eq 0 ]; then
+		if $chk "$T/c.out"; then ok "$n"; else fail "$n" "exit 0 but ${why:-$chk failed}: $(_why "$T/c.out")"; fi
+	elif _refusal "1 2" ""; then ok "$n"; else fail "$n" "$why"; fi
+}
+# finite FILE: no nan or inf anywhere (a tool never prints them with exit 0)
+finite() {
+	why="non-finite number"
+	! grep -qiwE 'nan|inf|infinity' "$1"
+}
+# no_nan FILE: no nan (gh-directed's R = inf, with a message, is its answer
+# for a sample without a path, as k_eff = 0 is gh-solve's)
+no_nan() { why="nan in the output"; ! grep -qiw 'nan' "$1"; }
+# a virtual memory limit for a command, except under ASan (which reserves
+# terabytes of address space at start)
+if grep -q __asan_init "$(command -v gh-read)" 2>/dev/null; then vlimit=; else vlimit="ulimit -v 4000000 2>/dev/null;"; fi
+# col FILE NAME [ROW]: a column of a TSV with a header line (row from 1)
+col() { awk -F'\t' -v c="$2" -v r="${3:-1}" 'NR==1{for(i=1;i<=NF;i++) if($i==c) k=i; next}
+	NR==r+1{print (k ? $k : "NOCOLUMN")}' "$1"; }
+# close A B REL: |A - B| <= REL |B|, both finite
+close() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN{ if (a !~ /^[-+0-9.eE]+$/ || b !~ /^[-+0-9.eE]+$/) exit 1;
+	d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(d <= t * m) }'; }
+# same_col FILE REFFILE COLUMN REL: the column equal row by row, finite
+same_col() {
+	paste "$1" "$2" > "$T/pp" || return 1
+	nA=$(awk -F'\t' 'NR==1{print NF; exit}' "$1")
+	why="column $3 differs from the reference"
+	awk -F'\t' -v c="$3" -v t="$4" -v n="$nA" 'NR==1{for(i=1;i<=n;i++) if($i==c) k=i; if(!k) exit 2; next}
+	{ a=$k; b=$(k+n); if (a !~ /^[-+0-9.eE]+$/ || b !~ /^[-+0-9.eE]+$/) exit 1;
+	  d=a-b; if(d<0)d=-d; m=b<0?-b:b; if (d > t*m) exit 1; rows++ }
+	END{ exit !(rows > 0) }' "$T/pp"
+}
+
+# ---- inputs ----------------------------------------------------------------
+$TO gh-read "$k0" > "$T/s.gh"
+$TO gh-neighbors < "$T/s.gh" > "$T/n.gh"
+$TO gh-resist < "$T/n.gh" > "$T/r.gh"
+$TO gh-solve -a < "$T/r.gh" > "$T/k.ref"
+$TO gh-directed -a < "$T/r.gh" > "$T/R.ref"
+if [ -n "$per" ]; then zcat "$per" > "$T/per.dump"; else
+python3 - > "$T/per.dump" <<'EOF2'
+import random
+random.seed(14)
+n, a = 5, 1e-3
+r = a / 8 ** 0.5 * 1.004          # FCC: touching at a / sqrt 8, overlap 0.4 %
+base = [(0, 0, 0), (0.5, 0.5, 0), (0.5, 0, 0.5), (0, 0.5, 0.5)]
+print("ITEM: TIMESTEP\n1000\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS pp pp pp" % (4 * n ** 3))
+for _ in range(3):
+    print("0 %r" % (n * a))
+print("ITEM: ATOMS id type x y z radius")
+k = 0
+for i in range(n):
+    for j in range(n):
+        for l in range(n):
+            for b in base:
+                k += 1
+                p = [((c + d) * a + random.uniform(-1, 1) * 2e-6) % (n * a) for c, d in zip((i, j, l), b)]
+                print(k, 1, "%r %r %r" % tuple(p), repr(r * (1 + random.uniform(-0.002, 0.002))))
+EOF2
+fi
+L=$(awk 'NR==6{print $2 - $1}' "$T/per.dump")
+$TO gh-read "$T/per.dump" | $TO gh-neighbors | $TO gh-resist > "$T/pr.gh"
+$TO gh-solve -a < "$T/pr.gh" > "$T/pk.ref"
+$TO gh-directed -a < "$T/pr.gh" > "$T/pR.ref"
+: > "$T/empty"
+finite "$T/k.ref" && [ "$(wc -l < "$T/k.ref")" = 4 ] && ok "hostile: reference runs" \
+	|| fail "hostile: reference runs" "$(cat "$T/k.ref")"
+
+# ============================================================================
+# 1. coordinates that overflow the grid: refused, or the right contacts
+#    (rows 2 and 3 touch, overlap 0.1; the two far spheres touch nothing)
+one_edge_23() { why="want the one edge 2-3"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "2 3 1" ]; }
+for v in 1.7e308 1e300 1e200; do
+	for ax in x y z; do
+		case $ax in
+		x) printf '%s 0 0 1\n-%s 0 0 1\n0 0 0 1\n1.9 0 0 1\n' $v $v ;;
+		y) printf '0 %s 0 1\n0 -%s 0 1\n0 0 0 1\n0 1.9 0 1\n' $v $v ;;
+		z) printf '0 0 %s 1\n0 0 -%s 1\n0 0 0 1\n0 0 1.9 1\n' $v $v ;;
+		esac > "$T/far.xyzr"
+		either "1: spheres at +-$v along $ax: refused or the one contact" "$T/far.xyzr" one_edge_23 \
+			"gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+	done
+done
+printf '1.7e308 1.7e308 1.7e308 1\n-1.7e308 -1.7e308 -1.7e308 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
+either "1: spheres at +-1.7e308 on the diagonal" "$T/far.xyzr" one_edge_23 "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+one_edge_12() { why="want the one edge 1-2"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "1 2 1" ]; }
+printf '1.7e308 0 0 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
+either "1: one sphere at 1.7e308 (extent finite, cell count not)" "$T/far.xyzr" one_edge_12 "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+# non-finite values through the tsv view reach every tool: refused
+tsvp() {  # x y z r of three particles -> the tsv view
+	printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n'
+	printf '1\t1\t%s\t%s\t%s\t%s\n2\t1\t0\t0\t0\t1\n3\t1\t1.9\t0\t0\t1\n' "$@"
+}
+for bad in "inf 0 0 1" "0 -inf 0 1" "0 0 nan 1" "0 0 0 inf" "0 0 0 nan"; do
+	tsvp $bad > "$T/bad.tsv"
+	refused "1: gh-neighbors refuses particle ($bad) from the tsv view" "1 2" "" "$T/bad.tsv" "gh-read -f tsv" "gh-neighbors"
+done
+tsvp inf 0 0 1 > "$T/bad.tsv"
+refused "1: gh-stats --sample refuses an infinite coordinate" "1 2" "" "$T/bad.tsv" "gh-read -f tsv" "gh-stats --sample"
+# an infinite coordinate in a network (after gh-resist): gh-solve, gh-directed, gh-stats
+gh-cat < "$T/r.gh" | awk -F'\t' 'BEGIN{OFS="\t"} /^# table particles/{p=1; h=0; print; next}
+	/^# table/{p=0} p && /^#/{print; next} p && !h {h=1; print; next} p && !done {$3="inf"; done=1} {print}' > "$T/rinf.tsv"
+for tool in "gh-solve -x" "gh-solve -a --solver cg" "gh-directed -x" "gh-stats --sample --coord --fabric"; do
+	either "1: $tool: an infinite coordinate refused, no nan/inf" "$T/rinf.tsv" finite "gh-read -f tsv" "$tool"
+done
+printf '1.7e308 0 0 1\n-1.7e308 0 0 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
+either "1: gh-stats --sample on a 3.4e308-wide sample: no inf" "$T/far.xyzr" finite "gh-read -f xyzr" "gh-stats --sample"
+
+# ============================================================================
+# 2. the search stays O(N) whatever the extent: 1e5 spheres plus far outliers
+#    finish (timeout 20 s; 0.3 s without them) with the same edges as without
+python3 -c "
+import random
+random.seed(14)
+n = 100000; L = (8.0 * n) ** (1 / 3.0)
+for i in range(n):
+    print(repr(random.uniform(0, L)), repr(random.uniform(0, L)), repr(random.uniform(0, L)), 0.5)
+" > "$T/u.xyzr"
+$TO gh-read -f xyzr "$T/u.xyzr" | $TO gh-neighbors | $TO gh-cat -t edges > "$T/u.edges"
+[ "$(wc -l < "$T/u.edges")" -gt 10000 ] && ok "2: 1e5 uniform spheres: reference edges" \
+	|| fail "2: 1e5 uniform spheres: reference edges" "$(wc -l < "$T/u.edges") lines"
+same_edges() { why="edges differ from those without the outliers"; cmp -s "$1" "$T/u.edges"; }
+for o in "1e9 0 0 1" "0 0 -1e12 1|1e12 1e12 1e12 1" "-1e9 5 5 0.5|5 1e9 5 0.5|5 5 1e9 0.5|1e15 1e15 -1e15 2"; do
+	{ cat "$T/u.xyzr"; echo "$o" | tr '|' '\n'; } > "$T/o.xyzr"
+	either "2: 1e5 spheres + outliers ($o): finishes, same edges" "$T/o.xyzr" same_edges \
+		"gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+done
+# the far sphere first: row numbers shift by one, edges otherwise equal
+awk 'NR>1{printf "%d\t%d\n", $2 + 1, $3 + 1}' "$T/u.edges" > "$T/u.shift"
+shifted() { why="edges differ"; awk 'NR>1{printf "%d\t%d\n", $2, $3}' "$1" | cmp -s - "$T/u.shift"; }
+{ echo "-1e10 -1e10 -1e10 1"; cat "$T/u.xyzr"; } > "$T/o.xyzr"
+either "2: an outlier as the first row: finishes, same pairs" "$T/o.xyzr" shifted "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+# three spheres, one 1e12 m away (3.5 GB before): the memory is O(N)
+printf '0 0 0 1\n1.9 0 0 1\n1e12 0 0 1\n' > "$T/o3.xyzr"
+one_edge_01() { why="want the one edge 0-1"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "0 1 1" ]; }
+either "2: three spheres, one 1e12 m away" "$T/o3.xyzr" one_edge_01 "gh-read -f xyzr" \
+	"($vlimit gh-neighbors)" "gh-cat -t edges"
+# a periodic cell with one particle far outside it (unwrapped): wrapped, found
+{ sed -n 1,9p "$T/per.dump"; sed -n '10,$p' "$T/per.dump" | awk -v L="$L" '{ if (NR == 1) $3 = sprintf("%.17g", $3 + 1e6 * L); print }'; } > "$T/perfar.dump"
+nb_count() { awk '/^# neighbors/{for(i=1;i<=NF;i++) if($i ~ /^contacts=/) print $i}' "$1"; }
+gh-cat -m < "$T/pr.gh" | nb_count /dev/stdin > "$T/pc.ref"
+same_contacts() { why="contacts $(nb_count "$1"), want $(cat "$T/pc.ref")"; [ "$(nb_count "$1")" = "$(cat "$T/pc.ref")" ]; }
+either "2: periodic cell, one particle 1e6 cells away: same contacts" "$T/perfar.dump" same_contacts \
+	"gh-read" "gh-neighbors" "gh-cat -m"
+
+# ============================================================================
+# 3. the models need k_s > k_f: refused with a message naming the range
+K='k_s > k_f\|k_s.*k_f\|solid\.k.*gas'
+for s in "--set solid.k=0.02" "--set solid.k=0.025" "--set gas=helium --set solid.k=0.1" \
+	"--set gas=custom --set gas.k=5" "--set solid.k=0.03 --set temperature=500"; do
+	refused "3: gh-resist $s: refused, names k_s > k_f" "1 2" "$K" "$T/n.gh" "gh-resist $s"
+done
+printf 'solid.k = 0.02\n' > "$T/lowk.scene"
+refused "3: a scene file with solid.k below the gas" "1 2" "$K" "$T/n.gh" "gh-resist -s $T/lowk.scene"
+positive_k() { why="want 0 < k_x < 1e308"; k=$(col "$1" k_eff); finite "$1" && close "$k" 1 1e300 && awk -v k="$k" 'BEGIN{exit !(k > 0)}'; }
+accepted "3: vacuum has no k_f: solid.k = 0.02 is fine" "$T/n.gh" positive_k \
+	"gh-resist --set gas=vacuum --set solid.k=0.02" "gh-solve -x"
+
+# ============================================================================
+# 4. no nan or inf with exit 0: k_eff does not depend on the temperatures
+kx=$(col "$T/k.ref" k_eff 1)
+same_kx() { k=$(col "$1" k_eff); why="k_x $k, want $kx"; finite "$1" && close "$k" "$kx" 1e-9; }
+for opt in "--gradient 1e-15" "--tin 1e308 --tout -1e308" "--tin 1e300 --tout 0" \
+	"--tin 1e-300 --tout 0" "--gradient 1e300" "--tin 293 --tout 292.99999999999" ; do
+	either "4: gh-solve -x $opt: refused, or k_x unchanged" "$T/r.gh" same_kx "gh-solve -x $opt"
+	either "4: gh-solve -x --solver cg $opt" "$T/r.gh" finite "gh-solve -x --solver cg $opt"
+done
+either "4: gh-solve -x --temps --gradient 1e-15: no nan in T or q" "$T/r.gh" finite \
+	"gh-solve -x --temps --gradient 1e-15 -o /dev/null" "gh-cat"
+# sizes: the packing scaled by 2^-70 (radii 2e-25 m) and 2^70 (1e21 m) has the
+# same k (every R scales as 1/size) and R times 2^-+70 exactly
+scale() {  # FACTOR: scale x y z r of the tsv view
+	awk -F'\t' -v f="$1" 'BEGIN{OFS="\t"} /^# table/{p = ($0 ~ /^# table particles$/); h = 0; print; next}
+	/^#/{print; next} p && !h {h = 1; for (i = 1; i <= NF; i++) if ($i ~ /^(x|y|z|r)$/) s[i] = 1; print; next}
+	p {for (i in s) $i = sprintf("%.17g", $i * f); print; next} {print}'
+}
+gh-cat < "$T/s.gh" | grep -v '^# domain' | scale 8.4703294725430034e-22 > "$T/tiny.tsv"   # 2^-70
+gh-cat < "$T/s.gh" | grep -v '^# domain' | scale 1180591620717411303424 > "$T/huge.tsv"   # 2^70
+V="--set effects=-rarefaction,-radiation"
+$TO gh-resist $V < "$T/n.gh" | $TO gh-solve -a > "$T/kv.ref"
+$TO gh-resist $V < "$T/n.gh" | $TO gh-directed -a > "$T/Rv.ref"
+same_k3() { same_col "$1" "$T/kv.ref" k_eff 1e-9; }
+for sz in tiny huge; do
+	either "4: the packing scaled ($sz): k_eff of x, y, z unchanged" "$T/$sz.tsv" same_k3 \
+		"gh-read -f tsv" "gh-neighbors" "gh-resist $V" "gh-solve -a"
+	either "4: the packing scaled ($sz): CG gives the same k" "$T/$sz.tsv" same_k3 \
+		"gh-read -f tsv" "gh-neighbors" "gh-resist $V" "gh-solve -a --solver cg --tol 1e-12"
+	either "4: the packing scaled ($sz): gh-stats without nan" "$T/$sz.tsv" finite \
+		"gh-read -f tsv" "gh-neighbors" "gh-resist $V" "gh-stats --sample --coord --fabric --bounds"
+	either "4: the packing scaled ($sz): gh-solve --tensor without nan" "$T/$sz.tsv" finite \
+		"gh-read -f tsv" "gh-neighbors" "gh-resist $V" "gh-solve --tensor"
+done
+scaledR() { awk -F'\t' -v f="$2" 'NR==1{for(i=1;i<=NF;i++) if($i=="R") k=i; print "R"; next}{printf "%.17g\n", $k * f}' "$1"; }
+scaledR "$T/Rv.ref" 1180591620717411303424 > "$T/Rtiny.ref"
+R_tiny() { scaledR "$1" 1 > "$T/Rg"; same_col "$T/Rg" "$T/Rtiny.ref" R 1e-9; }
+either "4: the packing scaled by 2^-70: R scaled by 2^70" "$T/tiny.tsv" R_tiny \
+	"gh-read -f tsv" "gh-neighbors" "gh-resist $V" "gh-directed -a"
+# degenerate samples: one sphere, two coincident spheres, a single row
+printf '0 0 0 1\n' > "$T/one.xyzr"
+printf '0 0 0 1\n0 0 0 1\n' > "$T/coinc.xyzr"
+for f in one coinc; do
+	for tool in "gh-solve -a" "gh-solve -a --solver cg" "gh-directed -a" "gh-solve --tensor" "gh-stats --sample --coord --fabric"; do
+		chk=finite; case $tool in gh-directed*) chk=no_nan ;; esac
+		either "4: $tool on the $f-sphere sample: refused or finite" "$T/$f.xyzr" $chk \
+			"gh-read -f xyzr" "gh-neighbors" "gh-resist" "$tool"
+	done
+done
+
+# ============================================================================
+# 5. unwrapped periodic coordinates (xu yu zu) give what the wrapped ones give
+python3 - "$T/per.dump" "$T/peru.dump" <<'EOF'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+L = float(lines[5].split()[1]) - float(lines[5].split()[0])
+out = lines[:8] + ["ITEM: ATOMS id type xu yu zu radius"]
+for l in lines[9:]:
+    if not l.strip():
+        continue
+    f = l.split()
+    i = int(f[0])
+    sx, sy, sz = (i % 3 == 0) * 1 - (i % 11 == 0) * 2, (i % 7 == 0) * 3, -(i % 5 == 0) * 2
+    out.append("%s %s %r %r %r %s" % (f[0], f[1], float(f[2]) + sx * L, float(f[3]) + sy * L,
+                                       float(f[4]) + sz * L, f[5]))
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+EOF
+sameR() { same_col "$1" "$T/pR.ref" R 1e-9; }
+samepk() { same_col "$1" "$T/pk.ref" k_eff 1e-9; }
+either "5: gh-directed -a on unwrapped xu yu zu: the wrapped R" "$T/peru.dump" sameR \
+	"gh-read" "gh-neighbors" "gh-resist" "gh-directed -a"
+sameRall() { same_col "$1" "$T/pRall.ref" R 1e-9; }
+$TO gh-directed -a --mode all < "$T/pr.gh" > "$T/pRall.ref"
+either "5: gh-directed -a --mode all on unwrapped: the wrapped R" "$T/peru.dump" sameRall \
+	"gh-read" "gh-neighbors" "gh-resist" "gh-directed -a --mode all"
+either "5: gh-solve -a on unwrapped: the wrapped k" "$T/peru.dump" samepk \
+	"gh-read" "gh-neighbors" "gh-resist" "gh-solve -a"
+$TO gh-solve --tensor < "$T/pr.gh" > "$T/pK.ref"
+samepK() { same_col "$1" "$T/pK.ref" k_xx 1e-9 && same_col "$1" "$T/pK.ref" k_yz 1e-6; }
+either "5: gh-solve --tensor on unwrapped: the wrapped K" "$T/peru.dump" samepK \
+	"gh-read" "gh-neighbors" "gh-resist" "gh-solve --tensor"
+# the same particles shifted by a whole cell along one axis only
+for ax in 3 4 5; do
+	awk -v c=$ax -v L="$L" 'NR==9{print "ITEM: ATOMS id type xu yu zu radius"; next}
+		NR>9{$c = sprintf("%.17g", $c + L * ($1 % 2 ? 1 : -3))} {print}' "$T/per.dump" > "$T/peru1.dump"
+	either "5: unwrapped along axis $((ax - 2)) only: gh-directed gives the wrapped R" "$T/peru1.dump" sameR \
+		"gh-read" "gh-neighbors" "gh-resist" "gh-directed -a"
+done
+# the 27-sphere fuzz seed: every particle of it is unwrapped
+awk 'NR==9{print "ITEM: ATOMS id type x y z radius"; next} NR>9{for(c=3;c<=5;c++){v=$c; while(v<0) v+=3; while(v>=3) v-=3; $c=sprintf("%.6f", v)}} {print}' \
+	"$top/tests/fuzz/dump/unwrapped.dump" > "$T/w27.dump"
+$TO gh-read "$T/w27.dump" | $TO gh-neighbors | $TO gh-resist | $TO gh-directed -a > "$T/w27.ref"
+same27() { same_col "$1" "$T/w27.ref" R 1e-6; }
+either "5: the 27-sphere unwrapped seed: R of the wrapped cell" "$top/tests/fuzz/dump/unwrapped.dump" same27 \
+	"gh-read" "gh-neighbors" "gh-resist" "gh-directed -a"
+
+# ============================================================================
+# 6. scene lines of any length; line numbers right after a long line
+gh-cat -m < "$T/r.gh" | grep '^# scene' > "$T/scene.ref"
+same_scene() { why="scene differs from the default"; grep '^# scene' "$1" | cmp -s - "$T/scene.ref"; }
+for n in 1021 1022 1023 1024 5000 100000; do
+	python3 -c "print('# ' + 'x' * $n + ' solid.k = 100')" > "$T/long.scene"
+	accepted "6: a $n-char comment ending in 'solid.k = 100' is a comment" "$T/n.gh" same_scene \
+		"gh-resist -s $T/long.scene" "gh-cat -m"
+done
+python3 -c "print('# ' + 'x' * 5000); print('solid.k = 3'); print('bogus.key = 1')" > "$T/long2.scene"
+refused "6: after a 5000-char comment, the error is on line 3" 1 "long2.scene:3: .*bogus" "$T/n.gh" "gh-resist -s $T/long2.scene"
+python3 -c "print('gas = air   # ' + 'y' * 3000); print(); print('# z'); print('chi = abc')" > "$T/long3.scene"
+refused "6: after a 3000-char line, 'chi = abc' is on line 4" 1 "long3.scene:4:" "$T/n.gh" "gh-resist -s $T/long3.scene"
+python3 -c "print('solid.k = ' + '0' * 5000 + '3')" > "$T/long4.scene"
+accepted "6: a 5000-digit value is read whole" "$T/n.gh" same_scene "gh-resist -s $T/long4.scene" "gh-cat -m"
+python3 -c "print('k' * 4000 + ' = 3')" > "$T/long5.scene"
+refused "6: a 4000-char unknown key: one line, line 1" 1 "long5.scene:1:" "$T/n.gh" "gh-resist -s $T/long5.scene"
+python3 -c "import sys; sys.stdout.write('# ' + 'w' * 2000)" > "$T/long6.scene"
+accepted "6: a long last line without a newline" "$T/n.gh" same_scene "gh-resist -s $T/long6.scene" "gh-cat -m"
+for tool in gh-neighbors gh-stats; do
+	refused "6: $tool -s: the long-line error on line 3" 1 "long2.scene:3:" "$T/n.gh" "$tool -s $T/long2.scene"
+done
+# a NUL in a scene line is an error, not an empty line
+printf '\0bogus\n' > "$T/nul1.scene"
+printf 'solid.k = 3\n\0gas = vacuum\n' > "$T/nul2.scene"
+printf 'solid.k = 3\0 junk\n' > "$T/nul3.scene"
+refused "6: a scene line starting with NUL is refused (line 1)" 1 "nul1.scene:1" "$T/n.gh" "gh-resist -s $T/nul1.scene"
+refused "6: a NUL at the start of line 2 is refused (line 2)" 1 "nul2.scene:2" "$T/n.gh" "gh-resist -s $T/nul2.scene"
+refused "6: a NUL inside a value is refused" 1 "nul3.scene:1" "$T/n.gh" "gh-resist -s $T/nul3.scene"
+# the text readers: long comment lines, right line numbers after them
+python3 -c "print('# ' + 'c' * 5000); print('0 0 0 1'); print('1.9 0 0 1'); print('1 2 3')" > "$T/long.xyzr"
+refused "6: xyzr: the short row after a 5000-char comment is line 4" 1 "long.xyzr:4:" "$T/long.xyzr" "gh-read -f xyzr $T/long.xyzr"
+python3 -c "print('# ' + 'c' * 5000); print('0 0 0 1'); print('1.9 0 0 1')" > "$T/long2.xyzr"
+one_edge_01b() { one_edge_01 "$1"; }
+accepted "6: xyzr: a 5000-char comment is a comment" "$T/long2.xyzr" one_edge_01b "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
+{ gh-cat < "$T/s.gh" | sed -n 1,10p; printf '1\t1\t0\t0\t0\t1e-3'; python3 -c "print('\t' + '7' * 3000)"; } > "$T/long.tsv"
+refused "6: tsv: a 3000-char extra field is an error on its line" 1 "long.tsv:11:" "$T/long.tsv" "gh-read -f tsv $T/long.tsv"
+
+# ============================================================================
+# 7. a method that does not fit the frame is refused
+refused "7: --tensor --periodic on a walled frame" "1 2" "periodic" "$T/r.gh" "gh-solve --tensor --periodic"
+refused "7: --tensor --walls on a periodic frame" "1 2" "periodic\|walls" "$T/pr.gh" "gh-solve --tensor --walls"
+refused "7: -a --periodic on a walled frame" "1 2" "periodic" "$T/r.gh" "gh-solve -a --periodic"
+refused "7: -x --walls on a periodic frame (plates short-circuited)" "1 2" "periodic\|walls" "$T/pr.gh" "gh-solve -x --walls"
+refused "7: --tensor --periodic on a periodic dump searched with --periodic none" "1 2" "periodic" \
+	"$T/per.dump" "gh-read" "gh-neighbors --periodic none" "gh-resist" "gh-solve --tensor --periodic"
+refused "7: gh-solve on a partially periodic frame (a control)" 1 "periodic" \
+	"$T/per.dump" "gh-read" "gh-neighbors --periodic xy" "gh-resist" "gh-solve -a"
+
+# ============================================================================
+# 8. settings out of range
+for s in "chi=2" "chi=1.0000001" "chi=0" "chi=-1" "chi=inf" "emissivity=1.5" "emissivity=-0.5" \
+	"emissivity=nan" "cutoff=-1" "gas.accommodation=0" "gas.accommodation=1.5" "solid.k=0" "temperature=0"; do
+	refused "8: gh-resist --set $s: usage error" 2 "$(echo "$s" | cut -d= -f1)" "$T/n.gh" "gh-resist --set $s"
+done
+printf 'chi = 1.5\n' > "$T/chi.scene"
+refused "8: chi = 1.5 in a scene file: FILE:LINE" 1 "chi.scene:1:" "$T/n.gh" "gh-resist -s $T/chi.scene"
+accepted "8: chi = 1 is in range" "$T/n.gh" positive_k "gh-resist --set chi=1" "gh-solve -x"
+accepted "8: emissivity = 1 is in range" "$T/n.gh" positive_k "gh-resist --set emissivity=1 --set effects=radiation" "gh-solve -x"
+either "8: chi = 1e-300: refused, or a finite positive k (never a silent empty network)" "$T/n.gh" positive_k \
+	"gh-resist --set chi=1e-300" "gh-solve -x"
+for s in "gas.pressure=1e-300" "temperature=1e300" "temperature=1e-300" "young.sim=1e-300 --set young.real=1e300"; do
+	either "8: --set $s: refused, or a finite positive k" "$T/n.gh" positive_k "gh-resist --set $s" "gh-solve -x"
+done
+# plates that fix every particle
+for b in "layer:1" "touch:1e6" "layer:0.02"; do
+	refused "8: gh-solve -x --boundary $b (every particle on a plate)" "1 2" "" "$T/r.gh" "gh-solve -x --boundary $b"
+	refused "8: gh-directed -x --boundary $b" "1 2" "" "$T/r.gh" "gh-directed -x --boundary $b"
+	refused "8: gh-solve --tensor --boundary $b" "1 2" "" "$T/r.gh" "gh-solve --tensor --boundary $b"
+done
+lower_k() { k=$(col "$1" k_eff); why="k_x $k: above k_s = 3"; finite "$1" && awk -v k="$k" 'BEGIN{exit !(k > 0 && k < 3)}'; }
+accepted "8: --boundary layer:0 is a plate of one particle" "$T/r.gh" lower_k "gh-solve -x --boundary layer:0"
+for m in -5 nan -1e-300 abc; do
+	refused "8: gh-solve --mem-limit $m" 2 "mem-limit" "$T/r.gh" "gh-solve -x --mem-limit $m"
+done
+refused "8: --mem-limit 1: stops and suggests --solver cg (a control)" 1 "solver cg" "$T/r.gh" "gh-solve -x --mem-limit 1"
+for t in "--tol 1" "--tol 2" "--tol -1" "--tol nan" "--maxit 0" "--maxit -3"; do
+	refused "8: gh-solve --solver cg $t" 2 "tol\|maxit" "$T/r.gh" "gh-solve -x --solver cg $t"
+done
+# CG stopped unconverged warns on stderr (the row is still printed)
+$TO gh-solve -x --solver cg --maxit 3 < "$T/r.gh" > "$T/cg.out" 2> "$T/cg.err"; rc=$?
+if [ $rc -eq 0 ] && grep -qi "converge\|maxit\|residual" "$T/cg.err" && [ "$(wc -l < "$T/cg.err")" -ge 1 ]; then
+	ok "8: CG stopped by --maxit 3 warns on stderr"
+else fail "8: CG stopped by --maxit 3 warns on stderr" "exit $rc, stderr '$(_why "$T/cg.err")'"; fi
+for a in "-a" "--tensor"; do
+	$TO gh-solve $a --solver cg --maxit 2 < "$T/r.gh" > "$T/cg.out" 2> "$T/cg.err"; rc=$?
+	if [ $rc -eq 0 ] && grep -qi "converge\|maxit\|residual" "$T/cg.err"; then ok "8: gh-solve $a: CG stopped by --maxit 2 warns"
+	else fail "8: gh-solve $a: CG stopped by --maxit 2 warns" "exit $rc, stderr '$(_why "$T/cg.err")'"; fi
+done
+$TO gh-solve -a --solver cg < "$T/r.gh" > "$T/cg.out" 2> "$T/cg.err"
+[ ! -s "$T/cg.err" ] && ok "8: converged CG says nothing (a control)" || fail "8: converged CG says nothing" "$(_why "$T/cg.err")"
+
+# ============================================================================
+# 9. the smaller ones
+for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk; do
+	for o in -h -V; do
+		$TO $t $o > /dev/full 2> "$T/err"; rc=$?
+		[ $rc -ne 0 ] && [ $rc -ne 124 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && ok "9: $t $o > /dev/full fails with a message" \
+			|| fail "9: $t $o > /dev/full fails with a message" "exit $rc, $(wc -l < "$T/err") lines"
+	done
+done
+# --set and -s win over the frame's scene metadata in gh-stats --bounds
+ks10() { k=$(col "$1" k_s); why="k_s $k, want 10"; [ "$k" = 10 ]; }
+accepted "9: gh-stats --bounds --set solid.k=10 on a frame with a scene" "$T/r.gh" ks10 "gh-stats --bounds --set solid.k=10"
+printf 'solid.k = 10\n' > "$T/k10.scene"
+accepted "9: gh-stats --bounds -s (solid.k = 10) on a frame with a scene" "$T/r.gh" ks10 "gh-stats --bounds -s $T/k10.scene"
+kf05() { k=$(col "$1" k_f); why="k_f $k, want 0.05"; [ "$k" = 0.050000000000000003 ] || [ "$k" = 0.05 ]; }
+accepted "9: gh-stats --bounds --set gas.k on a frame with a scene" "$T/r.gh" kf05 "gh-stats --bounds --set gas=custom --set gas.k=0.05"
+gh-cat < "$T/r.gh" | sed 's/^# scene = solid.k=3 /# scene = solid.k=nan /' > "$T/snan.tsv"
+either "9: gh-stats --bounds with solid.k=nan in the frame's scene: no nan" "$T/snan.tsv" finite "gh-read -f tsv" "gh-stats --bounds"
+# a frame selection that selects nothing says so
+for sel in "--from 99999999" "--to -5" "--from 5 --to 4" "--from 1 --to 2" "--last --from 99999999" "--first --to 3"; do
+	refused "9: gh-read $sel selects nothing: says so" 1 "frame\|select" "$T/empty" "gh-read $sel $k0"
+done
+# a missing column names the frame (and the stage to run)
+for tool in "gh-solve -x" "gh-directed -x" "gh-solve --tensor" "gh-solve -a --solver cg"; do
+	refused "9: $tool without R names the frame" 1 "frame 0" "$T/n.gh" "$tool"
+done
+{ gh-cat < "$T/r.gh"; gh-cat < "$T/n.gh" | sed 's/^# frame 0/# frame 1/'; } | $TO gh-read -f tsv > "$T/mixed.gh"
+$TO gh-solve -x < "$T/mixed.gh" > "$T/out" 2> "$T/err"; rc=$?
+[ $rc -eq 1 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q "frame 1" "$T/err" && ok "9: the second frame lacks R: the message names frame 1" \
+	|| fail "9: the second frame lacks R: the message names frame 1" "exit $rc: $(_why "$T/err")"
+# NUMBER OF ATOMS far above the rows: FILE:LINE, not "out of memory"
+for na in 1e9 1000000000 100000000000 1000000000000000 9223372036854775807 4294967297; do
+	printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%s\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0 0 0 0.5\n2 1 1 0 0 0.5\n' $na > "$T/big.dump"
+	refused "9: NUMBER OF ATOMS $na with 2 rows: FILE:LINE" 1 "big.dump:[0-9]" "$T/empty" "gh-read $T/big.dump"
+	gzip -c "$T/big.dump" > "$T/bigz.dump.gz"
+	refused "9: gzip, NUMBER OF ATOMS $na with 2 rows: FILE:LINE" 1 "bigz.dump.gz:[0-9]" "$T/empty" \
+		"($vlimit gh-read $T/bigz.dump.gz)"
+done
+# domain metadata that is not a box
+for dom in "0 nan 0 0.00605085 0 0.00605085" "0 inf 0 0.00605085 0 0.00605085" \
+	"0.00605085 0 0 0.00605085 0 0.00605085" "0 0 0 0.00605085 0 0.00605085" "0 0.00605085 0 0.00605085" \
+	"0 0.00605085 0 0.00605085 0 -inf"; do
+	gh-cat < "$T/pr.gh" | sed "s/^# domain = .*/# domain = $dom/" > "$T/dom.tsv"
+	for tool in "gh-solve -a" "gh-solve --tensor" "gh-directed -a"; do
+		refused "9: $tool, domain '$dom': refused" "1 2" "domain" "$T/dom.tsv" "gh-read -f tsv" "$tool"
+	done
+	gh-cat < "$T/s.gh" | sed "s/^# domain = .*/# domain = $dom/" > "$T/dom.tsv"
+	refused "9: gh-neighbors --periodic x, domain '$dom': refused" "1 2" "domain\|box" "$T/dom.tsv" "gh-read -f tsv" "gh-neighbors --periodic x"
+done
+# porosity of coincident and nested spheres: the union of the spheres
+por() { col "$1" porosity; }
+por_one() { p=$(por "$1"); why="porosity $p, want 1 - pi/6 = 0.47640 (one sphere in its box)"; close "$p" 0.47640122440170061 1e-9; }
+for s in "0 0 0 1|0 0 0 1" "0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1" \
+	"0 0 0 1|0.1 0 0 0.5" "0 0 0 1|0.1 0 0 0.5|0 -0.2 0.1 0.3|0 0 0 1e-3"; do
+	echo "$s" | tr '|' '\n' > "$T/c.xyzr"
+	either "9: porosity of ($s): the one big sphere's, 0.4764" "$T/c.xyzr" por_one \
+		"gh-read -f xyzr" "gh-neighbors" "gh-stats --sample"
+done
+por_range() { p=$(por "$1"); finite "$1" && why="porosity $p outside [0, 1]" && awk -v p="$p" 'BEGIN{exit !(p >= 0 && p <= 1)}'; }
+python3 -c "
+for i in range(200): print(0.001 * (i % 7), 0.001 * (i % 3), 0, 1)" > "$T/c.xyzr"
+either "9: porosity of 200 nearly coincident spheres is in [0, 1]" "$T/c.xyzr" por_range "gh-read -f xyzr" "gh-neighbors" "gh-stats --sample"
+
+# ============================================================================
+# the fuzzer's hangs (tests/fuzz/hangs/, minimised): every tool ends, in 20 s,
+# with 0 or an error message; never a signal, a sanitizer report or a timeout
+for f in "$top"/tests/fuzz/hangs/*; do
+	[ -f "$f" ] || continue
+	case $f in *.gh) cmds="gh-cat|gh-neighbors|gh-resist|gh-solve -a|gh-directed -a|gh-stats --all" ;;
+	*) cmds="gh-read" ;; esac
+	bad=
+	echo "$cmds" | tr '|' '\n' > "$T/cmds"
+	while read -r c; do
+		if [ "$c" = gh-read ]; then $TO sh -c "$vlimit gh-read $f" > /dev/null 2> "$T/err" < /dev/null; rc=$?
+		else $TO sh -c "$vlimit $c" < "$f" > /dev/null 2> "$T/err"; rc=$?; fi
+		if [ $rc -gt 1 ] || grep -q "Sanitizer\|runtime error" "$T/err"; then bad="$c: exit $rc $(_why "$T/err")"; break; fi
+	done < "$T/cmds"
+	[ -z "$bad" ] && ok "fuzz hang $(basename "$f"): every tool ends" || fail "fuzz hang $(basename "$f")" "$bad"
+done
