@@ -96,6 +96,16 @@ d=$(gh-read "$L/pack_208911.vtu" 2>/dev/null | gh-cat -m | grep '^# domain')
 [ "$d" = "$(gh-read "$L/pack.dump" | gh-cat -m | grep '^# domain')" ] \
 	&& ok "domain from NAME_boundingBox_STEP.vtr" || fail "domain from the .vtr companion" "$d"
 
+# LIGGGHTS's other names: step*.vtk -> stepboundingBox_STEP.vtk, and a name
+# without * -> NAME_boundingBox.vtr
+dd=$(gh-read "$L/pack.dump" | gh-cat -m | grep '^# domain')
+m=$(gh-read "$L/step208911.vtk" 2>/dev/null | gh-cat -m | grep '^# domain\|^# timestep' | tr '\n' ' ')
+[ "$m" = "# timestep = 208911 $dd " ] && ok "step*.vtk: stepboundingBox_STEP.vtk and the step" \
+	|| fail "step*.vtk naming" "$m"
+m=$(gh-read "$L/nostep.vtp" 2>/dev/null | gh-cat -m | grep '^# domain\|^# timestep' | tr '\n' ' ')
+[ "$m" = "# timestep = 0 $dd " ] && ok "nostep.vtp: nostep_boundingBox.vtr, timestep 0" \
+	|| fail "nostep.vtp naming" "$m"
+
 # no companion: no domain; the timestep from the name
 cp "$H/vtp_binary_zlib_208911.vtp" "$T/run_000420.vtp"
 gh-read "$T/run_000420.vtp" | gh-cat -m > "$T/m"

@@ -67,6 +67,10 @@ dump            d5 all custom/vtk 1 pack_*.vtu id type x y z radius mass
 dump_modify     d5 sort id
 dump            d6 all custom/vtk 1 packb64_*.vtp id type x y z radius mass
 dump_modify     d6 sort id binary yes
+dump            d7 all custom/vtk 1 step*.vtk id type x y z radius mass
+dump_modify     d7 sort id binary yes
+dump            d8 all custom/vtk 1 nostep.vtp id type x y z radius mass
+dump_modify     d8 sort id binary yes
 run             0
 IN
 cd "$out"
