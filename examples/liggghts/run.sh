@@ -66,7 +66,7 @@ hold() {
 prep() {
 	stage "$1" prep prepA.in "" -var N $2 -var Lx $3 -var Ly $4 -var Lz $5 -var zf $6 \
 		-var mu $7 -var mur $8 -var phistop $9 -var seedset ${10} -var vA 0.2 -var pstop 1e4 || return 1
-	hold "$1" prepB "$1/prep.restart" 0.010 save ${11} ${11} ${11} 0.2 $7 $8 || return 1
+	hold "$1" prepB "$1/prep.restart" 0.005 save ${11} ${11} ${11} 0.2 $7 $8 || return 1
 	hold "$1" s0 "$1/prepB.restart" 0.003 checkpoint ${11} ${11} ${11} 0.2 ${12} 0
 }
 # path NAME RATIO: nine stress steps of sigma_z (100 to 1500 kPa), sigma_x =
@@ -161,7 +161,7 @@ statefiles() {  # the committed state files of JOB
 commit() {  # commit FILES... (ours only), retrying while another commit runs
 	[ "${COMMIT:-0}" = 1 ] || return 0
 	for i in 1 2 3 4 5 6 7 8 9 10; do
-		(cd "$here/.." && git add -- "$@" && git commit -q -m "$MSG" -- "$@") >> "$D/git.log" 2>&1 && return 0
+		(cd "$here/../.." && git add -- "$@" && git commit -q -m "$MSG" -- "$@") >> "$D/git.log" 2>&1 && return 0
 		sleep 7
 	done
 	log "commit failed: $*"
