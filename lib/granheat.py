@@ -138,7 +138,12 @@ class _Reader:
     def frame(self):
         self.table = None
         self.crc = 0
-        sig = self.fp.read(len(MAGIC))
+        sig = b""
+        while len(sig) < len(MAGIC):    # a raw pipe may return less
+            b = self.fp.read(len(MAGIC) - len(sig))
+            if not b:
+                break
+            sig += b
         if not sig:
             return None
         if sig != MAGIC:
