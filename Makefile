@@ -1,4 +1,10 @@
 # granheat -- plain POSIX make.  `make`, `make test`, `make demo`, `make install`.
+#
+# A tool is tools/NAME.c, listed in TOOLS (and in CHOLMOD_TOOLS if it
+# solves); a library file is lib/NAME.c, listed in LIBSRC.  The rules of
+# the build directory $(B) are written from these lists into $(B)/rules.mk
+# (every object with the headers its source includes), so `make` rebuilds
+# what changed and nothing else.
 .POSIX:
 
 PREFIX = /usr/local
@@ -18,28 +24,52 @@ SS_CFLAGS = `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suit
 SS_LIBS = `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig`
 CFLAGS = -std=c11 -Wall -Wextra -pedantic $(OPT) $(SAN_$(SANITIZE))
 LDLIBS = -lz -lm
-GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib
+GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib -Itools
 
 TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk
-LIBSRC = lib/util.c lib/stream.c lib/dump.c lib/cells.c lib/physics.c \
-	lib/plates.c lib/solver.c lib/linalg.c
+CHOLMOD_TOOLS = gh-solve
+LIBSRC = lib/util.c lib/stream.c lib/meta.c lib/dump.c lib/cells.c lib/physics.c \
+	lib/plates.c lib/network.c lib/conduct.c lib/directed.c lib/solver.c \
+	lib/linalg.c
+TOOLSRC = tools/tool.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1
 MAN5 = man/gh-format.5 man/gh-scene.5
+MAN7 = man/gh-physics.7
 
 all: tools
 
-tools: $(LIBSRC) lib/gh.h
+# the rules of $(B), from the lists above; remade when this file changes
+tools: $(B)/rules.mk
+	@$(MAKE) -s -f $(B)/rules.mk B="$(B)" CC="$(CC)" GH_CFLAGS="$(GH_CFLAGS)" \
+	  SS_LIBS="$(SS_LIBS)" LDLIBS="$(LDLIBS)" all
+
+$(B)/rules.mk: Makefile $(LIBSRC) $(TOOLSRC)
 	@mkdir -p $(B)
-	@for f in $(LIBSRC); do o=$(B)/`basename $$f .c`.o; \
-	  if [ ! -f $$o ] || [ $$f -nt $$o ] || [ lib/gh.h -nt $$o ]; then \
-	    echo "$(CC) -c $$f"; $(CC) $(GH_CFLAGS) -c $$f -o $$o || exit 1; fi; done
-	@ar rcs $(B)/libgh.a $(B)/util.o $(B)/stream.o $(B)/dump.o $(B)/cells.o \
-	  $(B)/physics.o $(B)/plates.o $(B)/solver.o $(B)/linalg.o
-	@for t in $(TOOLS); do \
-	  if [ ! -f $(B)/$$t ] || [ tools/$$t.c -nt $(B)/$$t ] || [ $(B)/libgh.a -nt $(B)/$$t ]; then \
-	    echo "$(CC) tools/$$t.c"; ss=""; [ $$t = gh-solve ] && ss="$(SS_LIBS)"; \
-	    $(CC) $(GH_CFLAGS) tools/$$t.c $(B)/libgh.a $$ss $(LDLIBS) -o $(B)/$$t || exit 1; fi; done
+	@{ echo '# written by make from the Makefile: do not edit'; \
+	  echo '.POSIX:'; \
+	  printf 'all:'; for t in $(TOOLS); do printf ' $$(B)/%s' $$t; done; echo; \
+	  objs=""; \
+	  for f in $(LIBSRC) $(TOOLSRC); do \
+	    o=$(B)/`basename $$f .c`.o; \
+	    case $$f in lib/*) objs="$$objs $$o" ;; esac; \
+	    h=`sed -n 's/^#include "\(.*\)".*/\1/p' $$f | while read i; do \
+	      for d in lib tools; do [ -f $$d/$$i ] && echo $$d/$$i; done; done | sort -u | tr '\n' ' '`; \
+	    echo "$$o: $$f $$h"; \
+	    echo "	@echo cc -c $$f; \$$(CC) \$$(GH_CFLAGS) -c $$f -o $$o"; \
+	  done; \
+	  echo "$(B)/libgh.a:$$objs"; \
+	  echo "	@rm -f \$$@; ar rcs \$$@$$objs"; \
+	  for t in $(TOOLS); do \
+	    h=`sed -n 's/^#include "\(.*\)".*/\1/p' tools/$$t.c | while read i; do \
+	      for d in lib tools; do [ -f $$d/$$i ] && echo $$d/$$i; done; done | sort -u | tr '\n' ' '`; \
+	    ss=""; for c in $(CHOLMOD_TOOLS); do [ $$c = $$t ] && ss=' $$(SS_LIBS)'; done; \
+	    echo "$(B)/$$t: tools/$$t.c $(B)/tool.o $(B)/libgh.a $$h"; \
+	    echo "	@echo cc tools/$$t.c; \$$(CC) \$$(GH_CFLAGS) tools/$$t.c $(B)/tool.o $(B)/libgh.a$$ss \$$(LDLIBS) -o \$$@"; \
+	  done; \
+	  echo "$(B)/unit: tests/unit.c $(B)/tool.o $(B)/libgh.a lib/gh.h tools/tool.h"; \
+	  echo "	@\$$(CC) \$$(GH_CFLAGS) tests/unit.c $(B)/tool.o $(B)/libgh.a \$$(SS_LIBS) \$$(LDLIBS) -o \$$@"; \
+	} > $(B)/rules.mk
 
 # Install the build dependencies on Debian when their headers are missing;
 # OpenBLAS (CHOLMOD's supernodal kernels) when no optimised BLAS is there.
@@ -56,7 +86,8 @@ deps:
 
 test: deps
 	@$(MAKE) tools SANITIZE=$(SANITIZE)
-	@$(CC) $(GH_CFLAGS) tests/unit.c $(B)/libgh.a $(SS_LIBS) $(LDLIBS) -o $(B)/unit
+	@$(MAKE) -s -f $(B)/rules.mk B="$(B)" CC="$(CC)" GH_CFLAGS="$(GH_CFLAGS)" \
+	  SS_LIBS="$(SS_LIBS)" LDLIBS="$(LDLIBS)" $(B)/unit
 	@sh tests/run.sh $(B)
 
 test-san:
@@ -80,13 +111,18 @@ fuzz:
 	@sh tests/fuzz/run.sh
 
 install: tools
-	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 \
+	  $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(MANDIR)/man7
 	for t in $(TOOLS); do cp $(B)/$$t $(DESTDIR)$(PREFIX)/bin/; done
 	cp $(MAN1) $(DESTDIR)$(MANDIR)/man1/
 	cp $(MAN5) $(DESTDIR)$(MANDIR)/man5/
+	cp $(MAN7) $(DESTDIR)$(MANDIR)/man7/
 
 uninstall:
 	for t in $(TOOLS); do rm -f $(DESTDIR)$(PREFIX)/bin/$$t; done
+	for m in $(MAN1); do rm -f $(DESTDIR)$(MANDIR)/man1/`basename $$m`; done
+	for m in $(MAN5); do rm -f $(DESTDIR)$(MANDIR)/man5/`basename $$m`; done
+	for m in $(MAN7); do rm -f $(DESTDIR)$(MANDIR)/man7/`basename $$m`; done
 
 clean:
 	rm -rf build build-san build-fuzz

@@ -30,7 +30,7 @@ cells_of(const gh_cells *g, double x, double y, double z)
 	    g->n[0] + cell_index(g, 0, x);
 }
 
-void
+int
 cells_build(gh_cells *g, size_t np, const double *x, const double *y,
     const double *z, const double lo[3], const double hi[3],
     const int periodic[3], double cell)
@@ -41,7 +41,7 @@ cells_build(gh_cells *g, size_t np, const double *x, const double *y,
 
 	memset(g, 0, sizeof *g);
 	if (!(cell > 0) || !isfinite(cell))
-		eprintf("cell list: bad cell size %g", cell);
+		return gh_fail("cell list: bad cell size %g", cell);
 	/* no more cells than about twice the particles: memory stays O(N) */
 	for (a = 0; a < 3; a++)
 		total *= fmax(1, floor(fmax(hi[a] - lo[a], cell) / cell));
@@ -75,6 +75,7 @@ cells_build(gh_cells *g, size_t np, const double *x, const double *y,
 			g->idx[fill[cells_of(g, x[i], y[i], z[i])]++] = i;
 		free(fill);
 	}
+	return 0;
 }
 
 void

@@ -1,10 +1,11 @@
 /* Text readers: LIGGGHTS/LAMMPS dumps, plain xyzr columns, and the
  * toolkit's own tsv view.  gzip or plain, through zlib's gzopen.
- * Every error is "FILE:LINE: what is wrong" and exits 1 before the bad
- * frame is handed out. */
+ * Every error is "FILE:LINE: what is wrong" (gh_error()): gh_text_next
+ * returns -1 and hands out no part of the bad frame. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <setjmp.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,9 +25,44 @@ struct gh_text {
 	long frames;
 	double radius;          /* default radius for dumps without one */
 	long prow0;             /* tsv: line of the first particle row */
+	jmp_buf fail;           /* back to gh_text_next */
+	void *tmp[4];           /* blocks of the frame being read */
+	unsigned char **data;   /* tsv: the columns being read */
+	int ndata;
 };
 
+/* a block freed if the frame fails */
+static void *
+hold(gh_text *t, void *p)
+{
+	int k;
+
+	for (k = 0; k < 4; k++)
+		if (!t->tmp[k]) {
+			t->tmp[k] = p;
+			break;
+		}
+	return p;
+}
+
 static void
+unhold(gh_text *t, void *p)
+{
+	int k;
+
+	for (k = 0; k < 4; k++)
+		if (p && t->tmp[k] == p)
+			t->tmp[k] = NULL;
+}
+
+static void
+release(gh_text *t, void *p)
+{
+	unhold(t, p);
+	free(p);
+}
+
+static _Noreturn void
 terr(gh_text *t, const char *fmt, ...)
 {
 	char msg[512];
@@ -35,7 +71,28 @@ terr(gh_text *t, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	eprintf("%s:%ld: %s", t->name, t->lineno, msg);
+	gh_fail("%s:%ld: %s", t->name, t->lineno, msg);
+	longjmp(t->fail, 1);
+}
+
+static gh_table *
+table_add(gh_text *t, gh_frame *f, const char *name, size_t n)
+{
+	gh_table *p = gh_table_add(f, name, n);
+
+	if (!p)
+		terr(t, "%s", gh_error());
+	return p;
+}
+
+static void *
+col_add(gh_text *t, gh_table *p, const char *name, int type)
+{
+	void *d = gh_col_add(p, name, type);
+
+	if (!d)
+		terr(t, "%s", gh_error());
+	return d;
 }
 
 /* Next line into t->line; 0 at end of input.  Checks zlib's status, so a
@@ -92,24 +149,28 @@ gh_text_open(const char *path, int format)
 
 	t->name = strcmp(path, "-") ? path : "<stdin>";
 	t->gz = strcmp(path, "-") ? gzopen(path, "rb") : gzdopen(0, "rb");
-	if (!t->gz)
-		eprintf("%s: cannot open:", path);
+	if (!t->gz) {
+		gh_fail("%s: cannot open: %s", path, strerror(errno));
+		free(t);
+		return NULL;
+	}
 	gzbuffer(t->gz, 1 << 17);
 	t->format = format;
 	return t;
 }
 
-void
+int
 gh_text_close(gh_text *t)
 {
-	int rc = gzclose(t->gz);
+	int rc = gzclose(t->gz), st = 0;
 
 	if (rc != Z_OK && rc != Z_BUF_ERROR)
-		eprintf("%s: close failed (zlib error %d)", t->name, rc);
+		st = gh_fail("%s: close failed (zlib error %d)", t->name, rc);
 	if (rc == Z_BUF_ERROR)
-		eprintf("%s: truncated compressed data", t->name);
+		st = gh_fail("%s: truncated compressed data", t->name);
 	free(t->line);
 	free(t);
+	return st;
 }
 
 /* ---- small parsing helpers ------------------------------------------ */
@@ -252,6 +313,8 @@ check_particles(gh_text *t, gh_table *p, long line0)
 
 	if (!p->nrows)
 		terr(t, "a frame with no particles");
+	if (!r)
+		terr(t, "%s", gh_error());
 	for (i = 0; i < p->nrows; i++)
 		if (!(r[i] > 0)) {
 			t->lineno = line0 + (long)i;
@@ -259,7 +322,7 @@ check_particles(gh_text *t, gh_table *p, long line0)
 		}
 	if (!idc || idc->type != GH_I64 || p->nrows < 2)
 		return;
-	ord = ereallocarray(NULL, p->nrows, sizeof *ord);
+	ord = hold(t, ereallocarray(NULL, p->nrows, sizeof *ord));
 	for (i = 0; i < p->nrows; i++)
 		ord[i] = i;
 	id_key = idc->data;
@@ -268,10 +331,9 @@ check_particles(gh_text *t, gh_table *p, long line0)
 		if (id_key[ord[i]] == id_key[ord[i - 1]]) {
 			long long dup = id_key[ord[i]];
 			t->lineno = line0 + (long)ord[i];
-			free(ord);
 			terr(t, "duplicate particle id %lld", dup);
 		}
-	free(ord);
+	release(t, ord);
 }
 
 /* ---- LIGGGHTS / LAMMPS dump ------------------------------------------ */
@@ -298,7 +360,7 @@ need_line(gh_text *t, const char *what)
 static int
 dump_frame(gh_text *t, gh_frame *f)
 {
-	char *fld[4096], *s, bnd[64];
+	char *fld[4096], *s;
 	int nf, i, role[4096], scaled[3] = { 0 }, unwrapped = 0, have[8] = { 0 };
 	double box[6];
 	long long step, natoms;
@@ -376,25 +438,31 @@ dump_frame(gh_text *t, gh_frame *f)
 		    "(give gh-read --radius R)");
 
 	n = (size_t)natoms;
-	p = gh_table_add(f, "particles", n);
-	id = gh_col_add(p, "id", GH_I64);
-	type = gh_col_add(p, "type", GH_I32);
+	p = table_add(t, f, GH_PARTICLES, n);
+	id = col_add(t, p, "id", GH_I64);
+	type = col_add(t, p, "type", GH_I32);
 	for (i = 0; i < 3; i++)
-		xyz[i] = gh_col_add(p, i == 0 ? "x" : i == 1 ? "y" : "z", GH_F64);
-	r = gh_col_add(p, "r", GH_F64);
+		xyz[i] = col_add(t, p, gh_xyz_col[i], GH_F64);
+	r = col_add(t, p, "r", GH_F64);
 	for (i = 0; i < nf; i++) {
 		col[i] = NULL;
 		if (role[i] == C_OTHER) {
 			if (gh_col_get(p, fld[i]))
 				terr(t, "column '%s' clashes with a toolkit column", fld[i]);
-			col[i] = gh_col_add(p, fld[i], GH_F64);
+			col[i] = col_add(t, p, fld[i], GH_F64);
 		}
 	}
 	/* copy the names now: fld points into the line buffer */
 	{
-		char *names[4096];
+		char *names[4096], *nb;
+		size_t len = 0;
 		for (i = 0; i < nf; i++)
-			names[i] = estrdup(fld[i]);
+			len += strlen(fld[i]) + 1;
+		nb = hold(t, emalloc(len));
+		for (i = 0, len = 0; i < nf; i++) {
+			names[i] = strcpy(nb + len, fld[i]);
+			len += strlen(fld[i]) + 1;
+		}
 		line0 = t->lineno + 1;
 		for (k = 0; k < n; k++) {
 			s = need_line(t, "atom rows");
@@ -419,8 +487,7 @@ dump_frame(gh_text *t, gh_frame *f)
 			if (!have[C_TYPE]) type[k] = 1;
 			if (!have[C_R] && !have[C_D]) r[k] = t->radius;
 		}
-		for (i = 0; i < nf; i++)
-			free(names[i]);
+		release(t, nb);
 	}
 	if (next_line(t)) {
 		if (strncmp(t->line, "ITEM: TIMESTEP", 14) && !is_blank(t->line))
@@ -433,10 +500,11 @@ dump_frame(gh_text *t, gh_frame *f)
 				xyz[i][k] = box[2 * i] + xyz[i][k] * (box[2 * i + 1] - box[2 * i]);
 	check_particles(t, p, line0);
 	gh_meta_setf(f, "timestep", "%lld", step);
-	gh_meta_setf(f, "domain", "%.17g %.17g %.17g %.17g %.17g %.17g",
-	    box[0], box[1], box[2], box[3], box[4], box[5]);
-	snprintf(bnd, sizeof bnd, "%s %s %s", pairs[0], pairs[1], pairs[2]);
-	gh_meta_set(f, "boundary", bnd);
+	gh_meta_set_domain(f, box);
+	{
+		const char *flags[3] = { pairs[0], pairs[1], pairs[2] };
+		gh_meta_set_boundary(f, flags);
+	}
 	if (unwrapped)
 		gh_meta_set(f, "coordinates", "unwrapped");
 	return 1;
@@ -470,7 +538,8 @@ xyzr_frame(gh_text *t, gh_frame *f)
 			terr(t, "expected 4 columns: x y z r");
 		if (n == cap) {
 			cap = cap ? 2 * cap : 1024;
-			v = ereallocarray(v, cap, 4 * sizeof *v);
+			unhold(t, v);
+			v = hold(t, ereallocarray(v, cap, 4 * sizeof *v));
 		}
 		for (i = 0; i < 4; i++)
 			v[4 * n + i] = field_double(t, fld[i], i == 3 ? "r" : i == 0 ?
@@ -481,22 +550,24 @@ xyzr_frame(gh_text *t, gh_frame *f)
 	}
 	if (!n)
 		terr(t, "no particles");
-	p = gh_table_add(f, "particles", n);
-	id = gh_col_add(p, "id", GH_I64);
-	type = gh_col_add(p, "type", GH_I32);
-	c[0] = gh_col_add(p, "x", GH_F64);
-	c[1] = gh_col_add(p, "y", GH_F64);
-	c[2] = gh_col_add(p, "z", GH_F64);
-	c[3] = gh_col_add(p, "r", GH_F64);
+	p = table_add(t, f, GH_PARTICLES, n);
+	id = col_add(t, p, "id", GH_I64);
+	type = col_add(t, p, "type", GH_I32);
+	for (i = 0; i < 3; i++)
+		c[i] = col_add(t, p, gh_xyz_col[i], GH_F64);
+	c[3] = col_add(t, p, "r", GH_F64);
 	for (k = 0; k < n; k++) {
 		id[k] = (int64_t)k + 1;
 		type[k] = 1;
 		for (i = 0; i < 4; i++)
 			c[i][k] = v[4 * k + i];
 	}
-	free(v);
+	release(t, v);
 	gh_meta_set(f, "timestep", "0");
-	gh_meta_set(f, "boundary", "ff ff ff");
+	{
+		static const char *ff[3] = { "ff", "ff", "ff" };
+		gh_meta_set_boundary(f, ff);
+	}
 	return 1;
 }
 
@@ -529,14 +600,14 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 	if (!next_line(t))
 		terr(t, "table '%s': missing header line", name);
 	if (!strncmp(t->line, "# types", 7)) {
-		tline = estrdup(t->line + 7);
+		tline = hold(t, estrdup(t->line + 7));
 		ntypes = split(tline, types, 1024);
 		if (!next_line(t))
 			terr(t, "table '%s': missing header line", name);
 	}
 	if (t->line[0] == '#')
 		terr(t, "table '%s': expected a header line of column names", name);
-	tab = gh_table_add(f, name, 0);
+	tab = table_add(t, f, name, 0);
 	nf = split(t->line, fld, 1024);
 	if (nf < 1 || nf > 1024)
 		terr(t, "table '%s': bad header line", name);
@@ -548,14 +619,15 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 			terr(t, "table '%s': unknown column type '%s'", name, types[i]);
 		if (gh_col_get(tab, fld[i]))
 			terr(t, "table '%s': duplicate column '%s'", name, fld[i]);
-		gh_col_add(tab, fld[i], typ[i]);
+		col_add(t, tab, fld[i], typ[i]);
 	}
-	free(tline);
+	release(t, tline);
 	if (!strcmp(name, "particles"))
 		t->prow0 = t->lineno + 1;
-	data = emalloc(nf * sizeof *data);
+	data = t->data = emalloc(nf * sizeof *data);
 	for (i = 0; i < nf; i++)
 		data[i] = NULL;
+	t->ndata = nf;
 	while (next_line(t)) {
 		if (t->line[0] == '#') {
 			t->pushed = 1;
@@ -609,6 +681,8 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 		tab->cols[i].data = data[i] ? data[i] : emalloc(1);
 	}
 	free(data);
+	t->data = NULL;
+	t->ndata = 0;
 }
 
 static int
@@ -627,10 +701,10 @@ tsv_frame(gh_text *t, gh_frame *f)
 			}
 			started = 1;
 		} else if (!strncmp(t->line, "# table ", 8)) {
-			char *name = estrdup(skipws(t->line + 8));
+			char *name = hold(t, estrdup(skipws(t->line + 8)));
 			started = 1;
 			tsv_table(t, f, name);
-			free(name);
+			release(t, name);
 		} else if (tsv_meta_line(t->line, &key, &val)) {
 			started = 1;
 			gh_meta_set(f, key, val);
@@ -640,17 +714,30 @@ tsv_frame(gh_text *t, gh_frame *f)
 	}
 	if (!started)
 		return 0;
-	if (gh_table_get(f, "particles"))
-		check_particles(t, gh_table_get(f, "particles"), t->prow0);
+	if (gh_table_get(f, GH_PARTICLES))
+		check_particles(t, gh_table_get(f, GH_PARTICLES), t->prow0);
 	return 1;
 }
 
 int
 gh_text_next(gh_text *t, gh_frame *f)
 {
-	int ok;
+	int ok, k;
 
 	gh_frame_init(f);
+	if (setjmp(t->fail)) {      /* t is on the heap: defined here */
+		for (k = 0; k < 4; k++) {
+			free(t->tmp[k]);
+			t->tmp[k] = NULL;
+		}
+		for (k = 0; t->data && k < t->ndata; k++)
+			free(t->data[k]);
+		free(t->data);
+		t->data = NULL;
+		t->ndata = 0;
+		gh_frame_free(f);
+		return -1;
+	}
 	if (t->format == FMT_AUTO) {
 		while (next_line(t) && is_blank(t->line))
 			;

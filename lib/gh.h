@@ -1,13 +1,22 @@
 /* granheat: the shared library.  One header for all of lib/.
  *
- *   util.c     error helpers (eprintf), checked allocation, option parsing
- *   stream.c   the binary frame stream (man/gh-format.5): read, write, tables
- *   dump.c     text readers: LIGGGHTS/LAMMPS dumps, xyzr, the toolkit's tsv
- *   cells.c    cell list for neighbour search
- *   physics.c  scenes, effects, edge resistances, theoretical bounds
- *   plates.c   sample box and inlet/outlet particles of an axis
- *   solver.c   sparse SPD solver: CHOLMOD wrapper and preconditioned CG
- *   linalg.c   symmetric 3x3 eigen-decomposition
+ *   util.c      messages, checked allocation, number parsing, the last error
+ *   stream.c    the binary frame stream (man/gh-format.5): read, write, tables
+ *   meta.c      frame metadata: one encode/decode pair per key
+ *   dump.c      text readers: LIGGGHTS/LAMMPS dumps, xyzr, the toolkit's tsv
+ *   cells.c     cell list for neighbour search
+ *   network.c   the network of a frame: checked views, neighbour search,
+ *               union-find, the Dirichlet and periodic assembly
+ *   conduct.c   k_eff along an axis and the conductivity tensor (solves)
+ *   directed.c  the directed network: DAG, Dijkstra, paired forest, R
+ *   physics.c   scenes, effects, every formula (man/gh-physics.7)
+ *   plates.c    sample box and inlet/outlet particles of an axis
+ *   solver.c    sparse SPD solver: CHOLMOD wrapper and preconditioned CG
+ *   linalg.c    symmetric 3x3 eigen-decomposition
+ *
+ * Errors: functions that can fail on their input return a status (< 0
+ * failed, the message in gh_error()); nothing in lib/ exits, except the
+ * e* allocators when memory runs out.  Only tools decide to exit.
  */
 #ifndef GH_H
 #define GH_H
@@ -16,22 +25,25 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#define GH_VERSION "0.1.0"
+#define GH_VERSION "0.2.0"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
-/* ---- linalg.c ------------------------------------------------------- */
-/* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
-void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
-
 #endif
+
+/* ---- names of the stream's tables and columns ------------------------- */
+#define GH_PARTICLES "particles"
+#define GH_EDGES "edges"
+extern const char *const gh_xyz_col[3];    /* "x" "y" "z" */
+extern const char *const gh_normal_col[3]; /* "nx" "ny" "nz" */
 
 /* ---- util.c ---------------------------------------------------------- */
 extern const char *argv0;            /* program name for messages */
 void setprogname(const char *);
 _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */
-_Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
+int gh_fail(const char *fmt, ...);   /* set the last error; returns -1 */
+const char *gh_error(void);          /* the last error's message */
 void *emalloc(size_t n);
 void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */
 void *ecalloc(size_t n, size_t size);
@@ -39,14 +51,7 @@ void *ereallocarray(void *p, size_t n, size_t size);
 char *estrdup(const char *);
 int parse_double(const char *s, double *out); /* 1 ok, 0 not a finite number */
 int parse_long(const char *s, long *out);     /* 1 ok */
-double opt_double(const char *opt, const char *arg);
-long opt_long(const char *opt, const char *arg, long min);
-void std_options(int argc, char **argv, const char *usage); /* -h, -V */
-void close_stdout(void);             /* check stdout at exit */
 double now_seconds(void);            /* monotonic clock */
-void refuse_tty_stdout(void);        /* binary to a terminal: refuse */
-FILE *report_open(const char *path, int stream_on_stdout); /* -o FILE */
-void report_close(FILE *, const char *path);
 
 /* ---- stream.c -------------------------------------------------------- */
 enum gh_type { GH_F64 = 1, GH_F32 = 2, GH_I64 = 3, GH_I32 = 4, GH_U8 = 5 };
@@ -82,36 +87,62 @@ const char *gh_type_name(int type);
 int gh_type_parse(const char *s);    /* 0 if unknown */
 
 void gh_reader_open(gh_reader *, FILE *fp, const char *name);
-int gh_frame_read(gh_reader *, gh_frame *); /* 1 frame, 0 clean EOF; errors exit */
-void gh_frame_write(FILE *, const gh_frame *);
+/* 1 a frame, 0 clean end of input, -1 bad input (gh_error(); f freed) */
+int gh_frame_read(gh_reader *, gh_frame *);
+int gh_frame_write(FILE *, const gh_frame *);  /* 0, or -1 write error */
 void gh_frame_free(gh_frame *);
 void gh_frame_init(gh_frame *);
-/* the stage loop: process every frame of stdin, pass it on if asked */
-void gh_filter(void (*process)(gh_frame *, long), int pass_on, FILE *report);
+/* The stage loop: every frame of stdin to process(frame, number, ctx),
+ * written on to stdout when pass_on, the report flushed after each.
+ * Returns 0 at the end of input, process's status if it returned non-zero,
+ * -1 on bad input or a write error (gh_error()). */
+typedef int gh_process(gh_frame *, long frameno, void *ctx);
+int gh_filter(gh_process *, void *ctx, int pass_on, FILE *report);
 
 const char *gh_meta_get(const gh_frame *, const char *key);
 void gh_meta_set(gh_frame *, const char *key, const char *val);
 void gh_meta_setf(gh_frame *, const char *key, const char *fmt, ...);
 void gh_history_add(gh_frame *, const char *fmt, ...);
 
-gh_table *gh_table_get(gh_frame *, const char *name);
-gh_table *gh_table_need(gh_frame *, const char *name);  /* exits if absent */
+/* tables and columns; the lookups return NULL with gh_error() set */
+gh_table *gh_table_get(gh_frame *, const char *name);   /* NULL, no error */
+gh_table *gh_table_need(gh_frame *, const char *name);
 gh_table *gh_table_add(gh_frame *, const char *name, size_t nrows); /* replaces */
 void gh_table_remove(gh_frame *, const char *name);
 gh_col *gh_col_get(gh_table *, const char *name);
 void *gh_col_add(gh_table *, const char *name, int type); /* zeroed; replaces */
-double *gh_f64(gh_table *, const char *name);   /* exits if absent or not f64 */
+double *gh_f64(gh_table *, const char *name);   /* NULL if absent or not f64 */
 int32_t *gh_i32(gh_table *, const char *name);
 uint8_t *gh_u8(gh_table *, const char *name);
 double gh_col_value(const gh_col *, size_t row); /* any type as double */
 void gh_table_keep_rows(gh_table *, const unsigned char *keep); /* compact */
 
+/* ---- meta.c: metadata, one encode/decode pair per key ----------------- */
+/* "domain": the simulation box, xlo xhi ylo yhi zlo zhi.
+ * get: 1 present, 0 absent, -1 malformed */
+void gh_meta_set_domain(gh_frame *, const double d[6]);
+int gh_meta_domain(const gh_frame *, double d[6]);
+/* "boundary": the dump's boundary flags per axis, "pp ff fs" */
+void gh_meta_set_boundary(gh_frame *, const char *flags[3]);
+int gh_meta_boundary(const gh_frame *, int *periodic_mask); /* 1, 0, -1 */
+/* "neighbors": what gh-neighbors searched and found */
+typedef struct {
+	double cutoff;          /* near-contact cutoff searched, in r_ij */
+	int periodic;           /* axes searched periodic: bit a for axis a */
+	size_t contacts, near, skipped;
+} gh_nbinfo;
+void gh_meta_set_neighbors(gh_frame *, const gh_nbinfo *);
+int gh_meta_neighbors(const gh_frame *, gh_nbinfo *);   /* 1, 0, -1 */
+/* the frame's periodic axes (bit a): what gh-neighbors searched, else the
+ * dump's boundary flags, else none */
+int gh_frame_periodic(const gh_frame *);
+
 /* ---- dump.c ---------------------------------------------------------- */
 enum gh_format { FMT_AUTO, FMT_DUMP, FMT_XYZR, FMT_TSV };
 typedef struct gh_text gh_text;   /* an open text source, gzip or plain */
-gh_text *gh_text_open(const char *path, int format); /* "-" is stdin */
-int gh_text_next(gh_text *, gh_frame *);             /* 1 frame, 0 EOF */
-void gh_text_close(gh_text *);
+gh_text *gh_text_open(const char *path, int format); /* NULL: gh_error() */
+int gh_text_next(gh_text *, gh_frame *);  /* 1 frame, 0 end, -1 gh_error() */
+int gh_text_close(gh_text *);             /* 0, -1 gh_error() */
 void gh_text_set_radius(gh_text *, double r);
 
 /* ---- cells.c --------------------------------------------------------- */
@@ -124,9 +155,9 @@ typedef struct {
 	size_t *idx;            /* particle indices sorted by cell */
 } gh_cells;
 
-void cells_build(gh_cells *, size_t np, const double *x, const double *y,
+int cells_build(gh_cells *, size_t np, const double *x, const double *y,
     const double *z, const double lo[3], const double hi[3],
-    const int periodic[3], double cell);
+    const int periodic[3], double cell);     /* 0, -1 bad cell size */
 void cells_free(gh_cells *);
 size_t cells_of(const gh_cells *, double x, double y, double z);
 
@@ -161,18 +192,50 @@ typedef struct {          /* a scene resolved for one frame */
 } gh_physics;
 
 void scene_default(gh_scene *);
-void scene_load(gh_scene *, const char *path);       /* exits on error */
+int scene_load(gh_scene *, const char *path);   /* 0, -1 "path:line: ..." */
 int scene_set(gh_scene *, const char *key, const char *val, char *err, size_t errlen);
-void scene_resolve(const gh_scene *, double rmean, gh_physics *);
-void scene_describe(const gh_scene *, const gh_physics *, gh_frame *);
+int scene_resolve(const gh_scene *, double rmean, gh_physics *); /* 0, -1 */
 char *effects_string(int effects, char *buf, size_t len);
 int scene_wants_near(const gh_physics *);
+/* "scene", "effects", "effects.criteria": the scene travels in the stream.
+ * gh_meta_scene: 1 the frame's scene decoded into s, 0 none, -1 malformed */
+void gh_meta_set_scene(gh_frame *, const gh_scene *, const gh_physics *);
+void gh_meta_set_effects(gh_frame *, const gh_scene *, const gh_physics *);
+int gh_meta_scene(const gh_frame *, gh_scene *);
+/* A tool's scene options (-s FILE, --set key=value) in command-line order,
+ * applied on top of the frame's scene (or the defaults). */
+typedef struct {
+	int n;
+	char **key, **val;
+} gh_scene_args;
+int scene_args_set(gh_scene_args *, const char *key_eq_value); /* 0, -1 */
+int scene_args_load(gh_scene_args *, const char *path);         /* 0, -1 */
+void scene_args_free(gh_scene_args *);
+/* s := the frame's scene (or the defaults) with the args applied.  Returns
+ * 1 when the frame had a scene, 0 when not, -1 on error; *changed (if not
+ * NULL) gets the keys the args changed, "gas vacuum -> air, ...", or "" */
+int scene_for_frame(const gh_frame *, const gh_scene_args *, gh_scene *s,
+    char *changed, size_t len);
 
+/* one edge */
 double pair_rij(double ri, double rj);
 double contact_radius_geom(double d, double ri, double rj);
 double contact_radius(const gh_physics *, double d, double h, double ri, double rj);
 double resist_particle(const gh_physics *, double rn, double rij);
 double resist_middle(const gh_physics *, double h, double rc, double rij);
+
+/* the network's answers */
+double k_from_heat(double q, double area, double dT, double L);
+double heat_from_k(double k, double gradient, double area);
+double directed_edge_resistance(double R, double cos_axis);
+double resist_local(double sum_in_conductance);     /* rho of a node, Eq. 4 */
+double resist_parallel(double sum_conductance);     /* R of the resistors */
+
+/* the sample */
+double sphere_cap_volume(double r, double c);
+double lens_volume(double r1, double r2, double d);
+double z_mech(size_t np, size_t ncontacts, size_t n0, size_t n1);
+double fabric_anisotropy(double F[3][3]);
 
 double bound_series(double n, double ks, double kf);
 double bound_parallel(double n, double ks, double kf);
@@ -188,46 +251,217 @@ typedef struct {
 	int have_box;
 	double box[6];          /* xlo xhi ylo yhi zlo zhi */
 } gh_plates;
+#define GH_PLATES_DEFAULT { BND_TOUCH, 0.5, 0, { 0 } }
 
-void plates_option(gh_plates *, const char *opt, const char *arg);
 void sample_box(const gh_plates *, size_t np, double *const xyz[3],
     const double *r, double box[6]);
 /* role[i]: 1 inlet (high face), -1 outlet (low face), 0 free */
 void plates_roles(const gh_plates *, int axis, size_t np, double *const xyz[3],
     const double *r, const double box[6], signed char *role,
     size_t *nin, size_t *nout);
-int axis_parse(int c);     /* 'x' -> 0 */
-int axes_option(const char *arg, int axes[3]); /* -x -y -z -a -xz ... */
-int frame_periodic(gh_frame *); /* periodic axes, bit a for axis a */
-int frame_domain(gh_frame *, double d[6]); /* BOX BOUNDS; 1 if present */
+int axis_parse(int c);     /* 'x' -> 0, else -1 */
+int axes_parse(const char *s); /* "xz" -> mask 5, "none" -> 0, -1 bad */
 
-/* ---- solver.c -------------------------------------------------------- */
+/* ---- network.c ------------------------------------------------------- */
+enum { NET_EDGES = 1, NET_GEOM = 2, NET_R = 4, NET_KIND = 8, NET_NORMAL = 16 };
+typedef struct {          /* typed, checked view of a frame's tables */
+	size_t np, ne;
+	double *xyz[3], *r;     /* particles */
+	int32_t *i, *j;         /* edges (NET_EDGES): 0 <= i, j < np, i != j */
+	double *d, *h;          /* NET_GEOM: centre distance, gap */
+	double *n[3];           /* NET_NORMAL: unit normal i -> j */
+	double *R;              /* NET_R: positive and finite */
+	double *g;              /* NET_R: 1/R, owned by the view */
+	uint8_t *kind;          /* NET_KIND: 1 contact, 2 near */
+} gh_net;
+/* 0, or -1 with "edge K: ..." or the missing table/column in gh_error() */
+int gh_net_view(gh_frame *, int need, gh_net *);
+void gh_net_free(gh_net *);
+/* the porosity of a box (physics.c): edges with NET_GEOM take the lenses
+ * of the contacts off */
+double sample_porosity(const gh_net *, const double box[6]);
+
+/* neighbour search: every pair with gap h < cutoff r_ij (contacts h < 0),
+ * periodic axes by minimum image in [lo, hi); sorted by (i, j), i < j */
+typedef struct { int32_t i, j; double d, h, n[3]; } gh_pair;
+typedef struct { gh_pair *e; size_t n, cap, skipped; } gh_pairs;
+int gh_neighbors(size_t np, double *const xyz[3], const double *r,
+    const double lo[3], const double hi[3], const int periodic[3],
+    double cutoff, gh_pairs *);              /* 0, -1 */
+/* the box searched: periodic axes the frame's domain, others the centres */
+int gh_search_box(const gh_frame *, const int periodic[3], size_t np,
+    double *const xyz[3], double lo[3], double hi[3]);  /* 0, -1 */
+void gh_pairs_free(gh_pairs *);
+
+/* union-find; a union's root is the lower index */
+typedef struct { size_t *parent; size_t n; } gh_uf;
+void gh_uf_init(gh_uf *, size_t n);
+size_t gh_uf_find(gh_uf *, size_t);
+void gh_uf_union(gh_uf *, size_t a, size_t b);
+void gh_uf_free(gh_uf *);
+/* root[i]: the lowest particle index of i's connected component */
+void gh_components(size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
+    size_t *root);
+/* keep[i]: i's component holds a fixed particle (role != 0); returns 1 if
+ * some component holds both an inlet (> 0) and an outlet (< 0) */
+int gh_dirichlet_connect(const gh_net *, const signed char *role,
+    unsigned char *keep);
+/* free[i]: the unknown of particle i (kept, role 0), else -1; returns the
+ * count.  *nremoved (if not NULL): particles neither kept nor fixed */
+size_t gh_free_index(size_t np, const signed char *role,
+    const unsigned char *keep, int32_t *free_, size_t *nremoved);
+
 typedef struct {          /* symmetric matrix, lower triangle, CSC */
 	size_t n;
 	size_t *colp;           /* n+1 */
 	int32_t *rowi;
 	double *val;
 } gh_spd;
+void gh_spd_free(gh_spd *);
+/* The Laplacian's free block (rows sorted, duplicates summed) and the
+ * right-hand side b (added to) of the Dirichlet problem: fixed particles
+ * (role != 0) at T, free particle i the unknown free_[i]; edges with an
+ * end not kept left out. */
+void gh_assemble_dirichlet(const gh_net *, const signed char *role,
+    const unsigned char *keep, const double *T, const int32_t *free_,
+    size_t nf, gh_spd *A, double *b);
+/* Right-hand side of a unit temperature gradient along axis g,
+ * T = -x_g + phi: periodic axes by the branch vectors d n (b_i = -sum g
+ * l_g), the others by Dirichlet values T = -(x_g - c_g) on the fixed
+ * particles.  pmask: periodic axes; supported: 7 (a periodic cell) or 0. */
+int gh_assemble_gradient(const gh_net *, int pmask, int g, const double c[3],
+    const signed char *role, const unsigned char *keep, const int32_t *free_,
+    double *b);                               /* 0, -1 mixed mask */
 
-enum { SOLVE_CHOLMOD, SOLVE_CG };
+/* ---- solver.c -------------------------------------------------------- */
+enum { SOLVE_AUTO, SOLVE_CHOLMOD, SOLVE_CG };
+/* SOLVE_AUTO: CHOLMOD below GH_AUTO_CG_FROM particles, CG at
+ * GH_AUTO_CG_TOL from there up (man/gh-solve.1 says why) */
+#define GH_AUTO_CG_FROM 20000
+#define GH_AUTO_CG_TOL 1e-8
 typedef struct {
 	int method;
 	double tol;             /* CG relative residual */
 	long maxit;
-	int ordering;           /* 0 amd, 1 metis */
+	int ordering;           /* 0 amd, 1 metis, 2 CHOLMOD's choice */
 	double mem_limit;       /* bytes the factor may take; 0: physical memory */
 	int guess;              /* CG: start from the x passed in, not from 0 */
 	const int32_t *perm;    /* CHOLMOD: an ordering to use, or NULL */
 	long iterations;        /* out */
 	double residual;        /* out: ||b - Ax|| / ||b|| */
 } gh_solve_opts;
-
+enum { GH_CONVERGED = 0, GH_NOT_CONVERGED = 1 };
+/* the method and tolerance SOLVE_AUTO means for a network of np particles */
+void spd_choose(gh_solve_opts *, size_t np, int tol_given);
+/* GH_CONVERGED; GH_NOT_CONVERGED (CG stopped at maxit, x the last
+ * iterate); -1 failed (gh_error(): out of memory, not positive definite) */
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
-    gh_solve_opts *);     /* 0 ok; errors exit */
-int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* fill-reducing */
+    gh_solve_opts *);
+int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* NULL: gh_error() */
+const char *spd_method_name(int method);
 
+/* ---- conduct.c ------------------------------------------------------- */
+typedef struct {
+	gh_plates plates;
+	int length_centres;     /* L between the plates' mean centres, not the box */
+	double tin, tout, gradient;
+	int have_tout;          /* tout given, else tin - gradient L */
+	gh_solve_opts solve;
+} gh_conduct_opts;
+enum { AXIS_OK = 0, AXIS_MAXIT = 1, AXIS_NO_PATH = 2 };
+typedef struct {
+	double k, qin, qout, L, area, seconds, residual;
+	size_t nin, nout, nremoved;
+	long iterations;
+	int status;             /* AXIS_* */
+} gh_axis_result;
+/* k_eff along axis ax between the plates; T (np) the temperatures, role
+ * (np) the plates, q (ne, or NULL) each edge's heat; perm: an ordering of
+ * the whole network (gh_network_order) or NULL.  0, or -1 solver failed. */
+int gh_conduct_axis(const gh_net *, int ax, const double box[6],
+    gh_conduct_opts *, const int32_t *perm, double *T, signed char *role,
+    double *q, gh_axis_result *);
+int32_t *gh_network_order(const gh_net *, const gh_solve_opts *);
+typedef struct {
+	double K[3][3];          /* <q>_i = K_ij G_j */
+	double residual, seconds;
+	size_t nremoved;
+	int status;              /* AXIS_OK or AXIS_MAXIT */
+	const char *method;      /* "periodic" or "walls" */
+} gh_tensor_result;
+/* the conductivity tensor of a periodic cell (pmask 7, needs NET_GEOM) or
+ * between affine walls (pmask 0); V the volume.  0, or -1 */
+int gh_conduct_tensor(const gh_net *, int pmask, const gh_plates *,
+    const double box[6], double V, gh_solve_opts *, gh_tensor_result *);
 
-/* ---- linalg.c ------------------------------------------------------- */
+/* ---- directed.c ------------------------------------------------------ */
+typedef struct {          /* the directed graph of one axis, CSR both ways */
+	size_t n;
+	size_t *op, *ip;        /* out- and in-edge offsets, n+1 */
+	int32_t *oj, *ii;       /* heads of out-edges, tails of in-edges */
+	double *rho;            /* local resistance of each node (Eq. 4) */
+} gh_dag;
+/* edges directed from the higher coordinate x to the lower; equal x, or
+ * crossing a periodic face (period L > 0), dropped; R_d = R |n_a| */
+void gh_dag_build(gh_dag *, const gh_net *, int axis, double period);
+void gh_dag_free(gh_dag *);
+/* least path to any outlet (role < 0) from every node: dist, nxt (next
+ * node, -1); returns the sweep order (ascending x), to be freed */
+int32_t *gh_least_to_outlet(const gh_dag *, const double *x,
+    const signed char *role, double *dist, int32_t *nxt);
+
+typedef struct {          /* least paths to the unclaimed outlets */
+	const gh_dag *G;
+	double *dist;
+	int32_t *nxt, *head, *sib, *rank, *stack, *sub;
+	size_t visited;         /* particles recomputed, for the cost */
+} gh_forest;
+void gh_forest_init(gh_forest *, const gh_dag *, const double *dist,
+    const int32_t *nxt, const int32_t *order);
+void gh_forest_claim(gh_forest *, int32_t outlet);
+void gh_forest_free(gh_forest *);
+
+typedef struct {          /* min-heap of (cost, node): ties by node */
+	double *c;
+	int32_t *v;
+	size_t n, cap;
+} gh_heap;
+typedef struct {          /* Dijkstra's scratch, reset through `touched` */
+	double *cost;
+	int32_t *pred;
+	unsigned char *done;
+	int32_t *touched;
+	size_t nt;
+	gh_heap h;
+} gh_search;
+void gh_search_init(gh_search *, size_t n);
+void gh_search_free(gh_search *);
+/* from src, forward (entering w costs rho_w) or backward (stepping from v
+ * back to w costs rho_v); the first settled node != src with
+ * target(node, arg), or -1; costs and predecessors in S */
+int32_t gh_dijkstra(const gh_dag *, gh_search *S, int32_t src, int forward,
+    int (*target)(int32_t, const void *), const void *arg);
+
+enum { R_PAIRED, R_ALL };
+enum { PATH_RESISTOR = 1, PATH_INLET = 2, PATH_OUTLET = 3 };
+typedef struct {
+	int32_t *nodes;         /* node sequence inlet -> outlet */
+	size_t n;
+	double R;
+	int kind, joins;        /* PATH_*; the resistor a segment joins */
+} gh_path;
+typedef struct { gh_path *p; size_t n, cap; } gh_paths;
+typedef struct {
+	double R, mean_hops, seconds;
+	size_t nres, nin, nout, nunreached;
+} gh_directed_result;
+/* R along axis ax with plates role; paths appended to P */
+void gh_directed_axis(const gh_net *, int ax, const signed char *role,
+    size_t nin, size_t nout, double period, int mode, gh_directed_result *,
+    gh_paths *P);
+void gh_paths_free(gh_paths *);
+
+/* ---- linalg.c -------------------------------------------------------- */
 /* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
 void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
 

@@ -1,7 +1,10 @@
-/* The physics of ../spec (physics.md): scenes and the effects they call for,
- * the resistance of one edge, and the theoretical bounds.  Every formula
- * the tools print is here, and only here. */
+/* The physics (man/gh-physics.7): scenes and the effects they call for,
+ * the scene's record in the stream, the resistance of one edge, the
+ * network's answers (k from heat, the directed resistances), the sample's
+ * geometry (porosity, coordination, fabric) and the theoretical bounds.
+ * Every formula the tools print is here, and only here. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,7 +14,7 @@
 
 #define SIGMA 5.670374419e-8     /* Stefan-Boltzmann, W/(m2 K4) */
 #define KBOLTZ 1.380649e-23      /* J/K */
-#define BETA_B 100.0             /* end of the contact blend, physics.md 2a */
+#define BETA_B 100.0             /* end of the contact blend (gh-physics(7)) */
 
 /* Gas properties.  k(T) = k0 (T / T0)^n, a power law fitted to the
  * tables of Incropera et al., Fundamentals of Heat and Mass Transfer,
@@ -165,35 +168,57 @@ trim(char *s)
 	return s;
 }
 
-void
-scene_load(gh_scene *s, const char *path)
+/* Read a scene file: "key = value" lines, '#' comments; each pair to
+ * fn(arg, key, value), which returns 0 or a message in err. */
+static int
+scene_file(const char *path, int (*fn)(void *, const char *, const char *, char *,
+    size_t), void *arg)
 {
 	FILE *fp = fopen(path, "r");
 	char line[1024], err[256], *eq, *h;
 	long ln = 0;
 
 	if (!fp)
-		eprintf("%s: cannot open:", path);
+		return gh_fail("%s: cannot open: %s", path, strerror(errno));
 	while (fgets(line, sizeof line, fp)) {
 		ln++;
 		if ((h = strchr(line, '#')))
 			*h = 0;
 		if (!*trim(line))
 			continue;
-		if (!(eq = strchr(line, '=')))
-			eprintf("%s:%ld: expected 'key = value'", path, ln);
+		if (!(eq = strchr(line, '='))) {
+			fclose(fp);
+			return gh_fail("%s:%ld: expected 'key = value'", path, ln);
+		}
 		*eq = 0;
-		if (!scene_set(s, trim(line), trim(eq + 1), err, sizeof err))
-			eprintf("%s:%ld: %s", path, ln, err);
+		if (!fn(arg, trim(line), trim(eq + 1), err, sizeof err)) {
+			fclose(fp);
+			return gh_fail("%s:%ld: %s", path, ln, err);
+		}
 	}
-	if (ferror(fp))
-		eprintf("%s: read error:", path);
+	if (ferror(fp)) {
+		fclose(fp);
+		return gh_fail("%s: read error", path);
+	}
 	fclose(fp);
+	return 0;
+}
+
+static int
+set_one(void *s, const char *key, const char *val, char *err, size_t n)
+{
+	return scene_set(s, key, val, err, n);
+}
+
+int
+scene_load(gh_scene *s, const char *path)
+{
+	return scene_file(path, set_one, s);
 }
 
 /* Resolve a scene for a frame of mean radius rmean: which effects are
  * included, and the numbers the formulas need. */
-void
+int
 scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 {
 	const struct gas *g = gas_find(s->gas);
@@ -203,14 +228,14 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 	memset(p, 0, sizeof *p);
 	kf = s->kf >= 0 ? s->kf : g->k0 >= 0 ? g->k0 * pow(s->temperature / g->t0, g->n) : -1;
 	if (kf < 0)
-		eprintf("scene: gas = custom needs gas.k");
+		return gh_fail("scene: gas = custom needs gas.k");
 	if (!strcmp(s->gas, "vacuum"))
 		kf = 0;
 	if (kf > 0)
 		eff |= EFF_GAS;
 	eff = (eff | (s->force_on & EFF_GAS)) & ~(s->force_off & EFF_GAS);
 	if ((eff & EFF_GAS) && !(kf > 0))
-		eprintf("scene: effect gas forced on, but the gas conductivity is 0");
+		return gh_fail("scene: effect gas forced on, but the gas conductivity is 0");
 	p->ks = s->ks;
 	p->kf = eff & EFF_GAS ? kf : 0;
 	p->chi = s->chi;
@@ -234,7 +259,7 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 	else
 		eff &= ~EFF_RAREFACTION;
 	if ((eff & EFF_RAREFACTION) && !(p->M > 0))
-		eprintf("scene: rarefaction needs a gas with a mean free path");
+		return gh_fail("scene: rarefaction needs a gas with a mean free path");
 
 	/* radiation: two grey plates, 4 sigma eps' T^3 over the chi r disc,
 	 * against the conduction through the two particles */
@@ -246,6 +271,7 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 	if (eff & EFF_RADIATION)
 		p->hrad = 4 * SIGMA * eps * pow(s->temperature, 3);
 	p->effects = eff;
+	return 0;
 }
 
 char *
@@ -268,20 +294,227 @@ scene_wants_near(const gh_physics *p)
 	return (p->effects & (EFF_GAS | EFF_RADIATION)) != 0;
 }
 
+/* ---- the scene in the stream ------------------------------------------
+ * "scene" holds the keys of gh-scene(5) as key=value words.  The first
+ * eleven always (gas.k the conductivity in use: the gas table's value at
+ * the temperature reads back as "from the table"); gas.accommodation,
+ * effects and effects.tol only when they differ from the defaults. */
+static const char *const base_keys[] = { "solid.k", "gas", "gas.k",
+	"gas.pressure", "temperature", "emissivity", "chi", "cutoff",
+	"contact.radius", "young.sim", "young.real" };
+
+/* the value of one key, as written in the stream; kf the conductivity in
+ * use (gas.k), or < 0 for the scene's own */
+static void
+scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
+{
+	if (!strcmp(key, "solid.k")) snprintf(v, n, "%.17g", s->ks);
+	else if (!strcmp(key, "gas")) snprintf(v, n, "%s", s->gas);
+	else if (!strcmp(key, "gas.k")) {
+		if (kf >= 0 || s->kf >= 0) snprintf(v, n, "%.17g", kf >= 0 ? kf : s->kf);
+		else snprintf(v, n, "(gas table)");
+	}
+	else if (!strcmp(key, "gas.pressure")) snprintf(v, n, "%.17g", s->pressure);
+	else if (!strcmp(key, "temperature")) snprintf(v, n, "%.17g", s->temperature);
+	else if (!strcmp(key, "emissivity")) snprintf(v, n, "%.17g", s->emissivity);
+	else if (!strcmp(key, "chi")) snprintf(v, n, "%.17g", s->chi);
+	else if (!strcmp(key, "cutoff")) snprintf(v, n, "%.17g", s->cutoff);
+	else if (!strcmp(key, "contact.radius"))
+		snprintf(v, n, "%s", s->rc_model == RC_HERTZ ? "hertz" : "geometric");
+	else if (!strcmp(key, "young.sim")) snprintf(v, n, "%.17g", s->young_sim);
+	else if (!strcmp(key, "young.real")) snprintf(v, n, "%.17g", s->young_real);
+	else if (!strcmp(key, "gas.accommodation")) {
+		if (s->accommodation > 0) snprintf(v, n, "%.17g", s->accommodation);
+		else snprintf(v, n, "(gas table)");
+	}
+	else if (!strcmp(key, "effects.tol")) snprintf(v, n, "%.17g", s->tol);
+	else if (!strcmp(key, "effects")) {
+		size_t k, m = 0;
+		v[0] = 0;
+		for (k = 0; k < 3; k++)
+			if ((s->force_on | s->force_off) & (1 << k)) {
+				snprintf(v + m, n - m, "%s%c%s", m ? "," : "",
+				    s->force_off & (1 << k) ? '-' : '+', effect_names[k]);
+				m = strlen(v);
+			}
+		if (!m)
+			snprintf(v, n, "auto");
+	} else snprintf(v, n, "?");
+}
+
 void
-scene_describe(const gh_scene *s, const gh_physics *p, gh_frame *f)
+gh_meta_set_scene(gh_frame *f, const gh_scene *s, const gh_physics *p)
+{
+	char buf[2048], v[256];
+	size_t k, m = 0;
+	gh_scene d;
+
+	scene_default(&d);
+	for (k = 0; k < sizeof base_keys / sizeof *base_keys; k++) {
+		scene_value(s, p->kf, base_keys[k], v, sizeof v);
+		m += snprintf(buf + m, sizeof buf - m, "%s%s=%s", k ? " " : "",
+		    base_keys[k], v);
+	}
+	if (s->accommodation > 0) {
+		scene_value(s, -1, "gas.accommodation", v, sizeof v);
+		m += snprintf(buf + m, sizeof buf - m, " gas.accommodation=%s", v);
+	}
+	if (s->force_on || s->force_off) {
+		scene_value(s, -1, "effects", v, sizeof v);
+		m += snprintf(buf + m, sizeof buf - m, " effects=%s", v);
+	}
+	if (s->tol != d.tol) {
+		scene_value(s, -1, "effects.tol", v, sizeof v);
+		snprintf(buf + m, sizeof buf - m, " effects.tol=%s", v);
+	}
+	gh_meta_set(f, "scene", buf);
+}
+
+void
+gh_meta_set_effects(gh_frame *f, const gh_scene *s, const gh_physics *p)
 {
 	char e[128];
 
-	gh_meta_setf(f, "scene", "solid.k=%.17g gas=%s gas.k=%.17g gas.pressure=%.17g "
-	    "temperature=%.17g emissivity=%.17g chi=%.17g cutoff=%.17g "
-	    "contact.radius=%s young.sim=%.17g young.real=%.17g",
-	    s->ks, s->gas, p->kf, s->pressure, s->temperature, s->emissivity,
-	    s->chi, s->cutoff, s->rc_model == RC_HERTZ ? "hertz" : "geometric",
-	    s->young_sim, s->young_real);
 	gh_meta_set(f, "effects", effects_string(p->effects, e, sizeof e));
 	gh_meta_setf(f, "effects.criteria", "rarefaction=%.6g radiation=%.6g tol=%.6g",
 	    p->rare_ratio, p->rad_ratio, s->tol);
+}
+
+int
+gh_meta_scene(const gh_frame *f, gh_scene *s)
+{
+	const char *m = gh_meta_get(f, "scene");
+	char *copy, *tok, *save = NULL, *eq, err[256];
+	const struct gas *g;
+	double kf = -1, table;
+	int have_kf = 0;
+
+	scene_default(s);
+	if (!m)
+		return 0;
+	copy = estrdup(m);
+	for (tok = strtok_r(copy, " ", &save); tok; tok = strtok_r(NULL, " ", &save)) {
+		if (!(eq = strchr(tok, '='))) {
+			free(copy);
+			return gh_fail("'scene' metadata: expected key=value, got '%.40s'", tok);
+		}
+		*eq++ = 0;
+		if (!strcmp(tok, "gas.k")) {          /* decided below */
+			if (!parse_double(eq, &kf) || kf < 0) {
+				free(copy);
+				return gh_fail("'scene' metadata: gas.k: not a conductivity");
+			}
+			have_kf = 1;
+			continue;
+		}
+		if ((!strcmp(tok, "young.sim") || !strcmp(tok, "young.real")) &&
+		    !strcmp(eq, "0"))
+			continue;                          /* 0: not given */
+		if (!scene_set(s, tok, eq, err, sizeof err)) {
+			free(copy);
+			return gh_fail("'scene' metadata: %s", err);
+		}
+	}
+	free(copy);
+	g = gas_find(s->gas);
+	table = g->k0 >= 0 ? g->k0 * pow(s->temperature / g->t0, g->n) : -1;
+	if (have_kf && kf != table && !(kf == 0 && (s->force_off & EFF_GAS)))
+		s->kf = kf;
+	return 1;
+}
+
+/* ---- a tool's scene options ------------------------------------------- */
+static void
+args_add(gh_scene_args *a, const char *key, const char *val)
+{
+	a->key = ereallocarray(a->key, a->n + 1, sizeof *a->key);
+	a->val = ereallocarray(a->val, a->n + 1, sizeof *a->val);
+	a->key[a->n] = estrdup(key);
+	a->val[a->n] = estrdup(val);
+	a->n++;
+}
+
+int
+scene_args_set(gh_scene_args *a, const char *kv)
+{
+	const char *eq = strchr(kv, '=');
+	char key[128], err[256];
+	gh_scene scratch;
+
+	if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof key)
+		return gh_fail("--set: expected key=value, got '%s'", kv);
+	memcpy(key, kv, eq - kv);
+	key[eq - kv] = 0;
+	scene_default(&scratch);
+	if (!scene_set(&scratch, key, eq + 1, err, sizeof err))
+		return gh_fail("--set: %s", err);
+	args_add(a, key, eq + 1);
+	return 0;
+}
+
+static int
+args_one(void *arg, const char *key, const char *val, char *err, size_t n)
+{
+	gh_scene scratch;
+
+	scene_default(&scratch);
+	if (!scene_set(&scratch, key, val, err, n))
+		return 0;
+	args_add(arg, key, val);
+	return 1;
+}
+
+int
+scene_args_load(gh_scene_args *a, const char *path)
+{
+	return scene_file(path, args_one, a);
+}
+
+void
+scene_args_free(gh_scene_args *a)
+{
+	int k;
+
+	for (k = 0; k < a->n; k++) {
+		free(a->key[k]);
+		free(a->val[k]);
+	}
+	free(a->key);
+	free(a->val);
+	memset(a, 0, sizeof *a);
+}
+
+int
+scene_for_frame(const gh_frame *f, const gh_scene_args *a, gh_scene *s,
+    char *changed, size_t len)
+{
+	gh_scene before;
+	char err[256], v0[256], v1[256];
+	int had, k, j;
+	size_t m = 0;
+
+	if (changed && len)
+		changed[0] = 0;
+	if ((had = gh_meta_scene(f, s)) < 0)
+		return -1;
+	before = *s;
+	for (k = 0; k < a->n; k++)
+		if (!scene_set(s, a->key[k], a->val[k], err, sizeof err))
+			return gh_fail("%s", err);
+	if (!had || !changed)
+		return had;
+	for (k = 0; k < a->n; k++) {          /* each key once, its final value */
+		for (j = k + 1; j < a->n && strcmp(a->key[j], a->key[k]); j++)
+			;
+		if (j < a->n)
+			continue;
+		scene_value(&before, -1, a->key[k], v0, sizeof v0);
+		scene_value(s, -1, a->key[k], v1, sizeof v1);
+		if (strcmp(v0, v1) && m < len)
+			m += snprintf(changed + m, len - m, "%s%s %s -> %s", m ? ", " : "",
+			    a->key[k], v0, v1);
+	}
+	return had;
 }
 
 /* ---- one edge ---------------------------------------------------------- */
@@ -333,7 +566,7 @@ blend(double beta, double at1, double atB)
 	return at1 + (beta - 1) / (BETA_B - 1) * (atB - at1);
 }
 
-/* gas conductance of a contact (physics.md 2a) */
+/* gas conductance of a contact (gh-physics(7), gas in a contact) */
 static double
 g_contact(double kf, double ks, double rc, double rij)
 {
@@ -352,7 +585,7 @@ g_contact(double kf, double ks, double rc, double rij)
 	return M_PI * kf * rij * (lc + dl + 2 * log(alpha));
 }
 
-/* gas conductance of a near-contact (physics.md 2b) */
+/* gas conductance of a near-contact (gh-physics(7), near-contacts) */
 static double
 g_near(double kf, double ks, double h, double chi, double rij)
 {
@@ -384,7 +617,7 @@ resist_middle(const gh_physics *p, double h, double rc, double rij)
 	return g > 0 ? 1 / g : INFINITY;
 }
 
-/* ---- bounds (physics.md 5) --------------------------------------------- */
+/* ---- bounds (gh-physics(7), bounds) ------------------------------------ */
 double
 bound_series(double n, double ks, double kf)
 {
@@ -429,4 +662,121 @@ bound_self_consistent(double n, double ks, double kf)
 			lo = mid;
 	}
 	return mid;
+}
+
+/* ---- the network's answers (gh-physics(7), the network) ---------------- */
+/* Fourier's law over the sample: heat q through area A under dT over L */
+double
+k_from_heat(double q, double area, double dT, double L)
+{
+	return q / area / (dT / L);
+}
+
+/* the heat through area A under gradient G in a medium of conductivity k */
+double
+heat_from_k(double k, double gradient, double area)
+{
+	return k * gradient * area;
+}
+
+/* an edge's resistance seen along an axis: R_d = R |cos theta| */
+double
+directed_edge_resistance(double R, double cos_axis)
+{
+	return R * fabs(cos_axis);
+}
+
+/* the local resistance of a node, its in-edges in parallel (Eq. 4 of the
+ * paper); INFINITY for a node no edge enters */
+double
+resist_local(double sum_in_conductance)
+{
+	return sum_in_conductance > 0 ? 1 / sum_in_conductance : INFINITY;
+}
+
+/* the resistors (least paths inlet -> outlet) in parallel */
+double
+resist_parallel(double sum_conductance)
+{
+	return sum_conductance > 0 ? 1 / sum_conductance : INFINITY;
+}
+
+/* ---- the sample (gh-physics(7), the sample) ---------------------------- */
+/* volume of the cap of a sphere (radius r) beyond a plane at distance c
+ * from its centre (c may be negative) */
+double
+sphere_cap_volume(double r, double c)
+{
+	double hgt;
+
+	if (c >= r)
+		return 0;
+	if (c <= -r)
+		return 4.0 / 3 * M_PI * r * r * r;
+	hgt = r - c;
+	return M_PI * hgt * hgt * (3 * r - hgt) / 3;
+}
+
+/* lens of two overlapping spheres at centre distance d */
+double
+lens_volume(double r1, double r2, double d)
+{
+	double t = r1 + r2 - d;
+
+	if (t <= 0)
+		return 0;
+	return M_PI * t * t * (d * d + 2 * d * r2 - 3 * r2 * r2 + 2 * d * r1 +
+	    6 * r1 * r2 - 3 * r1 * r1) / (12 * d);
+}
+
+/* mechanical coordination, Thornton (2000): Z_m = (2C - N1) / (N - N0 - N1),
+ * N0 and N1 the particles with no and with one contact */
+double
+z_mech(size_t np, size_t nc, size_t n0, size_t n1)
+{
+	return np > n0 + n1 ? (2.0 * nc - n1) / (double)(np - n0 - n1) : 0;
+}
+
+/* scalar anisotropy of a fabric tensor F (trace 1): a = sqrt(3/2 a_ij a_ij),
+ * a_ij = 15/2 dev(F) (Ouadfel and Rothenburg 2001); 0 when isotropic */
+double
+fabric_anisotropy(double F[3][3])
+{
+	double dd = 0, dev;
+	int a, b;
+
+	for (a = 0; a < 3; a++)
+		for (b = 0; b < 3; b++) {
+			dev = 7.5 * (F[a][b] - (a == b) / 3.0);
+			dd += dev * dev;
+		}
+	return sqrt(1.5 * dd);
+}
+
+/* Porosity of the box: sphere volumes less the caps beyond each face
+ * (exact for a sphere crossing one face; a sphere crossing two faces has
+ * their common corner removed twice), less the lens of every contact
+ * (when the view has edges with their geometry). */
+double
+sample_porosity(const gh_net *N, const double box[6])
+{
+	double solid = 0, vbox = 1;
+	size_t i;
+	int a;
+
+	for (a = 0; a < 3; a++)
+		vbox *= box[2 * a + 1] - box[2 * a];
+	for (i = 0; i < N->np; i++) {
+		double v = 4.0 / 3 * M_PI * N->r[i] * N->r[i] * N->r[i];
+		for (a = 0; a < 3; a++) {
+			v -= sphere_cap_volume(N->r[i], box[2 * a + 1] - N->xyz[a][i]);
+			v -= sphere_cap_volume(N->r[i], N->xyz[a][i] - box[2 * a]);
+		}
+		solid += v > 0 ? v : 0;
+	}
+	if (N->h)
+		for (i = 0; i < N->ne; i++)
+			if (N->h[i] < 0)
+				solid -= lens_volume(N->r[N->i[i]], N->r[N->j[i]], N->d[i]);
+	return 1 - solid / vbox;
 }

@@ -1,6 +1,7 @@
 /* Sparse symmetric positive definite solves: CHOLMOD (supernodal Cholesky)
  * or conjugate gradients with a Jacobi preconditioner.  CHOLMOD's output
- * goes to stderr, never to stdout (which carries the stream). */
+ * goes to stderr, never to stdout (which carries the stream).  Failures
+ * are statuses (gh_error()); CG stopping at maxit is GH_NOT_CONVERGED. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdarg.h>
@@ -30,21 +31,51 @@ static void *ss_malloc(size_t n) { return bigpages(malloc(n), n); }
 static void *ss_calloc(size_t n, size_t k) { return bigpages(calloc(n, k), n * k); }
 static void *ss_realloc(void *p, size_t n) { return bigpages(realloc(p, n), n); }
 
+/* CHOLMOD reports here, then returns with c->status set: the message is
+ * kept for check_status */
+static char ss_msg[256];
+
 static void
 cholmod_error_handler(int status, const char *file, int line, const char *msg)
 {
 	if (status < 0)
-		eprintf("CHOLMOD error %d (%s:%d): %s", status, file, line, msg);
-	weprintf("CHOLMOD warning %d: %s", status, msg);
+		snprintf(ss_msg, sizeof ss_msg, "CHOLMOD error %d (%s:%d): %s", status,
+		    file, line, msg);
+	else
+		weprintf("CHOLMOD warning %d: %s", status, msg);
 }
 
-static void
+static int
 check_status(cholmod_common *c, const char *what)
 {
 	if (c->status == CHOLMOD_OUT_OF_MEMORY)
-		eprintf("%s: out of memory (try --solver cg)", what);
+		return gh_fail("%s: out of memory (try --solver cg)", what);
 	if (c->status < 0)
-		eprintf("%s failed: CHOLMOD status %d", what, c->status);
+		return gh_fail("%s failed: CHOLMOD status %d%s%s", what, c->status,
+		    ss_msg[0] ? ": " : "", ss_msg);
+	return 0;
+}
+
+const char *
+spd_method_name(int method)
+{
+	return method == SOLVE_CG ? "cg" : method == SOLVE_CHOLMOD ? "cholmod" : "auto";
+}
+
+/* SOLVE_AUTO: the direct solver is exact and, below GH_AUTO_CG_FROM
+ * particles, about as fast; CG at GH_AUTO_CG_TOL is faster above */
+void
+spd_choose(gh_solve_opts *o, size_t np, int tol_given)
+{
+	if (o->method != SOLVE_AUTO)
+		return;
+	if (np < GH_AUTO_CG_FROM) {
+		o->method = SOLVE_CHOLMOD;
+	} else {
+		o->method = SOLVE_CG;
+		if (!tol_given)
+			o->tol = GH_AUTO_CG_TOL;
+	}
 }
 
 /* y = A x for the symmetric matrix stored as its lower triangle */
@@ -118,8 +149,12 @@ ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
 		c->method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
 	}
 	c->postorder = 1;
+	ss_msg[0] = 0;
 	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, c);
-	check_status(c, "cholmod_allocate_sparse");
+	if (!S || check_status(c, "cholmod_allocate_sparse")) {
+		cholmod_finish(c);
+		return NULL;
+	}
 	for (j = 0; j <= n; j++)
 		((int *)S->p)[j] = (int)A->colp[j];
 	memcpy(S->i, A->rowi, A->colp[n] * sizeof(int));
@@ -136,10 +171,17 @@ spd_order(const gh_spd *A, const gh_solve_opts *o)
 	cholmod_common c;
 	cholmod_sparse *S = ss_start(&c, A, o);
 	cholmod_factor *L;
-	int32_t *perm = emalloc((A->n ? A->n : 1) * sizeof *perm);
+	int32_t *perm;
 
+	if (!S)
+		return NULL;
 	L = cholmod_analyze(S, &c);
-	check_status(&c, "cholmod_analyze");
+	if (!L || check_status(&c, "cholmod_analyze")) {
+		cholmod_free_sparse(&S, &c);
+		cholmod_finish(&c);
+		return NULL;
+	}
+	perm = emalloc((A->n ? A->n : 1) * sizeof *perm);
 	memcpy(perm, L->Perm, A->n * sizeof *perm);
 	cholmod_free_factor(&L, &c);
 	cholmod_free_sparse(&S, &c);
@@ -147,18 +189,20 @@ spd_order(const gh_spd *A, const gh_solve_opts *o)
 	return perm;
 }
 
-static void
+static int
 solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
     gh_solve_opts *o)
 {
 	cholmod_common c;
 	cholmod_sparse *S;
-	cholmod_factor *L;
-	cholmod_dense *B, *X;
+	cholmod_factor *L = NULL;
+	cholmod_dense *B = NULL, *X = NULL;
 	double need, limit, t0, t1, t2;
 	size_t n = A->n;
+	int rc = -1;
 
-	S = ss_start(&c, A, o);
+	if (!(S = ss_start(&c, A, o)))
+		return -1;
 	t0 = now_seconds();
 	if (o->perm) {             /* an ordering computed once for the frame */
 		c.nmethods = 1;
@@ -167,41 +211,51 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	} else {
 		L = cholmod_analyze(S, &c);
 	}
-	check_status(&c, "cholmod_analyze");
+	if (!L || check_status(&c, "cholmod_analyze"))
+		goto done;
 	t1 = now_seconds();
 	/* the factor: lnz doubles and about as many row indices */
 	need = c.lnz * (sizeof(double) + sizeof(int)) + 64.0 * n;
 	limit = o->mem_limit > 0 ? o->mem_limit : 0.8 * phys_bytes();
-	if (need > limit)
-		eprintf("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
+	if (need > limit) {
+		gh_fail("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
 		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
+		goto done;
+	}
 	cholmod_factorize(S, L, &c);
-	check_status(&c, "cholmod_factorize");
+	if (check_status(&c, "cholmod_factorize"))
+		goto done;
 	t2 = now_seconds();
-	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n)
-		eprintf("matrix not positive definite at column %zu (a bug: "
+	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n) {
+		gh_fail("matrix not positive definite at column %zu (a bug: "
 		    "unconnected particles should have been removed)", (size_t)L->minor);
-
+		goto done;
+	}
 	B = cholmod_allocate_dense(n, nrhs, n, CHOLMOD_REAL, &c);
-	check_status(&c, "cholmod_allocate_dense");
+	if (!B || check_status(&c, "cholmod_allocate_dense"))
+		goto done;
 	memcpy(B->x, b, n * nrhs * sizeof(double));
 	X = cholmod_solve(CHOLMOD_A, L, B, &c);
-	check_status(&c, "cholmod_solve");
+	if (!X || check_status(&c, "cholmod_solve"))
+		goto done;
 	memcpy(x, X->x, n * nrhs * sizeof(double));
 	if (getenv("GH_DEBUG"))
 		weprintf("analyze %.3f s, factorize %.3f s, solve %.3f s", t1 - t0, t2 - t1,
 		    now_seconds() - t2);
+	o->iterations = 0;
+	rc = GH_CONVERGED;
+done:
 	cholmod_free_dense(&X, &c);
 	cholmod_free_dense(&B, &c);
 	cholmod_free_factor(&L, &c);
 	cholmod_free_sparse(&S, &c);
 	cholmod_finish(&c);
-	o->iterations = 0;
+	return rc;
 }
 
 /* Preconditioned CG, Jacobi: the diagonal scaling takes care of the wide
  * range of edge conductances; x starts from 0, or from the caller's guess. */
-static void
+static int
 solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 {
 	size_t n = A->n, i, j, k;
@@ -209,6 +263,7 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	    *p = emalloc(n * sizeof *p), *q = emalloc(n * sizeof *q),
 	    *dinv = emalloc(n * sizeof *dinv), rz, rz1, nb, alpha;
 	long it, maxit = o->maxit > 0 ? o->maxit : (long)(10 * n + 100);
+	int st;
 
 	for (j = 0; j < n; j++)
 		for (k = A->colp[j]; k < A->colp[j + 1]; k++)
@@ -245,7 +300,10 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		rz = rz1;
 	}
 	o->iterations += it;
+	/* stopped by maxit, not by the tolerance: say so */
+	st = nb > 0 && !(norm2(r, n) <= o->tol * nb) ? GH_NOT_CONVERGED : GH_CONVERGED;
 	free(r); free(z); free(p); free(q); free(dinv);
+	return st;
 }
 
 int
@@ -253,22 +311,25 @@ spd_solve(const gh_spd *A, const double *b, double *x, int nrhs,
     gh_solve_opts *o)
 {
 	double *tmp, res = 0;
-	int k;
+	int k, rc = GH_CONVERGED;
 
 	o->iterations = 0;
-	if (A->n == 0) {
-		o->residual = 0;
-		return 0;
-	}
-	if (o->method == SOLVE_CHOLMOD)
-		solve_cholmod(A, b, x, nrhs, o);
-	else
+	o->residual = 0;
+	if (A->n == 0)
+		return GH_CONVERGED;
+	spd_choose(o, A->n, 1);
+	if (o->method == SOLVE_CHOLMOD) {
+		if ((rc = solve_cholmod(A, b, x, nrhs, o)) < 0)
+			return rc;
+	} else {
 		for (k = 0; k < nrhs; k++)
-			solve_cg(A, b + k * A->n, x + k * A->n, o);
+			if (solve_cg(A, b + k * A->n, x + k * A->n, o) == GH_NOT_CONVERGED)
+				rc = GH_NOT_CONVERGED;
+	}
 	tmp = emalloc(A->n * sizeof *tmp);
 	for (k = 0; k < nrhs; k++)
 		res = fmax(res, residual(A, b + k * A->n, x + k * A->n, tmp));
 	free(tmp);
 	o->residual = res;
-	return 0;
+	return rc;
 }

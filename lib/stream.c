@@ -1,11 +1,16 @@
 /* The granheat binary stream: frames of named metadata and named, typed,
  * column-major tables, each checked by CRC32.  Layout in man/gh-format.5. */
+#include <setjmp.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <errno.h>
 #include <zlib.h>
 
 #include "gh.h"
+
+const char *const gh_xyz_col[3] = { "x", "y", "z" };
+const char *const gh_normal_col[3] = { "nx", "ny", "nz" };
 
 static const unsigned char magic[13] = "\x89granheat\r\n\x1a\n";
 #define GH_FORMAT_VERSION 1
@@ -94,26 +99,37 @@ buf_uint(buf *b, uint64_t v, int bytes)
 	buf_put(b, le, bytes);
 }
 
+/* a write in progress: errors jump back to gh_frame_write */
+typedef struct {
+	FILE *fp;
+	jmp_buf fail;
+	buf b, m, t;             /* frame header, metadata, table header */
+} wctx;
+
 static void
-buf_name(buf *b, const char *s)
+buf_name(wctx *w, buf *b, const char *s)
 {
 	size_t n = strlen(s);
 
-	if (n > MAX_NAME)
-		eprintf("name too long for the stream: '%.40s...'", s);
+	if (n > MAX_NAME) {
+		gh_fail("name too long for the stream: '%.40s...'", s);
+		longjmp(w->fail, 1);
+	}
 	buf_uint(b, n, 2);
 	buf_put(b, s, n);
 }
 
 static void
-ewrite(FILE *fp, const void *p, size_t n)
+ewrite(wctx *w, const void *p, size_t n)
 {
-	if (n && fwrite(p, 1, n, fp) != n)
-		eprintf("write error:");
+	if (n && fwrite(p, 1, n, w->fp) != n) {
+		gh_fail("write error: %s", strerror(errno));
+		longjmp(w->fail, 1);
+	}
 }
 
 static void
-write_crc_block(FILE *fp, buf *b)
+write_crc_block(wctx *w, buf *b)
 {
 	unsigned char le[4];
 	uLong crc = crc32(0L, b->p, (uInt)b->n);
@@ -121,66 +137,79 @@ write_crc_block(FILE *fp, buf *b)
 
 	for (i = 0; i < 4; i++)
 		le[i] = (unsigned char)(crc >> (8 * i));
-	ewrite(fp, b->p, b->n);
-	ewrite(fp, le, 4);
+	ewrite(w, b->p, b->n);
+	ewrite(w, le, 4);
 }
 
 static void
-write_table(FILE *fp, const gh_table *t)
+write_table(wctx *w, const gh_table *t, buf *bp)
 {
-	buf b = { 0 };
 	unsigned char le[4];
 	uLong crc = crc32(0L, Z_NULL, 0);
 	size_t sz, nb;
 	int c, i;
 
-	buf_name(&b, t->name);
-	buf_uint(&b, t->nrows, 8);
-	buf_uint(&b, t->ncols, 4);
+	bp->n = 0;
+	buf_name(w, bp, t->name);
+	buf_uint(bp, t->nrows, 8);
+	buf_uint(bp, t->ncols, 4);
 	for (c = 0; c < t->ncols; c++) {
-		buf_name(&b, t->cols[c].name);
-		buf_uint(&b, t->cols[c].type, 1);
+		buf_name(w, bp, t->cols[c].name);
+		buf_uint(bp, t->cols[c].type, 1);
 	}
-	write_crc_block(fp, &b);
-	free(b.p);
+	write_crc_block(w, bp);
 	for (c = 0; c < t->ncols; c++) {
 		sz = gh_type_size(t->cols[c].type);
 		nb = t->nrows * sz;
 		swap_bytes(t->cols[c].data, t->nrows, sz);
 		crc = crc32_z(crc, t->cols[c].data, nb);
-		ewrite(fp, t->cols[c].data, nb);
+		if (nb && fwrite(t->cols[c].data, 1, nb, w->fp) != nb) {
+			swap_bytes(t->cols[c].data, t->nrows, sz);
+			gh_fail("write error: %s", strerror(errno));
+			longjmp(w->fail, 1);
+		}
 		swap_bytes(t->cols[c].data, t->nrows, sz);
 	}
 	for (i = 0; i < 4; i++)
 		le[i] = (unsigned char)(crc >> (8 * i));
-	ewrite(fp, le, 4);
+	ewrite(w, le, 4);
 }
 
-void
+int
 gh_frame_write(FILE *fp, const gh_frame *f)
 {
-	buf b = { 0 }, m = { 0 };
-	int i;
+	/* the state on the heap: it stays defined across the longjmp */
+	wctx *w = ecalloc(1, sizeof *w);
+	int i, rc = 0;
 
-	for (i = 0; i < f->nmeta; i++) {
-		buf_put(&m, f->keys[i], strlen(f->keys[i]) + 1);
-		buf_put(&m, f->vals[i], strlen(f->vals[i]) + 1);
+	w->fp = fp;
+	if (setjmp(w->fail)) {
+		rc = -1;
+		goto done;
 	}
-	buf_put(&b, magic, sizeof magic);
-	buf_uint(&b, GH_FORMAT_VERSION, 1);
-	buf_uint(&b, 0, 2);
-	buf_uint(&b, f->nmeta, 4);
-	buf_uint(&b, f->ntables, 4);
-	buf_uint(&b, m.n, 4);
-	if (m.n)
-		buf_put(&b, m.p, m.n);
-	write_crc_block(fp, &b);
-	free(b.p);
-	free(m.p);
+	for (i = 0; i < f->nmeta; i++) {
+		buf_put(&w->m, f->keys[i], strlen(f->keys[i]) + 1);
+		buf_put(&w->m, f->vals[i], strlen(f->vals[i]) + 1);
+	}
+	buf_put(&w->b, magic, sizeof magic);
+	buf_uint(&w->b, GH_FORMAT_VERSION, 1);
+	buf_uint(&w->b, 0, 2);
+	buf_uint(&w->b, f->nmeta, 4);
+	buf_uint(&w->b, f->ntables, 4);
+	buf_uint(&w->b, w->m.n, 4);
+	if (w->m.n)
+		buf_put(&w->b, w->m.p, w->m.n);
+	write_crc_block(w, &w->b);
 	for (i = 0; i < f->ntables; i++)
-		write_table(fp, &f->tables[i]);
+		write_table(w, &f->tables[i], &w->t);
 	if (fflush(fp) == EOF)
-		eprintf("write error:");
+		rc = gh_fail("write error: %s", strerror(errno));
+done:
+	free(w->b.p);
+	free(w->m.p);
+	free(w->t.p);
+	free(w);
+	return rc;
 }
 
 /* ---- reading ----------------------------------------------------------- */
@@ -196,15 +225,19 @@ typedef struct {
 	gh_reader *r;
 	const char *table;       /* for messages */
 	uLong crc;
+	jmp_buf fail;            /* back to gh_frame_read */
+	void *tmp;               /* a block being read, freed on failure */
 } rctx;
 
-static void
+static _Noreturn void
 rfail(rctx *c, const char *what)
 {
 	if (c->table)
-		eprintf("%s: frame %ld, table '%s': %s", c->r->name, c->r->frameno,
+		gh_fail("%s: frame %ld, table '%s': %s", c->r->name, c->r->frameno,
 		    c->table, what);
-	eprintf("%s: frame %ld: %s", c->r->name, c->r->frameno, what);
+	else
+		gh_fail("%s: frame %ld: %s", c->r->name, c->r->frameno, what);
+	longjmp(c->fail, 1);
 }
 
 static void
@@ -237,18 +270,15 @@ rname(rctx *c)
 
 	if (n > MAX_NAME)
 		rfail(c, "name too long");
-	s = emalloc(n + 1);
+	s = c->tmp = emalloc(n + 1);
 	rbytes(c, s, n);
 	s[n] = 0;
 	for (i = 0; i < n; i++)
-		if ((unsigned char)s[i] <= ' ') {
-			free(s);
+		if ((unsigned char)s[i] <= ' ')
 			rfail(c, "bad character in a name");
-		}
-	if (!n) {
-		free(s);
+	if (!n)
 		rfail(c, "empty name");
-	}
+	c->tmp = NULL;
 	return s;
 }
 
@@ -276,21 +306,21 @@ rgrow(rctx *c, size_t n)
 			cap = have + want > 2 * cap ? have + want : 2 * cap;
 			if (cap > n)
 				cap = n;
-			p = ereallocarray(p, cap, 1);
+			p = c->tmp = ereallocarray(p, cap, 1);
 		}
-		if (fread(p + have, 1, want, c->r->fp) != want) {
-			free(p);
+		if (fread(p + have, 1, want, c->r->fp) != want)
 			rfail(c, "truncated table data");
-		}
 		c->crc = crc32_z(c->crc, p + have, want);
 		have += want;
 	}
+	c->tmp = NULL;
 	return p ? p : emalloc(1);
 }
 
 static void
 read_table(rctx *c, gh_table *t)
 {
+	uint64_t ncols;
 	size_t sz;
 	int i, k;
 
@@ -298,10 +328,11 @@ read_table(rctx *c, gh_table *t)
 	t->name = rname(c);
 	c->table = t->name;
 	t->nrows = ruint(c, 8);
-	t->ncols = (int)ruint(c, 4);
-	if (t->ncols < 0 || t->ncols > MAX_COLS)
+	ncols = ruint(c, 4);
+	if (ncols > MAX_COLS)
 		rfail(c, "too many columns");
-	t->cols = ecalloc(t->ncols, sizeof *t->cols);
+	t->cols = ecalloc(ncols, sizeof *t->cols);
+	t->ncols = (int)ncols;   /* after cols: a failure frees what is there */
 	for (i = 0; i < t->ncols; i++) {
 		t->cols[i].name = rname(c);
 		t->cols[i].type = (int)ruint(c, 1);
@@ -331,6 +362,7 @@ read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
 	if (len > MAX_META_BYTES || nmeta > len / 2 + 1)
 		rfail(c, "metadata too large");
 	m = rgrow(c, len);
+	c->tmp = m;
 	p = m;
 	end = m + len;
 	for (i = 0; i < nmeta; i++) {
@@ -341,16 +373,13 @@ read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
 		if (!(p = memchr(p, 0, end - p)))
 			break;
 		p++;
-		if (!*k || strchr(k, '\n') || strchr(v, '\n') || strchr(k, ' ')) {
-			free(m);
+		if (!*k || strchr(k, '\n') || strchr(v, '\n') || strchr(k, ' '))
 			rfail(c, "malformed metadata");
-		}
 		gh_meta_set(f, k, v);
 	}
-	if (i < nmeta || p != end) {
-		free(m);
+	if (i < nmeta || p != end)
 		rfail(c, "malformed metadata");
-	}
+	c->tmp = NULL;
 	free(m);
 }
 
@@ -358,15 +387,25 @@ int
 gh_frame_read(gh_reader *r, gh_frame *f)
 {
 	unsigned char sig[sizeof magic];
-	rctx c = { r, NULL, 0 };
+	rctx *cp = ecalloc(1, sizeof *cp);   /* defined across the longjmp */
 	size_t got, nmeta, ntab, mlen;
 	int i;
 
 	gh_frame_init(f);
-	c.crc = crc32(0L, Z_NULL, 0);
+	cp->r = r;
+	cp->crc = crc32(0L, Z_NULL, 0);
+	if (setjmp(cp->fail)) {
+		free(cp->tmp);
+		free(cp);
+		gh_frame_free(f);
+		return -1;
+	}
+#define c (*cp)
 	got = fread(sig, 1, sizeof sig, r->fp);
-	if (got == 0 && !ferror(r->fp))
+	if (got == 0 && !ferror(r->fp)) {
+		free(cp);
 		return 0;
+	}
 	if (got < sizeof sig || memcmp(sig, magic, sizeof magic))
 		rfail(&c, got < sizeof sig && !memcmp(sig, magic, got) ?
 		    "truncated" : "not a granheat stream (bad signature)");
@@ -389,7 +428,9 @@ gh_frame_read(gh_reader *r, gh_frame *f)
 		c.table = NULL;
 	}
 	r->frameno++;
+	free(cp);
 	return 1;
+#undef c
 }
 
 /* ---- frames in memory ------------------------------------------------ */
@@ -507,7 +548,7 @@ gh_table_need(gh_frame *f, const char *name)
 	gh_table *t = gh_table_get(f, name);
 
 	if (!t)
-		eprintf("frame has no '%s' table (is a stage missing "
+		gh_fail("frame has no '%s' table (is a stage missing "
 		    "from the pipeline?)", name);
 	return t;
 }
@@ -533,8 +574,10 @@ gh_table_add(gh_frame *f, const char *name, size_t nrows)
 	gh_table *t;
 
 	gh_table_remove(f, name);
-	if (f->ntables >= MAX_TABLES)
-		eprintf("too many tables in a frame");
+	if (f->ntables >= MAX_TABLES) {
+		gh_fail("too many tables in a frame (at most %d)", MAX_TABLES);
+		return NULL;
+	}
 	f->tables = ereallocarray(f->tables, f->ntables + 1, sizeof *f->tables);
 	t = &f->tables[f->ntables++];
 	memset(t, 0, sizeof *t);
@@ -562,8 +605,11 @@ gh_col_add(gh_table *t, const char *name, int type)
 	if (c) {
 		free(c->data);
 	} else {
-		if (t->ncols >= MAX_COLS)
-			eprintf("too many columns in table '%s'", t->name);
+		if (t->ncols >= MAX_COLS) {
+			gh_fail("too many columns in table '%s' (at most %d)", t->name,
+			    MAX_COLS);
+			return NULL;
+		}
 		t->cols = ereallocarray(t->cols, t->ncols + 1, sizeof *t->cols);
 		c = &t->cols[t->ncols++];
 		c->name = estrdup(name);
@@ -578,11 +624,15 @@ col_typed(gh_table *t, const char *name, int type)
 {
 	gh_col *c = gh_col_get(t, name);
 
-	if (!c)
-		eprintf("table '%s' has no column '%s'", t->name, name);
-	if (c->type != type)
-		eprintf("table '%s': column '%s' is %s, expected %s", t->name,
+	if (!c) {
+		gh_fail("table '%s' has no column '%s'", t->name, name);
+		return NULL;
+	}
+	if (c->type != type) {
+		gh_fail("table '%s': column '%s' is %s, expected %s", t->name,
 		    name, gh_type_name(c->type), gh_type_name(type));
+		return NULL;
+	}
 	return c->data;
 }
 
@@ -624,19 +674,23 @@ gh_table_keep_rows(gh_table *t, const unsigned char *keep)
 
 /* The loop of every stage: read each frame from stdin, process it, pass it
  * on to stdout (when the stage passes the stream on), flush the report. */
-void
-gh_filter(void (*process)(gh_frame *, long), int pass_on, FILE *report)
+int
+gh_filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 {
 	gh_reader rd;
 	gh_frame f;
+	int rc, st = 0;
 
 	gh_reader_open(&rd, stdin, "<stdin>");
-	while (gh_frame_read(&rd, &f)) {
-		process(&f, rd.frameno - 1);
-		if (pass_on)
-			gh_frame_write(stdout, &f);
+	while ((rc = gh_frame_read(&rd, &f)) > 0) {
+		st = process(&f, rd.frameno - 1, ctx);
+		if (!st && pass_on)
+			st = gh_frame_write(stdout, &f);
 		gh_frame_free(&f);
-		if (report && fflush(report) == EOF)
-			eprintf("write error on the report:");
+		if (!st && report && fflush(report) == EOF)
+			st = gh_fail("write error on the report: %s", strerror(errno));
+		if (st)
+			return st;
 	}
+	return rc;
 }

@@ -1,4 +1,5 @@
-/* Error helpers, checked allocation and option parsing (sbase style). */
+/* Messages, the last error, checked allocation, number parsing.  The
+ * command line (options, usage, reports) is the tools' (tools/tool.c). */
 #define _DEFAULT_SOURCE       /* madvise */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -8,7 +9,6 @@
 #include <string.h>
 #include <time.h>
 #include <sys/mman.h>
-#include <unistd.h>
 
 #include "gh.h"
 
@@ -54,18 +54,24 @@ weprintf(const char *fmt, ...)
 	va_end(ap);
 }
 
-_Noreturn void
-usage_error(const char *fmt, ...)
+static char errbuf[1024];
+
+/* The last error of a lib/ function that returned a failure status. */
+int
+gh_fail(const char *fmt, ...)
 {
 	va_list ap;
 
-	fflush(stdout);
-	fprintf(stderr, "%s: ", argv0);
 	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
+	vsnprintf(errbuf, sizeof errbuf, fmt, ap);
 	va_end(ap);
-	fprintf(stderr, " (%s -h for usage)\n", argv0);
-	exit(2);
+	return -1;
+}
+
+const char *
+gh_error(void)
+{
+	return errbuf[0] ? errbuf : "unknown error";
 }
 
 /* Large blocks (whole columns of a frame) in transparent huge pages where
@@ -149,87 +155,10 @@ parse_long(const char *s, long *out)
 }
 
 double
-opt_double(const char *opt, const char *arg)
-{
-	double v;
-
-	if (!arg || !parse_double(arg, &v))
-		usage_error("%s: not a number: '%s'", opt, arg ? arg : "");
-	return v;
-}
-
-long
-opt_long(const char *opt, const char *arg, long min)
-{
-	long v;
-
-	if (!arg || !parse_long(arg, &v) || v < min)
-		usage_error("%s: not an integer >= %ld: '%s'", opt, min, arg ? arg : "");
-	return v;
-}
-
-/* -h and -V anywhere on the line; anything else is the tool's. */
-void
-std_options(int argc, char **argv, const char *usage)
-{
-	int i;
-
-	setprogname(argv[0]);
-	for (i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "--"))
-			break;
-		if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-			printf("usage: %s %s\n", argv0, usage);
-			exit(0);
-		}
-		if (!strcmp(argv[i], "-V") || !strcmp(argv[i], "--version")) {
-			printf("%s (granheat) %s\n", argv0, GH_VERSION);
-			exit(0);
-		}
-	}
-}
-
-void
-close_stdout(void)
-{
-	if (fflush(stdout) == EOF || ferror(stdout) || fclose(stdout) == EOF)
-		eprintf("write error on stdout:");
-}
-
-double
 now_seconds(void)
 {
 	struct timespec ts;
 
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-void
-refuse_tty_stdout(void)
-{
-	if (isatty(STDOUT_FILENO))
-		usage_error("refusing to write a binary stream to a terminal "
-		    "(pipe it into gh-cat)");
-}
-
-/* Where a tool's TSV report goes: FILE, or stdout, or stderr when stdout
- * carries the stream on. */
-FILE *
-report_open(const char *path, int stream_on_stdout)
-{
-	FILE *fp;
-
-	if (!path)
-		return stream_on_stdout ? stderr : stdout;
-	if (!(fp = fopen(path, "w")))
-		eprintf("%s: cannot open:", path);
-	return fp;
-}
-
-void
-report_close(FILE *fp, const char *path)
-{
-	if (path && (ferror(fp) || fclose(fp) == EOF))
-		eprintf("%s: write error:", path);
 }

@@ -36,7 +36,10 @@ for case in range(100):
     if len(rows) != 3 or not frames:
         bad.append((case, "no output", err[:200]))
         continue
-    nums = [float(v) for row in rows for k, v in enumerate(row) if k not in (2, 11)]
+    nums = [float(v) for row in rows for k, v in enumerate(row) if k not in (2, 11, 15)]  # axis, solver, status
+    if any(row[15] == "maxit" for row in rows):
+        bad.append((case, "CG stopped at maxit", [row[15] for row in rows]))
+        continue
     if not all(math.isfinite(v) for v in nums):
         bad.append((case, "non-finite", rows))
         continue

@@ -3,9 +3,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
+#include "tool.h"
 
 static const char usage[] = "[-m | -t TABLE] [file ...]";
+
+enum { O_TABLE = 1, O_META };
+static const gh_option options[] = {
+	{ "-t", O_TABLE, "TABLE" },
+	{ "-m", O_META, NULL },
+	{ NULL, 0, NULL }
+};
 
 static const char *only;     /* -t: one table, header once, frame column */
 static int meta_only;         /* -m */
@@ -85,17 +92,18 @@ print_frame(gh_frame *f, long n)
 int
 main(int argc, char **argv)
 {
-	int i, nfiles = 0;
+	int i, nfiles = 0, o, rc;
 	char **files = ecalloc(argc, sizeof *files);
 	long n = 0;
+	gh_args a;
 
-	std_options(argc, argv, usage);
-	for (i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "-t") && i + 1 < argc) only = argv[++i];
-		else if (!strcmp(argv[i], "-m")) meta_only = 1;
-		else if (argv[i][0] == '-' && argv[i][1]) usage_error("unknown option '%s'", argv[i]);
-		else files[nfiles++] = argv[i];
-	}
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_TABLE: only = a.arg; break;
+		case O_META: meta_only = 1; break;
+		default: files[nfiles++] = (char *)a.arg;
+		}
 	if (!nfiles)
 		files[nfiles++] = "-";
 	for (i = 0; i < nfiles; i++) {
@@ -105,10 +113,12 @@ main(int argc, char **argv)
 		if (!fp)
 			eprintf("%s: cannot open:", files[i]);
 		gh_reader_open(&r, fp, fp == stdin ? "<stdin>" : files[i]);
-		while (gh_frame_read(&r, &f)) {
+		while ((rc = gh_frame_read(&r, &f)) > 0) {
 			print_frame(&f, n++);
 			gh_frame_free(&f);
 		}
+		if (rc < 0)
+			eprintf("%s", gh_error());
 		if (fp != stdin)
 			fclose(fp);
 	}

@@ -1,567 +1,34 @@
-/* gh-directed: the directed network thermal resistance R (physics.md 4). */
+/* gh-directed: the directed network thermal resistance R (gh-physics(7)). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
+#include "tool.h"
 
 static const char usage[] =
     "-x | -y | -z | -a [--mode paired|all] [--boundary touch:SKIN|layer:DEPTH]\n"
     "       [--box xlo,...,zhi] [--paths] [-o FILE]";
 
-enum { MODE_PAIRED, MODE_ALL };
-static int axes[3], mode = MODE_PAIRED, want_paths;
-static gh_plates plates = { BND_TOUCH, 0.5, 0, { 0 } };
-static FILE *out;
-static int header_done;
-
-typedef struct {          /* the directed graph of one axis, CSR both ways */
-	size_t n;
-	size_t *op, *ip;        /* out- and in-edge offsets, n+1 */
-	int32_t *oj, *ii;       /* heads of out-edges, tails of in-edges */
-	double *rho;            /* local resistance of each node (Eq. 4) */
-} dag;
-
-typedef struct {          /* binary min-heap of (cost, node): ties by node */
-	double *c;
-	int32_t *v;
-	size_t n, cap;
-} heap;
-
-static int
-before(double c1, int32_t v1, double c2, int32_t v2)
-{
-	return c1 < c2 || (c1 == c2 && v1 < v2);
-}
-
-static void
-heap_push(heap *h, double c, int32_t v)
-{
-	size_t i;
-
-	if (h->n == h->cap) {
-		h->cap = h->cap ? 2 * h->cap : 256;
-		h->c = ereallocarray(h->c, h->cap, sizeof *h->c);
-		h->v = ereallocarray(h->v, h->cap, sizeof *h->v);
-	}
-	for (i = h->n++; i > 0 && before(c, v, h->c[(i - 1) / 2], h->v[(i - 1) / 2]);
-	    i = (i - 1) / 2) {
-		h->c[i] = h->c[(i - 1) / 2];
-		h->v[i] = h->v[(i - 1) / 2];
-	}
-	h->c[i] = c;
-	h->v[i] = v;
-}
-
-static int32_t
-heap_pop(heap *h, double *c)
-{
-	int32_t top = h->v[0], lv;
-	double lc;
-	size_t i = 0, k;
-
-	*c = h->c[0];
-	lc = h->c[--h->n];
-	lv = h->v[h->n];
-	while ((k = 2 * i + 1) < h->n) {
-		if (k + 1 < h->n && before(h->c[k + 1], h->v[k + 1], h->c[k], h->v[k]))
-			k++;
-		if (!before(h->c[k], h->v[k], lc, lv))
-			break;
-		h->c[i] = h->c[k];
-		h->v[i] = h->v[k];
-		i = k;
-	}
-	h->c[i] = lc;
-	h->v[i] = lv;
-	return top;
-}
-
-/* Direct every edge from the particle nearer the inlet (high) face to the
- * one farther from it; equal coordinates: dropped.  R_d = R cos(theta).
- * A periodic axis is unwrapped: cut at the cell face, the edges that cross
- * it (branch d n_a unlike the raw coordinate difference) dropped. */
-static int
-crosses(const double *x, const double *d, const double *na, int32_t a, int32_t b,
-    size_t k, double L)
-{
-	return L > 0 && fabs(x[b] - x[a] - d[k] * na[k]) > 0.5 * L;
-}
-
-static void
-build_dag(dag *G, size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
-    const double *R, const double *na, const double *x, const double *d, double L)
-{
-	size_t k, *fo, *fi;
-	double *g = ecalloc(np, sizeof *g);
-
-	G->n = np;
-	G->op = ecalloc(np + 1, sizeof *G->op);
-	G->ip = ecalloc(np + 1, sizeof *G->ip);
-	for (k = 0; k < ne; k++) {
-		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
-			continue;
-		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
-		G->op[a + 1]++;
-		G->ip[b + 1]++;
-		g[b] += 1 / (R[k] * fabs(na[k]));
-	}
-	for (k = 0; k < np; k++) {
-		G->op[k + 1] += G->op[k];
-		G->ip[k + 1] += G->ip[k];
-	}
-	G->oj = ereallocarray(NULL, G->op[np] + 1, sizeof *G->oj);
-	G->ii = ereallocarray(NULL, G->ip[np] + 1, sizeof *G->ii);
-	fo = emalloc((np + 1) * sizeof *fo);
-	fi = emalloc((np + 1) * sizeof *fi);
-	memcpy(fo, G->op, np * sizeof *fo);
-	memcpy(fi, G->ip, np * sizeof *fi);
-	for (k = 0; k < ne; k++) {
-		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
-			continue;
-		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
-		G->oj[fo[a]++] = b;
-		G->ii[fi[b]++] = a;
-	}
-	G->rho = g;            /* in place: rho = 1 / sum of in-conductances */
-	for (k = 0; k < np; k++)
-		G->rho[k] = g[k] > 0 ? 1 / g[k] : INFINITY;
-	free(fo);
-	free(fi);
-}
-
-static void
-dag_free(dag *G)
-{
-	free(G->op); free(G->ip); free(G->oj); free(G->ii); free(G->rho);
-}
-
-static const double *sort_key;
-
-static int
-cmp_key_asc(const void *a, const void *b)
-{
-	double x = sort_key[*(const int32_t *)a], y = sort_key[*(const int32_t *)b];
-
-	if (x != y)
-		return x < y ? -1 : 1;
-	return (*(const int32_t *)a > *(const int32_t *)b) -
-	    (*(const int32_t *)a < *(const int32_t *)b);
-}
-
-/* Least path from every node to any outlet: one sweep against the
- * direction of the edges (ascending coordinate).  nxt: next node. */
-static int32_t *
-least_to_outlet(const dag *G, const double *x, const signed char *role,
-    double *dist, int32_t *nxt)
-{
-	int32_t *order = emalloc((G->n ? G->n : 1) * sizeof *order);
-	size_t m, k;
-
-	for (m = 0; m < G->n; m++)
-		order[m] = (int32_t)m;
-	sort_key = x;
-	qsort(order, G->n, sizeof *order, cmp_key_asc);
-	for (m = 0; m < G->n; m++) {
-		int32_t v = order[m];
-		dist[v] = role[v] < 0 ? 0 : INFINITY;
-		nxt[v] = -1;
-		if (role[v] < 0)
-			continue;
-		for (k = G->op[v]; k < G->op[v + 1]; k++) {
-			int32_t w = G->oj[k];
-			double c = G->rho[w] + dist[w];
-			if (c < dist[v]) {
-				dist[v] = c;
-				nxt[v] = w;
-			}
-		}
-	}
-	return order;           /* the sweep order, for the caller */
-}
-
-/* The least paths to the unclaimed outlets, kept as a forest rooted at the
- * free outlets (nxt: the next particle, dist: the resistance still to
- * come).  Claiming an outlet recomputes only its subtree, in sweep order:
- * the particles whose least path ended there. */
-typedef struct {
-	const dag *G;
-	double *dist;
-	int32_t *nxt, *head, *sib, *rank, *stack, *sub;
-	size_t visited;          /* particles recomputed, for the cost */
-} forest;
-
-static void
-forest_link(forest *F, int32_t v)
-{
-	int32_t p = F->nxt[v];
-
-	if (p >= 0) {
-		F->sib[v] = F->head[p];
-		F->head[p] = v;
-	}
-}
-
-static void
-forest_init(forest *F, const dag *G, const double *dist, const int32_t *nxt,
-    const int32_t *order)
-{
-	size_t n = G->n ? G->n : 1, i;
-
-	F->G = G;
-	F->visited = 0;
-	F->dist = emalloc(n * sizeof *F->dist);
-	F->nxt = emalloc(n * sizeof *F->nxt);
-	F->head = emalloc(n * sizeof *F->head);
-	F->sib = emalloc(n * sizeof *F->sib);
-	F->rank = emalloc(n * sizeof *F->rank);
-	F->stack = emalloc(n * sizeof *F->stack);
-	F->sub = emalloc(n * sizeof *F->sub);
-	memcpy(F->dist, dist, G->n * sizeof *dist);
-	memcpy(F->nxt, nxt, G->n * sizeof *nxt);
-	for (i = 0; i < G->n; i++) {
-		F->head[i] = -1;
-		F->rank[order[i]] = (int32_t)i;
-	}
-	for (i = 0; i < G->n; i++)
-		forest_link(F, (int32_t)i);
-}
-
-/* the subtree in sweep order: LSD radix sort on the rank, 3 x 11 bits */
-static void
-sort_by_rank(forest *F, size_t n)
-{
-	int32_t *a = F->sub, *b = F->stack, *t;
-	size_t cnt[2048], i, pass;
-
-	for (pass = 0; pass < 3; pass++) {
-		int sh = 11 * (int)pass;
-		memset(cnt, 0, sizeof cnt);
-		for (i = 0; i < n; i++)
-			cnt[(F->rank[a[i]] >> sh) & 2047]++;
-		for (i = 1; i < 2048; i++)
-			cnt[i] += cnt[i - 1];
-		for (i = n; i-- > 0;)
-			b[--cnt[(F->rank[a[i]] >> sh) & 2047]] = a[i];
-		t = a; a = b; b = t;
-	}
-	if (a != F->sub)
-		memcpy(F->sub, a, n * sizeof *a);
-}
-
-static void
-forest_claim(forest *F, int32_t o)
-{
-	const dag *G = F->G;
-	size_t n = 0, top = 0, m, k;
-	int32_t v, c;
-
-	F->stack[top++] = o;
-	while (top) {
-		v = F->stack[--top];
-		F->sub[n++] = v;
-		for (c = F->head[v]; c >= 0; c = F->sib[c])
-			F->stack[top++] = c;
-		F->head[v] = -1;
-	}
-	sort_by_rank(F, n);
-	F->visited += n;
-	for (m = 0; m < n; m++) {
-		double best = INFINITY;
-		int32_t nx = -1;
-		v = F->sub[m];
-		for (k = G->op[v]; k < G->op[v + 1]; k++) {
-			int32_t w = G->oj[k];
-			double cost = G->rho[w] + F->dist[w];
-			if (cost < best) {
-				best = cost;
-				nx = w;
-			}
-		}
-		F->dist[v] = best;
-		F->nxt[v] = nx;
-		forest_link(F, v);
-	}
-}
-
-static void
-forest_free(forest *F)
-{
-	free(F->dist); free(F->nxt); free(F->head); free(F->sib);
-	free(F->rank); free(F->stack); free(F->sub);
-}
-
-typedef struct {          /* per-search scratch, reset through `touched` */
-	double *cost;
-	int32_t *pred;
-	unsigned char *done;
-	int32_t *touched;
-	size_t nt;
-	heap h;
-} search;
-
-static void
-search_init(search *S, size_t n)
-{
-	size_t i;
-
-	S->cost = emalloc(n * sizeof *S->cost);
-	S->pred = emalloc(n * sizeof *S->pred);
-	S->done = ecalloc(n, 1);
-	S->touched = emalloc(n * sizeof *S->touched);
-	for (i = 0; i < n; i++) {
-		S->cost[i] = INFINITY;
-		S->pred[i] = -1;
-	}
-	S->nt = 0;
-	memset(&S->h, 0, sizeof S->h);
-}
-
-static void
-search_reset(search *S)
-{
-	size_t i;
-
-	for (i = 0; i < S->nt; i++) {
-		int32_t v = S->touched[i];
-		S->cost[v] = INFINITY;
-		S->pred[v] = -1;
-		S->done[v] = 0;
-	}
-	S->nt = 0;
-	S->h.n = 0;
-}
-
-static void
-search_free(search *S)
-{
-	free(S->cost); free(S->pred); free(S->done); free(S->touched);
-	free(S->h.c); free(S->h.v);
-}
-
-static void
-relax(search *S, int32_t v, double c, int32_t from)
-{
-	if (c < S->cost[v]) {
-		if (S->cost[v] == INFINITY && !S->done[v])
-			S->touched[S->nt++] = v;
-		S->cost[v] = c;
-		S->pred[v] = from;
-		heap_push(&S->h, c, v);
-	}
-}
-
-/* Dijkstra from src, forward (cost of entering w: rho_w) or backward
- * (cost of stepping back from w to v: rho_w).  Returns the first settled
- * node other than src with target(node) true, or -1. */
-static int32_t
-dijkstra(const dag *G, search *S, int32_t src, int forward,
-    int (*target)(int32_t, const void *), const void *arg)
-{
-	double c;
-
-	search_reset(S);
-	S->touched[S->nt++] = src;
-	S->cost[src] = 0;
-	heap_push(&S->h, 0, src);
-	while (S->h.n) {
-		int32_t v = heap_pop(&S->h, &c);
-		size_t k;
-		if (S->done[v] || c > S->cost[v])
-			continue;
-		S->done[v] = 1;
-		if (v != src && target(v, arg))
-			return v;
-		if (forward)
-			for (k = G->op[v]; k < G->op[v + 1]; k++)
-				relax(S, G->oj[k], c + G->rho[G->oj[k]], v);
-		else
-			for (k = G->ip[v]; k < G->ip[v + 1]; k++)
-				relax(S, G->ii[k], c + G->rho[v], v);
-	}
-	return -1;
-}
+enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
+static const gh_option options[] = {
+	{ "-x|-y|-z|-a", O_AXIS, NULL },
+	{ "--mode", O_MODE, "paired|all" },
+	{ "--boundary|--box", O_PLATES, "ARG" },
+	{ "--paths", O_PATHS, NULL },
+	{ "-o", O_OUT, "FILE" },
+	{ NULL, 0, NULL }
+};
 
 typedef struct {
-	int32_t *nodes;         /* node sequence inlet -> outlet */
-	size_t n;
-	double R;
-	int kind, joins;        /* 1 resistor, 2 inlet segment, 3 outlet segment */
-} path;
-
-typedef struct {
-	path *p;
-	size_t n, cap;
-} paths;
-
-static path *
-path_new(paths *P, int kind, int joins, double R)
-{
-	path *p;
-
-	if (P->n == P->cap) {
-		P->cap = P->cap ? 2 * P->cap : 64;
-		P->p = ereallocarray(P->p, P->cap, sizeof *P->p);
-	}
-	p = &P->p[P->n++];
-	memset(p, 0, sizeof *p);
-	p->kind = kind;
-	p->joins = joins;
-	p->R = R;
-	return p;
-}
-
-static void
-path_add(path *p, int32_t v)
-{
-	if ((p->n & (p->n - 1)) == 0 || p->n == 0)
-		p->nodes = ereallocarray(p->nodes, p->n ? 2 * p->n : 1, sizeof *p->nodes);
-	p->nodes[p->n++] = v;
-}
-
-/* follow pred back from v to the search source, appended source first */
-static void
-path_from_pred(path *p, const search *S, int32_t v, int reverse)
-{
-	size_t n = 0, i;
-	int32_t u;
-
-	for (u = v; u >= 0; u = S->pred[u])
-		n++;
-	p->nodes = ereallocarray(NULL, n, sizeof *p->nodes);
-	p->n = n;
-	for (u = v, i = 0; u >= 0; u = S->pred[u], i++)
-		p->nodes[reverse ? i : n - 1 - i] = u;
-}
-
-static int
-on_resistor(int32_t v, const void *arg)
-{
-	return ((const int32_t *)arg)[v] >= 0;
-}
-
-typedef struct {
-	double R, mean_hops, seconds;
-	size_t nres, nin, nout, nunreached;
-} dresult;
-
-static void
-directed_axis(gh_table *pt, gh_table *et, int ax, const double box[6],
-    double period, dresult *res, paths *P)
-{
-	double t0 = now_seconds(), *xyz[3], *r = gh_f64(pt, "r"), *dist, sum = 0;
-	size_t np = pt->nrows, i, m, k, hops = 0;
-	int32_t *nxt, *ins, *order;
-	signed char *role = emalloc(np ? np : 1);
-	static const char *nn[3] = { "nx", "ny", "nz" };
-	dag G;
-
-	memset(res, 0, sizeof *res);
-	xyz[0] = gh_f64(pt, "x"); xyz[1] = gh_f64(pt, "y"); xyz[2] = gh_f64(pt, "z");
-	plates_roles(&plates, ax, np, xyz, r, box, role, &res->nin, &res->nout);
-	build_dag(&G, np, et->nrows, gh_i32(et, "i"), gh_i32(et, "j"),
-	    gh_f64(et, "R"), gh_f64(et, nn[ax]), xyz[ax], gh_f64(et, "d"), period);
-	dist = emalloc((np ? np : 1) * sizeof *dist);
-	nxt = emalloc((np ? np : 1) * sizeof *nxt);
-	order = least_to_outlet(&G, xyz[ax], role, dist, nxt);
-
-	ins = emalloc((res->nin ? res->nin : 1) * sizeof *ins);
-	for (i = 0, m = 0; i < np; i++)
-		if (role[i] > 0)
-			ins[m++] = (int32_t)i;
-	for (m = 0; m < res->nin; m++)
-		res->nunreached += !isfinite(dist[ins[m]]);
-	sort_key = dist;
-	qsort(ins, res->nin, sizeof *ins, cmp_key_asc);
-
-	if (mode == MODE_ALL) {
-		for (m = 0; m < res->nin && isfinite(dist[ins[m]]); m++) {
-			path *p = path_new(P, 1, -1, dist[ins[m]]);
-			int32_t v;
-			for (v = ins[m]; v >= 0; v = nxt[v])
-				path_add(p, v);
-		}
-	} else {
-		/* (1) inlets by ascending least resistance claim outlets */
-		signed char *claim = ecalloc(np ? np : 1, 1);  /* 1 free outlet, 2 taken */
-		unsigned char *paired = ecalloc(np ? np : 1, 1);
-		int32_t *owner = emalloc((np ? np : 1) * sizeof *owner);
-		size_t maxpairs = res->nin < res->nout ? res->nin : res->nout, nres;
-		search S;
-
-		forest F;
-
-		search_init(&S, np ? np : 1);
-		forest_init(&F, &G, dist, nxt, order);
-		for (i = 0; i < np; i++) {
-			claim[i] = role[i] < 0;
-			owner[i] = -1;
-		}
-		for (m = 0; m < res->nin && P->n < maxpairs && isfinite(dist[ins[m]]); m++) {
-			int32_t u = ins[m], v, end = u;
-			path *p;
-			if (!isfinite(F.dist[u]))
-				continue;           /* no unclaimed outlet reachable */
-			p = path_new(P, 1, -1, F.dist[u]);
-			for (v = u; v >= 0; v = F.nxt[v])
-				path_add(p, end = v);
-			claim[end] = 2;
-			paired[u] = 1;
-			forest_claim(&F, end);
-		}
-		if (getenv("GH_DEBUG"))
-			weprintf("paired: %zu particles recomputed for %zu claims", F.visited, P->n);
-		forest_free(&F);
-		nres = P->n;
-		for (k = nres; k-- > 0;)
-			for (i = 0; i < P->p[k].n; i++)
-				owner[P->p[k].nodes[i]] = (int32_t)k;
-		/* (2) every boundary particle left over joins the nearest resistor */
-		for (i = 0; i < np && nres; i++) {
-			int32_t v;
-			path *p;
-			if (!((role[i] > 0 && !paired[i]) || (role[i] < 0 && claim[i] == 1)))
-				continue;
-			if (owner[i] >= 0)
-				continue;   /* already on a resistor's path */
-			v = dijkstra(&G, &S, (int32_t)i, role[i] > 0, on_resistor, owner);
-			if (v < 0) {
-				res->nunreached += role[i] < 0 || isfinite(dist[i]);
-				continue;
-			}
-			p = path_new(P, role[i] > 0 ? 2 : 3, owner[v], S.cost[v]);
-			path_from_pred(p, &S, v, role[i] < 0);
-			P->p[owner[v]].R += S.cost[v];
-		}
-		if (!nres)
-			for (i = 0; i < np; i++)
-				res->nunreached += role[i] < 0;
-		search_free(&S);
-		free(claim);
-		free(paired);
-		free(owner);
-	}
-	for (k = 0; k < P->n; k++) {
-		hops += P->p[k].n - 1;
-		if (P->p[k].kind == 1) {
-			sum += 1 / P->p[k].R;
-			res->nres++;
-		}
-	}
-	res->R = res->nres ? 1 / sum : INFINITY;
-	res->mean_hops = res->nres ? (double)hops / res->nres : 0;
-	if (!res->nres)
-		weprintf("axis %c: no directed path from inlet to outlet: R = inf", 'x' + ax);
-	res->seconds = now_seconds() - t0;
-	free(ins); free(dist); free(nxt); free(role); free(order);
-	dag_free(&G);
-}
+	int axes[3], mode, paths;
+	gh_plates plates;
+	FILE *out;
+	int header_done;
+} ctx;
 
 /* the resistors of every axis as the tables paths and path_nodes */
 static void
-write_paths(gh_frame *f, const paths P[3])
+write_paths(gh_frame *f, const gh_paths P[3])
 {
 	gh_table *t, *tn;
 	int32_t *pa, *pp, *pk, *pj, *pi, *po, *na, *nb, *nc, *nd;
@@ -572,17 +39,17 @@ write_paths(gh_frame *f, const paths P[3])
 	for (ax = 0; ax < 3; ax++)
 		for (k = 0, n += P[ax].n; k < P[ax].n; k++)
 			m += P[ax].p[k].n;
-	t = gh_table_add(f, "paths", n);
-	pa = gh_col_add(t, "axis", GH_I32); pp = gh_col_add(t, "path", GH_I32);
-	pk = gh_col_add(t, "kind", GH_I32); pj = gh_col_add(t, "joins", GH_I32);
-	pi = gh_col_add(t, "hops", GH_I32); pr = gh_col_add(t, "R", GH_F64);
-	po = gh_col_add(t, "inlet", GH_I32);
-	tn = gh_table_add(f, "path_nodes", m);
-	na = gh_col_add(tn, "axis", GH_I32); nb = gh_col_add(tn, "path", GH_I32);
-	nc = gh_col_add(tn, "pos", GH_I32); nd = gh_col_add(tn, "particle", GH_I32);
+	t = add_table(f, "paths", n);
+	pa = add_col(t, "axis", GH_I32); pp = add_col(t, "path", GH_I32);
+	pk = add_col(t, "kind", GH_I32); pj = add_col(t, "joins", GH_I32);
+	pi = add_col(t, "hops", GH_I32); pr = add_col(t, "R", GH_F64);
+	po = add_col(t, "inlet", GH_I32);
+	tn = add_table(f, "path_nodes", m);
+	na = add_col(tn, "axis", GH_I32); nb = add_col(tn, "path", GH_I32);
+	nc = add_col(tn, "pos", GH_I32); nd = add_col(tn, "particle", GH_I32);
 	for (ax = 0; ax < 3; ax++)
 		for (k = 0; k < P[ax].n; k++, row++) {
-			const path *p = &P[ax].p[k];
+			const gh_path *p = &P[ax].p[k];
 			pa[row] = ax; pp[row] = (int32_t)k; pk[row] = p->kind;
 			pj[row] = p->joins; pi[row] = (int32_t)p->n - 1; pr[row] = p->R;
 			po[row] = p->nodes[0];
@@ -593,93 +60,87 @@ write_paths(gh_frame *f, const paths P[3])
 		}
 }
 
-static void
-process(gh_frame *f, long frameno)
+static int
+process(gh_frame *f, long frameno, void *arg)
 {
-	gh_table *pt = gh_table_need(f, "particles"), *et = gh_table_need(f, "edges");
-	double box[6], *xyz[3], period;
-	size_t k, np = pt->nrows;
-	int32_t *ei = gh_i32(et, "i"), *ej = gh_i32(et, "j");
-	double *R = gh_f64(et, "R");
-	paths P[3] = { { 0 } };
-	int ax;
+	ctx *c = arg;
+	gh_net N;
+	double box[6], period;
+	gh_paths P[3] = { { 0 } };
+	signed char *role;
+	int ax, pmask = gh_frame_periodic(f);
 
-	for (k = 0; k < et->nrows; k++) {
-		if (ei[k] < 0 || ej[k] < 0 || (size_t)ei[k] >= np || (size_t)ej[k] >= np)
-			eprintf("frame %ld: edge %zu: particle index out of range", frameno, k);
-		if (!(R[k] > 0) || !isfinite(R[k]))
-			eprintf("frame %ld: edge %zu: resistance must be positive", frameno, k);
-	}
-	if (!np)
-		eprintf("frame %ld: no particles", frameno);
-	gh_table_remove(f, "paths");
-	gh_table_remove(f, "path_nodes");
+	view(f, frameno, NET_R | NET_GEOM | NET_NORMAL, &N);
+	role = emalloc(N.np);
+	sample_box(&c->plates, N.np, N.xyz, N.r, box);
 	for (ax = 0; ax < 3; ax++) {
-		dresult res;
-		if (!axes[ax])
+		gh_directed_result res;
+		size_t nin, nout;
+		if (!c->axes[ax])
 			continue;
-		pt = gh_table_need(f, "particles");
-		et = gh_table_need(f, "edges");
-		xyz[0] = gh_f64(pt, "x"); xyz[1] = gh_f64(pt, "y"); xyz[2] = gh_f64(pt, "z");
-		sample_box(&plates, np, xyz, gh_f64(pt, "r"), box);
 		period = 0;
-		if (frame_periodic(f) >> ax & 1) {
+		if (pmask >> ax & 1) {
 			double dm[6];
-			if (!frame_domain(f, dm))
+			if (gh_meta_domain(f, dm) <= 0)
 				eprintf("frame %ld: periodic axis %c needs the frame's domain",
 				    frameno, 'x' + ax);
 			period = dm[2 * ax + 1] - dm[2 * ax];
 		}
-		directed_axis(pt, et, ax, box, period, &res, &P[ax]);
-		if (!header_done++)
-			fprintf(out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
+		plates_roles(&c->plates, ax, N.np, N.xyz, N.r, box, role, &nin, &nout);
+		gh_directed_axis(&N, ax, role, nin, nout, period, c->mode, &res, &P[ax]);
+		if (!res.nres)
+			weprintf("frame %ld: axis %c: no directed path from inlet to outlet: "
+			    "R = inf", frameno, 'x' + ax);
+		if (!c->header_done++)
+			fprintf(c->out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
 			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\n");
-		fprintf(out, "%ld\t%s\t%c\t%.17g\t%zu\t%zu\t%zu\t%zu\t%.17g\t%.6f\t%s\n",
-		    frameno, gh_meta_get(f, "timestep") ? gh_meta_get(f, "timestep") : "0",
-		    'x' + ax, res.R, res.nres, res.nin, res.nout, res.nunreached,
-		    res.mean_hops, res.seconds, mode == MODE_ALL ? "all" : "paired");
+		fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%zu\t%zu\t%zu\t%zu\t%.17g\t%.6f\t%s\n",
+		    frameno, timestep(f), 'x' + ax, res.R, res.nres, res.nin, res.nout,
+		    res.nunreached, res.mean_hops, res.seconds,
+		    c->mode == R_ALL ? "all" : "paired");
 	}
-	if (want_paths) {
+	free(role);
+	gh_net_free(&N);
+	if (c->paths) {
+		gh_table_remove(f, "paths");
+		gh_table_remove(f, "path_nodes");
 		write_paths(f, P);
-		gh_history_add(f, "mode=%s paths", mode == MODE_ALL ? "all" : "paired");
+		gh_history_add(f, "mode=%s paths", c->mode == R_ALL ? "all" : "paired");
 	}
-	for (ax = 0; ax < 3; ax++) {
-		for (k = 0; k < P[ax].n; k++)
-			free(P[ax].p[k].nodes);
-		free(P[ax].p);
-	}
+	for (ax = 0; ax < 3; ax++)
+		gh_paths_free(&P[ax]);
+	return 0;
 }
 
 int
 main(int argc, char **argv)
 {
+	ctx c = { { 0, 0, 0 }, R_PAIRED, 0, GH_PLATES_DEFAULT, NULL, 0 };
 	const char *ofile = NULL;
-	int i, any = 0;
+	int o, any = 0;
+	gh_args a;
 
-	std_options(argc, argv, usage);
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-		if (axes_option(a, axes)) {
-			any = 1;
-		} else if (!strcmp(a, "--mode") && v) {
-			if (!strcmp(v, "paired")) mode = MODE_PAIRED;
-			else if (!strcmp(v, "all")) mode = MODE_ALL;
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_AXIS: opt_axes(&a, c.axes); any = 1; break;
+		case O_MODE:
+			if (!strcmp(a.arg, "paired")) c.mode = R_PAIRED;
+			else if (!strcmp(a.arg, "all")) c.mode = R_ALL;
 			else usage_error("--mode: paired or all");
-			i++;
-		} else if (!strcmp(a, "--boundary") || !strcmp(a, "--box")) {
-			plates_option(&plates, a, v);
-			i++;
-		} else if (!strcmp(a, "--paths")) want_paths = 1;
-		else if (!strcmp(a, "-o") && v) { ofile = v; i++; }
-		else usage_error("unknown option '%s'", a);
-	}
+			break;
+		case O_PLATES: opt_plates(&a, &c.plates); break;
+		case O_PATHS: c.paths = 1; break;
+		case O_OUT: ofile = a.arg; break;
+		default: usage_error("unexpected argument '%s'", a.arg);
+		}
 	if (!any)
 		usage_error("give an axis: -x, -y, -z or -a");
-	if (want_paths)
+	if (c.paths)
 		refuse_tty_stdout();
-	out = report_open(ofile, want_paths);
-	gh_filter(process, want_paths, out);
-	report_close(out, ofile);
+	c.out = report_open(ofile, c.paths);
+	filter(process, &c, c.paths, c.out);
+	report_close(c.out, ofile);
 	close_stdout();
 	return 0;
 }

@@ -2,11 +2,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
+#include "tool.h"
 
 static const char usage[] =
     "[-f auto|dump|xyzr|tsv] [--radius R] [--first | --last] [--every N]\n"
     "       [--from STEP] [--to STEP] [file ...]";
+
+enum { O_FORMAT = 1, O_RADIUS, O_FIRST, O_LAST, O_EVERY, O_FROM, O_TO };
+static const gh_option options[] = {
+	{ "-f", O_FORMAT, "FORMAT" },
+	{ "--radius", O_RADIUS, "R" },
+	{ "--first", O_FIRST, NULL },
+	{ "--last", O_LAST, NULL },
+	{ "--every", O_EVERY, "N" },
+	{ "--from", O_FROM, "STEP" },
+	{ "--to", O_TO, "STEP" },
+	{ NULL, 0, NULL }
+};
 
 static int format = FMT_AUTO, first, last;
 static long every = 1, nseen;
@@ -44,9 +56,12 @@ read_file(const char *path)
 {
 	gh_text *t = gh_text_open(path, format);
 	gh_frame f;
+	int rc;
 
+	if (!t)
+		eprintf("%s", gh_error());
 	gh_text_set_radius(t, radius);
-	while (gh_text_next(t, &f)) {
+	while ((rc = gh_text_next(t, &f)) > 0) {
 		if (!selected(&f)) {
 			gh_frame_free(&f);
 			continue;
@@ -59,37 +74,41 @@ read_file(const char *path)
 			have_held = 1;
 			continue;
 		}
-		gh_frame_write(stdout, &f);
+		if (gh_frame_write(stdout, &f))
+			eprintf("%s", gh_error());
 		gh_frame_free(&f);
 		if (first) {
-			gh_text_close(t);
+			if (gh_text_close(t))
+				eprintf("%s", gh_error());
 			return 1;
 		}
 	}
-	gh_text_close(t);
+	if (rc < 0)
+		eprintf("%s", gh_error());
+	if (gh_text_close(t))
+		eprintf("%s", gh_error());
 	return 0;
 }
 
 int
 main(int argc, char **argv)
 {
-	int i, nfiles = 0;
+	int i, nfiles = 0, o;
 	char **files = ecalloc(argc, sizeof *files);
+	gh_args a;
 
-	std_options(argc, argv, usage);
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i];
-		if (!strcmp(a, "-f")) format = parse_format(i + 1 < argc ? argv[++i] : "");
-		else if (!strcmp(a, "--radius")) radius = opt_double(a, argv[++i]);
-		else if (!strcmp(a, "--first")) first = 1;
-		else if (!strcmp(a, "--last")) last = 1;
-		else if (!strcmp(a, "--every")) every = opt_long(a, argv[++i], 1);
-		else if (!strcmp(a, "--from")) tfrom = opt_double(a, argv[++i]);
-		else if (!strcmp(a, "--to")) tto = opt_double(a, argv[++i]);
-		else if (!strcmp(a, "--")) { while (++i < argc) files[nfiles++] = argv[i]; }
-		else if (a[0] == '-' && a[1]) usage_error("unknown option '%s'", a);
-		else files[nfiles++] = argv[i];
-	}
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_FORMAT: format = parse_format(a.arg); break;
+		case O_RADIUS: radius = opt_double(&a); break;
+		case O_FIRST: first = 1; break;
+		case O_LAST: last = 1; break;
+		case O_EVERY: every = opt_long(&a, 1); break;
+		case O_FROM: tfrom = opt_double(&a); break;
+		case O_TO: tto = opt_double(&a); break;
+		default: files[nfiles++] = (char *)a.arg;
+		}
 	if (first && last)
 		usage_error("--first and --last exclude each other");
 	if (radius < 0)
@@ -101,7 +120,8 @@ main(int argc, char **argv)
 		if (read_file(files[i]))
 			break;
 	if (have_held) {
-		gh_frame_write(stdout, &held);
+		if (gh_frame_write(stdout, &held))
+			eprintf("%s", gh_error());
 		gh_frame_free(&held);
 	}
 	free(files);

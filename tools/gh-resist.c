@@ -3,47 +3,54 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
-#include "scene_opts.h"
+#include "tool.h"
 
 static const char usage[] = "[-v] [-s scene] [--set key=value] ...";
 
-static gh_scene scene;
-static int verbose;
+enum { O_VERBOSE = 1, O_SCENE };
+static const gh_option options[] = {
+	{ "-v", O_VERBOSE, NULL },
+	{ "-s|--set", O_SCENE, "SCENE" },
+	{ NULL, 0, NULL }
+};
 
-static void
-process(gh_frame *f, long frameno)
+typedef struct {
+	gh_scene_args scene;
+	int verbose;
+} ctx;
+
+static int
+process(gh_frame *f, long frameno, void *arg)
 {
-	gh_table *pt = gh_table_need(f, "particles"), *et = gh_table_need(f, "edges");
-	double *r = gh_f64(pt, "r"), *d = gh_f64(et, "d"), *h = gh_f64(et, "h");
-	int32_t *ei = gh_i32(et, "i"), *ej = gh_i32(et, "j");
+	ctx *c = arg;
+	gh_table *et;
+	gh_net N;
 	double *rpi, *rm, *rpj, *R, *rce, rmean = 0;
-	size_t np = pt->nrows, ne = et->nrows, k, dropped = 0;
+	size_t k, dropped = 0;
 	unsigned char *keep;
+	gh_scene s;
 	gh_physics p;
 	char eff[128];
 
-	for (k = 0; k < np; k++)
-		rmean += r[k] / np;
-	scene_resolve(&scene, rmean, &p);
-	rce = gh_col_add(et, "rc_eff", GH_F64);
-	rpi = gh_col_add(et, "R_pi", GH_F64);
-	rm = gh_col_add(et, "R_m", GH_F64);
-	rpj = gh_col_add(et, "R_pj", GH_F64);
-	R = gh_col_add(et, "R", GH_F64);
-	keep = emalloc(ne ? ne : 1);
-	for (k = 0; k < ne; k++) {
-		double ri, rj, rij;
-		if (ei[k] < 0 || ej[k] < 0 || (size_t)ei[k] >= np || (size_t)ej[k] >= np ||
-		    ei[k] == ej[k])
-			eprintf("frame %ld: edge %zu: particle index out of range", frameno, k);
-		ri = r[ei[k]];
-		rj = r[ej[k]];
-		rij = pair_rij(ri, rj);
-		rce[k] = contact_radius(&p, d[k], h[k], ri, rj);
+	view(f, frameno, NET_EDGES | NET_GEOM, &N);
+	frame_scene(f, frameno, &c->scene, &s);
+	for (k = 0; k < N.np; k++)
+		rmean += N.r[k] / N.np;
+	if (scene_resolve(&s, rmean, &p))
+		eprintf("frame %ld: %s", frameno, gh_error());
+	et = need_table(f, frameno, GH_EDGES);
+	rce = add_col(et, "rc_eff", GH_F64);
+	rpi = add_col(et, "R_pi", GH_F64);
+	rm = add_col(et, "R_m", GH_F64);
+	rpj = add_col(et, "R_pj", GH_F64);
+	R = add_col(et, "R", GH_F64);
+	keep = emalloc(N.ne ? N.ne : 1);
+	for (k = 0; k < N.ne; k++) {
+		double ri = N.r[N.i[k]], rj = N.r[N.j[k]], rij = pair_rij(ri, rj);
+		rce[k] = contact_radius(&p, N.d[k], N.h[k], ri, rj);
 		rpi[k] = resist_particle(&p, ri, rij);
 		rpj[k] = resist_particle(&p, rj, rij);
-		rm[k] = resist_middle(&p, h[k], rce[k], rij);
+		rm[k] = resist_middle(&p, N.h[k], rce[k], rij);
 		R[k] = rpi[k] + rm[k] + rpj[k];
 		keep[k] = isfinite(R[k]) && R[k] > 0;
 		dropped += !keep[k];
@@ -53,31 +60,36 @@ process(gh_frame *f, long frameno)
 	if (dropped)
 		gh_table_keep_rows(et, keep);
 	free(keep);
-	scene_describe(&scene, &p, f);
+	gh_meta_set_scene(f, &s, &p);
+	gh_meta_set_effects(f, &s, &p);
 	effects_string(p.effects, eff, sizeof eff);
 	gh_meta_setf(f, "resist", "edges=%zu dropped=%zu", et->nrows, dropped);
 	gh_history_add(f, "effects=%s", eff);
-	if (verbose)
+	if (c->verbose)
 		fprintf(stderr, "%s: frame %ld: effects %s (k_f %.6g W/(m K); "
 		    "rarefaction criterion %.3g, radiation criterion %.3g, tol %.3g); "
 		    "%zu edges, %zu dropped\n", argv0, frameno, eff, p.kf,
-		    p.rare_ratio, p.rad_ratio, scene.tol, et->nrows, dropped);
+		    p.rare_ratio, p.rad_ratio, s.tol, et->nrows, dropped);
+	return 0;
 }
 
 int
 main(int argc, char **argv)
 {
-	int i;
+	ctx c = { { 0 }, 0 };
+	gh_args a;
+	int o;
 
-	std_options(argc, argv, usage);
-	scene_default(&scene);
-	for (i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "-v")) verbose = 1;
-		else if (scene_option(&scene, argc, argv, &i)) continue;
-		else usage_error("unknown option '%s'", argv[i]);
-	}
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_VERBOSE: c.verbose = 1; break;
+		case O_SCENE: opt_scene(&a, &c.scene); break;
+		default: usage_error("unexpected argument '%s'", a.arg);
+		}
 	refuse_tty_stdout();
-	gh_filter(process, 1, NULL);
+	filter(process, &c, 1, NULL);
+	scene_args_free(&c.scene);
 	close_stdout();
 	return 0;
 }

@@ -4,9 +4,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
+#include "tool.h"
 
 static const char usage[] = "[-o PREFIX] [file]";
+
+enum { O_OUT = 1 };
+static const gh_option options[] = {
+	{ "-o", O_OUT, "PREFIX" },
+	{ NULL, 0, NULL }
+};
 
 static void
 put_array(FILE *fp, const gh_col *c, size_t n)
@@ -43,21 +49,24 @@ put_data(FILE *fp, gh_table *t, const char *const *skip)
 }
 
 static void
-write_vtp(const char *path, gh_frame *f)
+write_vtp(const char *path, gh_frame *f, long frameno)
 {
 	static const char *pskip[] = { "x", "y", "z", NULL };
 	static const char *eskip[] = { "i", "j", NULL };
-	gh_table *pt = gh_table_need(f, "particles"), *et = gh_table_get(f, "edges");
-	double *x = gh_f64(pt, "x"), *y = gh_f64(pt, "y"), *z = gh_f64(pt, "z");
-	size_t np = pt->nrows, ne = et ? et->nrows : 0, k;
-	int32_t *ei = et ? gh_i32(et, "i") : NULL, *ej = et ? gh_i32(et, "j") : NULL;
-	FILE *fp = fopen(path, "w");
+	gh_table *pt, *et = gh_table_get(f, GH_EDGES);
+	gh_net N;
+	size_t np, ne, k;
+	double *x, *y, *z;
+	int32_t *ei, *ej;
+	FILE *fp;
 
-	if (!fp)
+	view(f, frameno, et ? NET_EDGES : 0, &N);
+	pt = need_table(f, frameno, GH_PARTICLES);
+	np = N.np; ne = N.ne;
+	x = N.xyz[0]; y = N.xyz[1]; z = N.xyz[2];
+	ei = N.i; ej = N.j;
+	if (!(fp = fopen(path, "w")))
 		eprintf("%s: cannot open:", path);
-	for (k = 0; k < ne; k++)
-		if (ei[k] < 0 || ej[k] < 0 || (size_t)ei[k] >= np || (size_t)ej[k] >= np)
-			eprintf("edge %zu: particle index out of range", k);
 	fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
 	    "byte_order=\"LittleEndian\">\n  <PolyData>\n    <Piece NumberOfPoints=\"%zu\" "
 	    "NumberOfVerts=\"%zu\" NumberOfLines=\"%zu\" NumberOfStrips=\"0\" "
@@ -118,15 +127,18 @@ main(int argc, char **argv)
 	gh_reader rd;
 	gh_frame f;
 	FILE *fp, *series;
-	int i;
+	gh_args a;
+	int o, rc;
 
-	std_options(argc, argv, usage);
-	for (i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "-o") && i + 1 < argc) prefix = argv[++i];
-		else if (argv[i][0] == '-' && argv[i][1]) usage_error("unknown option '%s'", argv[i]);
-		else if (!in) in = argv[i];
-		else usage_error("one input at most");
-	}
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_OUT: prefix = a.arg; break;
+		default:
+			if (in)
+				usage_error("one input at most");
+			in = a.arg;
+		}
 	fp = in && strcmp(in, "-") ? fopen(in, "rb") : stdin;
 	if (!fp)
 		eprintf("%s: cannot open:", in);
@@ -138,16 +150,17 @@ main(int argc, char **argv)
 	base = strrchr(prefix, '/') ? strrchr(prefix, '/') + 1 : prefix;
 	fprintf(series, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
 	    "  <Collection>\n");
-	while (gh_frame_read(&rd, &f)) {
+	while ((rc = gh_frame_read(&rd, &f)) > 0) {
 		long n = rd.frameno - 1;
-		const char *ts = gh_meta_get(&f, "timestep");
 		snprintf(path, sizeof path, "%s_%04ld.vtp", prefix, n);
-		write_vtp(path, &f);
+		write_vtp(path, &f, n);
 		fprintf(series, "    <DataSet timestep=\"%s\" part=\"0\" file=\"%s_%04ld.vtp\"/>\n",
-		    ts ? ts : "0", base, n);
+		    timestep(&f), base, n);
 		printf("%s\n", path);
 		gh_frame_free(&f);
 	}
+	if (rc < 0)
+		eprintf("%s", gh_error());
 	fprintf(series, "  </Collection>\n</VTKFile>\n");
 	if (ferror(series) | fclose(series))
 		eprintf("%s: write error:", tmp);

@@ -1,0 +1,224 @@
+/* Conduction through the network (gh-physics(7), the thermal network
+ * model): k_eff along an axis between two plates, and the conductivity
+ * tensor of a periodic cell or of a sample between affine walls. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gh.h"
+
+int
+gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o,
+    const int32_t *perm, double *T, signed char *role, double *q, gh_axis_result *res)
+{
+	double t0 = now_seconds(), lo = box[2 * ax], hi = box[2 * ax + 1],
+	    cin[2] = { 0, 0 }, Tout, dT;
+	unsigned char *keep = emalloc(N->np ? N->np : 1);
+	int32_t *fi = emalloc((N->np ? N->np : 1) * sizeof *fi);
+	size_t i, k, nf = 0;
+	gh_solve_opts so = o->solve;
+	gh_spd A;
+	double *b, *x;
+	int perc, st;
+
+	memset(res, 0, sizeof *res);
+	plates_roles(&o->plates, ax, N->np, N->xyz, N->r, box, role, &res->nin, &res->nout);
+	for (i = 0; i < N->np; i++) {
+		if (role[i] > 0) cin[0] += N->xyz[ax][i] / res->nin;
+		if (role[i] < 0) cin[1] += N->xyz[ax][i] / res->nout;
+	}
+	res->L = o->length_centres ? cin[0] - cin[1] : hi - lo;
+	res->area = (box[2 * ((ax + 1) % 3) + 1] - box[2 * ((ax + 1) % 3)]) *
+	    (box[2 * ((ax + 2) % 3) + 1] - box[2 * ((ax + 2) % 3)]);
+	Tout = o->have_tout ? o->tout : o->tin - o->gradient * res->L;
+	dT = o->tin - Tout;
+	perc = res->nin && res->nout ? gh_dirichlet_connect(N, role, keep) : 0;
+	if (!res->nin || !res->nout)
+		memset(keep, 0, N->np);
+	/* solved for theta = (T - T_out) / (T_in - T_out) in [0, 1]: near the
+	 * plates its digits are those of 1 and 0, not of 293 K, so the heat
+	 * through strongly coupled plate particles keeps 1000 times more of
+	 * its digits */
+	for (i = 0; i < N->np; i++)
+		T[i] = role[i] > 0;
+	nf = gh_free_index(N->np, role, keep, fi, &res->nremoved);
+	if (!perc) {
+		res->status = AXIS_NO_PATH;
+		for (k = 0; k < N->ne; k++)
+			if (q) q[k] = 0;
+		for (i = 0; i < N->np; i++)
+			T[i] = Tout + dT * T[i];
+		res->seconds = now_seconds() - t0;
+		free(keep); free(fi);
+		return 0;
+	}
+	b = ecalloc(nf ? nf : 1, sizeof *b);
+	x = ecalloc(nf ? nf : 1, sizeof *x);
+	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);
+	/* CG starts from the linear profile between the plates' mean centres */
+	for (i = 0; i < N->np; i++)
+		if (fi[i] >= 0) {
+			double u = (N->xyz[ax][i] - cin[1]) / (cin[0] - cin[1]);
+			x[fi[i]] = fmin(1, fmax(0, u));
+		}
+	so.guess = 1;
+	so.perm = NULL;
+	if (perm) {              /* the frame's ordering, restricted to the free block */
+		int32_t *p = emalloc((nf ? nf : 1) * sizeof *p);
+		size_t m = 0;
+		for (k = 0; k < N->np; k++)
+			if (fi[perm[k]] >= 0)
+				p[m++] = fi[perm[k]];
+		so.perm = p;
+	}
+	st = spd_solve(&A, b, x, 1, &so);
+	free((void *)so.perm);
+	if (st < 0) {
+		gh_spd_free(&A);
+		free(b); free(x); free(keep); free(fi);
+		return -1;
+	}
+	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+	for (i = 0; i < N->np; i++)
+		if (fi[i] >= 0)
+			T[i] = x[fi[i]];
+	/* heat into the inlet particles' neighbours, out of the outlet's */
+	for (k = 0; k < N->ne; k++) {
+		int32_t a = N->i[k], c = N->j[k];
+		double flow = keep[a] && keep[c] ? N->g[k] * (T[a] - T[c]) * dT : 0;
+		if (q) q[k] = flow;
+		if (role[a] > 0 && role[c] <= 0) res->qin += flow;
+		if (role[c] > 0 && role[a] <= 0) res->qin -= flow;
+		if (role[c] < 0 && role[a] >= 0) res->qout += flow;
+		if (role[a] < 0 && role[c] >= 0) res->qout -= flow;
+	}
+	res->k = k_from_heat(res->qin, res->area, dT, res->L);
+	for (i = 0; i < N->np; i++)
+		T[i] = Tout + dT * T[i];
+	res->residual = so.residual;
+	res->iterations = so.iterations;
+	res->seconds = now_seconds() - t0;
+	gh_spd_free(&A);
+	free(b); free(x); free(keep); free(fi);
+	return 0;
+}
+
+/* A fill-reducing ordering of the whole network, computed once per frame
+ * for the direct solver: every axis's free block is this network less its
+ * plates, and the ordering restricted to it serves as well (measured: the
+ * same factor size within a few percent, and two orderings saved). */
+int32_t *
+gh_network_order(const gh_net *N, const gh_solve_opts *o)
+{
+	size_t np = N->np ? N->np : 1, i;
+	unsigned char *keep = emalloc(np);
+	signed char *role = ecalloc(np, 1);
+	double *T = ecalloc(np, sizeof *T), *b = ecalloc(np, sizeof *b);
+	int32_t *fi = emalloc(np * sizeof *fi), *perm;
+	gh_spd A;
+
+	memset(keep, 1, np);
+	for (i = 0; i < N->np; i++)
+		fi[i] = (int32_t)i;
+	gh_assemble_dirichlet(N, role, keep, T, fi, N->np, &A, b);
+	perm = spd_order(&A, o);
+	gh_spd_free(&A);
+	free(keep); free(role); free(T); free(b); free(fi);
+	return perm;
+}
+
+/* Three unit gradients, one factorisation, three right-hand sides.
+ * periodic: T = -G.x + phi, phi periodic, one particle per connected
+ * component fixed at phi = 0 (the Laplacian is singular only by a
+ * constant per component).  walls: T = -G.(x - centre) on every particle
+ * of the six plates, the rest free.  <q> = (1/V) sum over edges q_ij l_ij,
+ * l_ij = d n_ij the (minimum-image) branch vector from i to j. */
+int
+gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
+    const double box[6], double V, gh_solve_opts *o, gh_tensor_result *res)
+{
+	double t0 = now_seconds(), c[3], *T, *b, *x;
+	unsigned char *keep;
+	signed char *role;
+	int32_t *fi;
+	size_t i, k, nf = 0, np1 = N->np ? N->np : 1;
+	gh_solve_opts so = *o;
+	gh_spd A;
+	int a, g, periodic = pmask == 7, st = GH_CONVERGED;
+
+	memset(res, 0, sizeof *res);
+	if (pmask != 0 && pmask != 7)       /* the same refusal as the assembly's */
+		return gh_assemble_gradient(N, pmask, 0, NULL, NULL, NULL, NULL, NULL);
+	keep = emalloc(np1);
+	role = ecalloc(np1, 1);
+	fi = emalloc(np1 * sizeof *fi);
+	for (a = 0; a < 3; a++)
+		c[a] = 0.5 * (box[2 * a] + box[2 * a + 1]);
+	if (periodic) {
+		size_t *root = emalloc(np1 * sizeof *root);
+		gh_components(N->np, N->ne, N->i, N->j, root);
+		for (i = 0; i < N->np; i++)
+			role[i] = root[i] == i;                     /* fixed: phi = 0 */
+		free(root);
+		memset(keep, 1, N->np);
+		res->method = "periodic";
+	} else {
+		size_t nin, nout;
+		signed char *r1 = emalloc(np1);
+		for (a = 0; a < 3; a++) {
+			plates_roles(plates, a, N->np, N->xyz, N->r, box, r1, &nin, &nout);
+			for (i = 0; i < N->np; i++)
+				role[i] |= r1[i] != 0;
+		}
+		free(r1);
+		gh_dirichlet_connect(N, role, keep);
+		res->method = "walls";
+	}
+	for (i = 0; i < N->np; i++) {
+		fi[i] = -1;
+		if (!role[i] && keep[i])
+			fi[i] = (int32_t)nf++;
+		res->nremoved += !keep[i];
+	}
+	T = ecalloc(np1, sizeof *T);
+	b = ecalloc(3 * (nf ? nf : 1), sizeof *b);
+	x = ecalloc(3 * (nf ? nf : 1), sizeof *x);
+	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
+	memset(b, 0, 3 * (nf ? nf : 1) * sizeof *b);
+	for (g = 0; g < 3; g++)
+		gh_assemble_gradient(N, pmask, g, c, role, keep, fi, b + g * nf);
+	so.guess = 0;
+	so.perm = NULL;
+	if (nf && (st = spd_solve(&A, b, x, 3, &so)) < 0)
+		goto done;
+	for (g = 0; g < 3; g++) {
+		double phi_p, phi_q;
+		for (k = 0; k < N->ne; k++) {
+			int32_t p = N->i[k], q = N->j[k];
+			double l[3], dT, qf;
+			if (!keep[p] || !keep[q])
+				continue;
+			for (a = 0; a < 3; a++)
+				l[a] = N->d[k] * N->n[a][k];
+			if (periodic) {
+				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : 0;
+				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : 0;
+				dT = l[g] + phi_p - phi_q;
+			} else {
+				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : -(N->xyz[g][p] - c[g]);
+				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : -(N->xyz[g][q] - c[g]);
+				dT = phi_p - phi_q;
+			}
+			qf = N->g[k] * dT;
+			for (a = 0; a < 3; a++)
+				res->K[a][g] += qf * l[a] / V;
+		}
+	}
+	res->residual = nf ? so.residual : 0;
+	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+	res->seconds = now_seconds() - t0;
+done:
+	gh_spd_free(&A);
+	free(T); free(b); free(x); free(keep); free(role); free(fi);
+	return st < 0 ? -1 : 0;
+}

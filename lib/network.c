@@ -1,0 +1,464 @@
+/* The network of a frame: typed views of the particles and edges tables,
+ * checked once; the neighbour search that makes the edges; union-find and
+ * connected components; the assembly of the Laplacian for the Dirichlet
+ * problem (plates) and for a unit gradient (periodic cells, walls). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gh.h"
+
+/* ---- views ------------------------------------------------------------- */
+static int
+need_f64(gh_table *t, const char *name, double **out)
+{
+	return (*out = gh_f64(t, name)) ? 0 : -1;
+}
+
+int
+gh_net_view(gh_frame *f, int need, gh_net *N)
+{
+	gh_table *pt, *et = NULL;
+	size_t k;
+	int a;
+
+	memset(N, 0, sizeof *N);
+	if (!(pt = gh_table_need(f, GH_PARTICLES)))
+		return -1;
+	for (a = 0; a < 3; a++)
+		if (need_f64(pt, gh_xyz_col[a], &N->xyz[a]))
+			return -1;
+	if (need_f64(pt, "r", &N->r))
+		return -1;
+	N->np = pt->nrows;
+	if (need & (NET_EDGES | NET_GEOM | NET_NORMAL | NET_R | NET_KIND)) {
+		if (!(et = gh_table_need(f, GH_EDGES)))
+			return -1;
+		N->ne = et->nrows;
+		if (!(N->i = gh_i32(et, "i")) || !(N->j = gh_i32(et, "j")))
+			return -1;
+	}
+	if (need & NET_GEOM && (need_f64(et, "d", &N->d) || need_f64(et, "h", &N->h)))
+		return -1;
+	if (need & NET_NORMAL)
+		for (a = 0; a < 3; a++)
+			if (need_f64(et, gh_normal_col[a], &N->n[a]))
+				return -1;
+	if (need & NET_KIND && !(N->kind = gh_u8(et, "kind")))
+		return -1;
+	if (need & NET_R && need_f64(et, "R", &N->R))
+		return -1;
+	if (!N->np)
+		return gh_fail("no particles");
+	if (N->np > INT32_MAX)
+		return gh_fail("too many particles for 32-bit edge indices");
+	for (k = 0; k < N->np; k++)
+		if (!(N->r[k] > 0))
+			return gh_fail("particle %zu: radius must be positive", k);
+	for (k = 0; k < N->ne; k++)
+		if (N->i[k] < 0 || N->j[k] < 0 || (size_t)N->i[k] >= N->np ||
+		    (size_t)N->j[k] >= N->np || N->i[k] == N->j[k])
+			return gh_fail("edge %zu: particle index out of range", k);
+	if (need & NET_R) {
+		for (k = 0; k < N->ne; k++)
+			if (!(N->R[k] > 0) || !isfinite(N->R[k]))
+				return gh_fail("edge %zu: resistance must be positive and "
+				    "finite, got %g", k, N->R[k]);
+		N->g = emalloc((N->ne ? N->ne : 1) * sizeof *N->g);
+		for (k = 0; k < N->ne; k++)
+			N->g[k] = 1 / N->R[k];
+	}
+	return 0;
+}
+
+void
+gh_net_free(gh_net *N)
+{
+	free(N->g);
+	memset(N, 0, sizeof *N);
+}
+
+/* ---- neighbour search ---------------------------------------------------- */
+static void
+push(gh_pairs *E, const gh_pair *e)
+{
+	if (E->n == E->cap) {
+		E->cap = E->cap ? 2 * E->cap : 4096;
+		E->e = ereallocarray(E->e, E->cap, sizeof *E->e);
+	}
+	E->e[E->n++] = *e;
+}
+
+/* cell range of [v - range, v + range] on axis a; all cells when it wraps */
+static void
+cell_range(const gh_cells *g, int a, double v, double range, long *k0, long *k1)
+{
+	*k0 = (long)floor((v - range - g->lo[a]) / g->size[a]);
+	*k1 = (long)floor((v + range - g->lo[a]) / g->size[a]);
+	if (g->periodic[a]) {
+		if (*k1 - *k0 + 1 >= g->n[a]) {
+			*k0 = 0;
+			*k1 = g->n[a] - 1;
+		}
+	} else {
+		if (*k0 < 0) *k0 = 0;
+		if (*k1 > g->n[a] - 1) *k1 = g->n[a] - 1;
+	}
+}
+
+static long
+wrap(long k, int n)
+{
+	k %= n;
+	return k < 0 ? k + n : k;
+}
+
+/* Test the pair (i, j) from the larger particle i; emit with i < j. */
+static void
+test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
+    const double L[3], const int per[3], double c)
+{
+	double dx[3], d2 = 0, d, h, rij;
+	gh_pair e;
+	int a;
+
+	for (a = 0; a < 3; a++) {
+		dx[a] = p[a][j] - p[a][i];
+		if (per[a])
+			dx[a] -= L[a] * nearbyint(dx[a] / L[a]);
+		d2 += dx[a] * dx[a];
+	}
+	d = sqrt(d2);
+	h = d - r[i] - r[j];
+	rij = pair_rij(r[i], r[j]);
+	if (!(h < 0 || h < c * rij))
+		return;
+	if (!(d > fabs(r[i] - r[j])) || d == 0) {
+		E->skipped++;     /* coincident or nested spheres: no edge */
+		return;
+	}
+	if (i < j) {
+		e.i = (int32_t)i; e.j = (int32_t)j;
+	} else {
+		e.i = (int32_t)j; e.j = (int32_t)i;
+		for (a = 0; a < 3; a++)
+			dx[a] = -dx[a];
+	}
+	e.d = d;
+	e.h = h;
+	for (a = 0; a < 3; a++)
+		e.n[a] = dx[a] / d;
+	push(E, &e);
+}
+
+/* order by (i, j): counting sort on i, insertion sort on j within i */
+static void
+sort_pairs(gh_pairs *E, size_t np)
+{
+	size_t *start = ecalloc(np + 1, sizeof *start), k, m;
+	gh_pair *out = ereallocarray(NULL, E->n ? E->n : 1, sizeof *out);
+
+	for (k = 0; k < E->n; k++)
+		start[E->e[k].i + 1]++;
+	for (k = 0; k < np; k++)
+		start[k + 1] += start[k];
+	for (k = 0; k < E->n; k++)
+		out[start[E->e[k].i]++] = E->e[k];
+	for (k = 0, m = 0; k < np; k++) {
+		size_t end = start[k], a, b;
+		for (a = m + 1; a < end; a++) {
+			gh_pair t = out[a];
+			for (b = a; b > m && out[b - 1].j > t.j; b--)
+				out[b] = out[b - 1];
+			out[b] = t;
+		}
+		m = end;
+	}
+	free(start);
+	free(E->e);
+	E->e = out;
+}
+
+int
+gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
+    const double hi[3], const int per[3], double c, gh_pairs *E)
+{
+	gh_cells g;
+	double rmean = 0, rmax = 0, L[3];
+	size_t i, k;
+	int a;
+
+	memset(E, 0, sizeof *E);
+	for (i = 0; i < np; i++) {
+		rmean += r[i] / np;
+		rmax = fmax(rmax, r[i]);
+	}
+	for (a = 0; a < 3; a++) {   /* minimum image needs the range below L/2 */
+		L[a] = hi[a] - lo[a];
+		if (per[a] && 2 * (2 + c) * rmax >= L[a])
+			return gh_fail("periodic box too small along %c", 'x' + a);
+	}
+	if (!np)
+		return 0;
+	if (cells_build(&g, np, p[0], p[1], p[2], lo, hi, per, rmean * (2 + c)))
+		return -1;
+	for (i = 0; i < np; i++) {
+		double range = r[i] * (2 + c) * (1 + 1e-12);
+		long k0[3], k1[3], cx, cy, cz;
+		for (a = 0; a < 3; a++)
+			cell_range(&g, a, p[a][i], range, &k0[a], &k1[a]);
+		for (cz = k0[2]; cz <= k1[2]; cz++)
+		for (cy = k0[1]; cy <= k1[1]; cy++)
+		for (cx = k0[0]; cx <= k1[0]; cx++) {
+			size_t cell = ((size_t)wrap(cz, g.n[2]) * g.n[1] +
+			    wrap(cy, g.n[1])) * g.n[0] + wrap(cx, g.n[0]);
+			for (k = g.start[cell]; k < g.start[cell + 1]; k++) {
+				size_t j = g.idx[k];
+				if (r[j] < r[i] || (r[j] == r[i] && j > i))
+					test_pair(E, i, j, p, r, L, per, c);
+			}
+		}
+	}
+	cells_free(&g);
+	sort_pairs(E, np);
+	return 0;
+}
+
+int
+gh_search_box(const gh_frame *f, const int per[3], size_t np, double *const p[3],
+    double lo[3], double hi[3])
+{
+	double d[6];
+	size_t i;
+	int a, dom = gh_meta_domain(f, d);
+
+	if (dom < 0)
+		return -1;
+	for (a = 0; a < 3; a++) {
+		if (per[a]) {
+			if (!dom)
+				return gh_fail("periodic axis %c needs the frame's 'domain'",
+				    'x' + a);
+			lo[a] = d[2 * a];
+			hi[a] = d[2 * a + 1];
+			continue;
+		}
+		lo[a] = INFINITY;
+		hi[a] = -INFINITY;
+		for (i = 0; i < np; i++) {
+			lo[a] = fmin(lo[a], p[a][i]);
+			hi[a] = fmax(hi[a], p[a][i]);
+		}
+	}
+	return 0;
+}
+
+void
+gh_pairs_free(gh_pairs *E)
+{
+	free(E->e);
+	memset(E, 0, sizeof *E);
+}
+
+/* ---- union-find and components ------------------------------------------- */
+void
+gh_uf_init(gh_uf *u, size_t n)
+{
+	size_t i;
+
+	u->n = n;
+	u->parent = emalloc((n ? n : 1) * sizeof *u->parent);
+	for (i = 0; i < n; i++)
+		u->parent[i] = i;
+}
+
+size_t
+gh_uf_find(gh_uf *u, size_t i)
+{
+	size_t *parent = u->parent;
+
+	while (parent[i] != i)
+		i = parent[i] = parent[parent[i]];   /* path halving */
+	return i;
+}
+
+void
+gh_uf_union(gh_uf *u, size_t a, size_t b)
+{
+	size_t p = gh_uf_find(u, a), q = gh_uf_find(u, b);
+
+	if (p != q)
+		u->parent[p < q ? q : p] = p < q ? p : q;   /* root: lowest index */
+}
+
+void
+gh_uf_free(gh_uf *u)
+{
+	free(u->parent);
+	memset(u, 0, sizeof *u);
+}
+
+void
+gh_components(size_t np, size_t ne, const int32_t *ei, const int32_t *ej,
+    size_t *root)
+{
+	gh_uf u;
+	size_t i, k;
+
+	gh_uf_init(&u, np);
+	for (k = 0; k < ne; k++)
+		gh_uf_union(&u, (size_t)ei[k], (size_t)ej[k]);
+	for (i = 0; i < np; i++)
+		root[i] = gh_uf_find(&u, i);
+	gh_uf_free(&u);
+}
+
+int
+gh_dirichlet_connect(const gh_net *N, const signed char *role, unsigned char *keep)
+{
+	size_t *root = emalloc((N->np ? N->np : 1) * sizeof *root), i;
+	unsigned char *flag = ecalloc(N->np ? N->np : 1, 1);
+	int perc = 0;
+
+	gh_components(N->np, N->ne, N->i, N->j, root);
+	for (i = 0; i < N->np; i++)
+		flag[root[i]] |= role[i] > 0 ? 1 : role[i] < 0 ? 2 : 0;
+	for (i = 0; i < N->np; i++) {
+		unsigned char fl = flag[root[i]];
+		keep[i] = fl != 0;
+		perc |= fl == 3;
+	}
+	free(root);
+	free(flag);
+	return perc;
+}
+
+size_t
+gh_free_index(size_t np, const signed char *role, const unsigned char *keep,
+    int32_t *fi, size_t *nremoved)
+{
+	size_t i, nf = 0;
+
+	for (i = 0; i < np; i++) {
+		fi[i] = -1;
+		if (!keep[i] && !role[i]) {
+			if (nremoved)
+				(*nremoved)++;
+		} else if (!role[i]) {
+			fi[i] = (int32_t)nf++;
+		}
+	}
+	return nf;
+}
+
+/* ---- assembly ------------------------------------------------------------ */
+void
+gh_spd_free(gh_spd *A)
+{
+	free(A->colp);
+	free(A->rowi);
+	free(A->val);
+	memset(A, 0, sizeof *A);
+}
+
+static int
+cmp_row(const void *a, const void *b)
+{
+	const int32_t *x = a, *y = b;
+
+	return (*x > *y) - (*x < *y);
+}
+
+void
+gh_assemble_dirichlet(const gh_net *N, const signed char *role,
+    const unsigned char *keep, const double *T, const int32_t *fi, size_t nf,
+    gh_spd *A, double *b)
+{
+	size_t k, j, w, *cnt = ecalloc(nf + 1, sizeof *cnt), *fill;
+	double *diag = ecalloc(nf ? nf : 1, sizeof *diag);
+	struct { int32_t row; double v; } *tmp;
+
+	for (k = 0; k < N->ne; k++) {
+		int32_t a = N->i[k], c = N->j[k];
+		if (!keep[a] || !keep[c])
+			continue;
+		if (fi[a] >= 0) { diag[fi[a]] += N->g[k]; if (role[c]) b[fi[a]] += N->g[k] * T[c]; }
+		if (fi[c] >= 0) { diag[fi[c]] += N->g[k]; if (role[a]) b[fi[c]] += N->g[k] * T[a]; }
+		if (fi[a] >= 0 && fi[c] >= 0)
+			cnt[(fi[a] < fi[c] ? fi[a] : fi[c]) + 1]++;
+	}
+	for (j = 0; j < nf; j++)
+		cnt[j + 1] += cnt[j] + 1;
+	A->n = nf;
+	A->colp = cnt;
+	A->rowi = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *A->rowi);
+	A->val = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *A->val);
+	fill = ereallocarray(NULL, nf ? nf : 1, sizeof *fill);
+	for (j = 0; j < nf; j++) {
+		fill[j] = cnt[j] + 1;
+		A->rowi[cnt[j]] = (int32_t)j;
+		A->val[cnt[j]] = diag[j];
+	}
+	for (k = 0; k < N->ne; k++) {
+		int32_t a = fi[N->i[k]], c = fi[N->j[k]], lo, hi;
+		if (a < 0 || c < 0 || !keep[N->i[k]])
+			continue;
+		lo = a < c ? a : c;
+		hi = a < c ? c : a;
+		A->rowi[fill[lo]] = hi;
+		A->val[fill[lo]++] = -N->g[k];
+	}
+	/* rows sorted within each column, duplicate edges summed */
+	tmp = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *tmp);
+	for (j = 0, w = 0; j < nf; j++) {
+		size_t s = cnt[j], e = cnt[j + 1], m, w0 = w;
+		for (m = s + 1; m < e; m++) {
+			tmp[m].row = A->rowi[m];
+			tmp[m].v = A->val[m];
+		}
+		qsort(tmp + s + 1, e - s - 1, sizeof *tmp, cmp_row);
+		A->rowi[w] = A->rowi[s];
+		A->val[w++] = A->val[s];
+		for (m = s + 1; m < e; m++) {
+			if (w > w0 + 1 && tmp[m].row == A->rowi[w - 1]) {
+				A->val[w - 1] += tmp[m].v;
+				continue;
+			}
+			A->rowi[w] = tmp[m].row;
+			A->val[w++] = tmp[m].v;
+		}
+		cnt[j] = w0;
+	}
+	cnt[nf] = w;
+	free(tmp);
+	free(fill);
+	free(diag);
+}
+
+int
+gh_assemble_gradient(const gh_net *N, int pmask, int g, const double c[3],
+    const signed char *role, const unsigned char *keep, const int32_t *fi,
+    double *bg)
+{
+	size_t k;
+
+	if (pmask != 0 && pmask != 7)
+		return gh_fail("partially periodic samples are not supported "
+		    "(periodic axes %s%s%s)", pmask & 1 ? "x" : "", pmask & 2 ? "y" : "",
+		    pmask & 4 ? "z" : "");
+	for (k = 0; k < N->ne; k++) {
+		int32_t p = N->i[k], q = N->j[k];
+		double lg = N->d[k] * N->n[g][k];
+		if (!keep[p] || !keep[q])
+			continue;
+		if (pmask) {              /* b_i = -sum_j g G.l_ij */
+			if (fi[p] >= 0) bg[fi[p]] -= N->g[k] * lg;
+			if (fi[q] >= 0) bg[fi[q]] += N->g[k] * lg;
+		} else {                  /* Dirichlet T = -(x - c)_g folded in */
+			double Tp = -(N->xyz[g][p] - c[g]), Tq = -(N->xyz[g][q] - c[g]);
+			if (fi[p] >= 0 && role[q]) bg[fi[p]] += N->g[k] * Tq;
+			if (fi[q] >= 0 && role[p]) bg[fi[q]] += N->g[k] * Tp;
+		}
+	}
+	return 0;
+}

@@ -1,0 +1,338 @@
+/* The tools' side of the house: options, usage, reports, exits. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "tool.h"
+
+/* ---- options ------------------------------------------------------------ */
+enum { OPT_HELP = 1000, OPT_VERSION };
+static const gh_option common[] = {   /* every tool's; a new one is a line */
+	{ "-h|--help", OPT_HELP, NULL },
+	{ "-V|--version", OPT_VERSION, NULL },
+	{ NULL, 0, NULL }
+};
+
+_Noreturn void
+usage_error(const char *fmt, ...)
+{
+	va_list ap;
+
+	fflush(stdout);
+	fprintf(stderr, "%s: ", argv0);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fprintf(stderr, " (%s -h for usage)\n", argv0);
+	exit(2);
+}
+
+void
+opt_init(gh_args *a, int argc, char **argv, const gh_option *table, const char *usage)
+{
+	memset(a, 0, sizeof *a);
+	setprogname(argv[0]);
+	a->argc = argc;
+	a->argv = argv;
+	a->i = 1;
+	a->table = table;
+	a->usage = usage;
+}
+
+/* the entry whose names (one, or several joined by '|') include s[0..n) */
+static const gh_option *
+lookup(const gh_option *t, const char *s, size_t n)
+{
+	for (; t && t->names; t++) {
+		const char *p = t->names, *e;
+		for (;;) {
+			e = strchr(p, '|');
+			if ((size_t)((e ? e : p + strlen(p)) - p) == n && !strncmp(p, s, n))
+				return t;
+			if (!e)
+				break;
+			p = e + 1;
+		}
+	}
+	return NULL;
+}
+
+static const gh_option *
+find(const gh_args *a, const char *s, size_t n)
+{
+	const gh_option *o = lookup(a->table, s, n);
+
+	return o ? o : lookup(common, s, n);
+}
+
+static int
+common_option(gh_args *a, int id)
+{
+	switch (id) {
+	case OPT_HELP:
+		printf("usage: %s %s\n", argv0, a->usage);
+		exit(0);
+	case OPT_VERSION:
+		printf("%s (granheat) %s\n", argv0, GH_VERSION);
+		exit(0);
+	}
+	return id;
+}
+
+int
+opt_next(gh_args *a)
+{
+	const gh_option *o;
+	const char *s, *eq;
+
+	if (a->cluster && *a->cluster) {       /* -xz: the next letter */
+		a->flag[0] = '-';
+		a->flag[1] = *a->cluster++;
+		a->name = a->flag;
+		return common_option(a, find(a, a->flag, 2)->id);
+	}
+	if (a->i >= a->argc)
+		return OPT_END;
+	s = a->argv[a->i++];
+	a->arg = NULL;
+	a->name = s;
+	if (a->no_more || s[0] != '-' || !s[1]) {
+		a->arg = s;
+		return OPT_OPERAND;
+	}
+	if (!strcmp(s, "--")) {
+		a->no_more = 1;
+		return opt_next(a);
+	}
+	if (s[1] == '-' && (eq = strchr(s, '='))) {   /* --name=value */
+		static char name[64];
+		size_t n = (size_t)(eq - s);
+		if (!(o = find(a, s, n)))
+			usage_error("unknown option '%.*s'", (int)n, s);
+		if (!o->arg)
+			usage_error("option '%.*s' takes no argument", (int)n, s);
+		snprintf(name, sizeof name, "%.*s", (int)n, s);
+		a->name = name;
+		a->arg = eq + 1;
+		return o->id;
+	}
+	if ((o = find(a, s, strlen(s)))) {
+		if (o->arg) {
+			if (a->i >= a->argc)
+				usage_error("%s needs an argument (%s)", s, o->arg);
+			a->arg = a->argv[a->i++];
+		}
+		return common_option(a, o->id);
+	}
+	if (s[1] != '-') {                     /* a cluster of flags: -xz */
+		const char *c;
+		for (c = s + 1; *c; c++) {
+			char f[3] = { '-', *c, 0 };
+			if (!(o = find(a, f, 2)) || o->arg)
+				usage_error("unknown option '%s'", s);
+		}
+		a->cluster = s + 1;
+		return opt_next(a);
+	}
+	usage_error("unknown option '%s'", s);
+}
+
+double
+opt_double(const gh_args *a)
+{
+	double v;
+
+	if (!parse_double(a->arg, &v))
+		usage_error("%s: not a number: '%s'", a->name, a->arg);
+	return v;
+}
+
+long
+opt_long(const gh_args *a, long min)
+{
+	long v;
+
+	if (!parse_long(a->arg, &v) || v < min)
+		usage_error("%s: not an integer >= %ld: '%s'", a->name, min, a->arg);
+	return v;
+}
+
+void
+opt_axes(const gh_args *a, int axes[3])
+{
+	int ax = a->name[1] == 'a' ? -1 : axis_parse(a->name[1]);
+
+	if (ax < 0)
+		axes[0] = axes[1] = axes[2] = 1;
+	else
+		axes[ax] = 1;
+}
+
+void
+opt_plates(const gh_args *a, gh_plates *p)
+{
+	const char *arg = a->arg;
+	char *end;
+	int i;
+
+	if (!strcmp(a->name, "--boundary")) {
+		const char *v = strchr(arg, ':');
+		gh_args sub = *a;
+		if (!strncmp(arg, "touch", 5) && (!arg[5] || v == arg + 5)) {
+			p->kind = BND_TOUCH;
+			sub.arg = v ? v + 1 : "0.5";
+		} else if (!strncmp(arg, "layer:", 6)) {
+			p->kind = BND_LAYER;
+			sub.arg = v + 1;
+		} else {
+			usage_error("--boundary: touch:SKIN or layer:DEPTH, not '%s'", arg);
+		}
+		if ((p->value = opt_double(&sub)) < 0)
+			usage_error("--boundary: negative skin or depth");
+		return;
+	}
+	/* --box xlo,xhi,ylo,yhi,zlo,zhi */
+	for (i = 0; i < 6; i++) {
+		p->box[i] = strtod(arg, &end);
+		if (end == arg || (i < 5 && *end != ',') || (i == 5 && *end) ||
+		    !isfinite(p->box[i]))
+			usage_error("--box: expected xlo,xhi,ylo,yhi,zlo,zhi");
+		arg = end + 1;
+	}
+	for (i = 0; i < 3; i++)
+		if (!(p->box[2 * i + 1] > p->box[2 * i]))
+			usage_error("--box: hi must exceed lo");
+	p->have_box = 1;
+}
+
+void
+opt_scene(const gh_args *a, gh_scene_args *s)
+{
+	if (!strcmp(a->name, "-s")) {
+		if (scene_args_load(s, a->arg))
+			eprintf("%s", gh_error());
+	} else if (scene_args_set(s, a->arg)) {
+		usage_error("%s", gh_error());
+	}
+}
+
+/* ---- output ------------------------------------------------------------- */
+void
+close_stdout(void)
+{
+	if (fflush(stdout) == EOF || ferror(stdout) || fclose(stdout) == EOF)
+		eprintf("write error on stdout:");
+}
+
+void
+refuse_tty_stdout(void)
+{
+	if (isatty(STDOUT_FILENO))
+		usage_error("refusing to write a binary stream to a terminal "
+		    "(pipe it into gh-cat)");
+}
+
+/* Where a tool's TSV report goes: FILE, or stdout, or stderr when stdout
+ * carries the stream on. */
+FILE *
+report_open(const char *path, int stream_on_stdout)
+{
+	FILE *fp;
+
+	if (!path)
+		return stream_on_stdout ? stderr : stdout;
+	if (!(fp = fopen(path, "w")))
+		eprintf("%s: cannot open:", path);
+	return fp;
+}
+
+void
+report_close(FILE *fp, const char *path)
+{
+	if (path && (ferror(fp) || fclose(fp) == EOF))
+		eprintf("%s: write error:", path);
+}
+
+/* ---- frames --------------------------------------------------------------- */
+void
+filter(gh_process *process, void *ctx, int pass_on, FILE *report)
+{
+	if (gh_filter(process, ctx, pass_on, report))
+		eprintf("%s", gh_error());
+}
+
+void
+view(gh_frame *f, long frameno, int need, gh_net *N)
+{
+	if (gh_net_view(f, need, N))
+		eprintf("frame %ld: %s", frameno, gh_error());
+}
+
+gh_table *
+need_table(gh_frame *f, long frameno, const char *name)
+{
+	gh_table *t = gh_table_need(f, name);
+
+	if (!t)
+		eprintf("frame %ld: %s", frameno, gh_error());
+	return t;
+}
+
+void *
+need_col(void *col, long frameno)
+{
+	if (!col)
+		eprintf("frame %ld: %s", frameno, gh_error());
+	return col;
+}
+
+gh_table *
+add_table(gh_frame *f, const char *name, size_t nrows)
+{
+	gh_table *t = gh_table_add(f, name, nrows);
+
+	if (!t)
+		eprintf("%s", gh_error());
+	return t;
+}
+
+void *
+add_col(gh_table *t, const char *name, int type)
+{
+	void *d = gh_col_add(t, name, type);
+
+	if (!d)
+		eprintf("%s", gh_error());
+	return d;
+}
+
+void
+frame_scene(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s)
+{
+	static int said;
+	char changed[1024];
+
+	if (scene_for_frame(f, a, s, changed, sizeof changed) < 0)
+		eprintf("frame %ld: %s", frameno, gh_error());
+	if (changed[0] && !said++) {
+		gh_nbinfo nb;
+		gh_physics p;
+		int searched = gh_meta_neighbors(f, &nb) > 0;
+		weprintf("frame %ld: -s/--set override the scene the stream carries: %s%s",
+		    frameno, changed, searched && nb.cutoff == 0 && !scene_resolve(s, 1, &p) &&
+		    scene_wants_near(&p) ? " (gh-neighbors searched contacts only: the "
+		    "near-contacts this scene needs are missing)" : "");
+	}
+}
+
+const char *
+timestep(const gh_frame *f)
+{
+	const char *ts = gh_meta_get(f, "timestep");
+
+	return ts ? ts : "0";
+}

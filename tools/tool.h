@@ -1,0 +1,62 @@
+/* What every tool shares and lib/ does not do: the command line (one
+ * option parser, usage, the common options), where reports go, and the
+ * exits.  tools/tool.c. */
+#ifndef GH_TOOL_H
+#define GH_TOOL_H
+
+#include "gh.h"
+
+/* ---- options: a table per tool ----------------------------------------- */
+typedef struct {
+	const char *names;      /* "-o", "--tol", or aliases "--centres|--centers" */
+	int id;                 /* > 0, what opt_next returns */
+	const char *arg;        /* the argument's name ("FILE"), NULL for a flag */
+} gh_option;
+
+typedef struct {
+	int argc, i;
+	char **argv;
+	const gh_option *table;
+	const char *usage;
+	const char *name;       /* the option as given, for messages */
+	const char *arg;        /* its argument, or the operand */
+	const char *cluster;    /* the rest of "-xz" */
+	char flag[3];
+	int no_more;            /* after "--" */
+} gh_args;
+
+enum { OPT_END = 0, OPT_OPERAND = -1 };
+/* setprogname(argv[0]) and the table; the common options (-h, -V) are
+ * everyone's and handled inside opt_next */
+void opt_init(gh_args *, int argc, char **argv, const gh_option *, const char *usage);
+/* the next option's id (its argument in ->arg: the next word whatever it
+ * is, or after '=' in --name=value), OPT_OPERAND (->arg), or OPT_END */
+int opt_next(gh_args *);
+double opt_double(const gh_args *);          /* ->arg as a number */
+long opt_long(const gh_args *, long min);
+_Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
+
+/* the options of several tools, as one case each */
+void opt_axes(const gh_args *, int axes[3]);   /* -x -y -z -a (and -xz) */
+void opt_plates(const gh_args *, gh_plates *); /* --boundary, --box */
+void opt_scene(const gh_args *, gh_scene_args *); /* -s FILE, --set K=V */
+
+/* ---- output ------------------------------------------------------------ */
+void close_stdout(void);             /* check stdout at exit */
+void refuse_tty_stdout(void);        /* binary to a terminal: refuse */
+FILE *report_open(const char *path, int stream_on_stdout); /* -o FILE */
+void report_close(FILE *, const char *path);
+
+/* ---- frames: lib's statuses made exits ----------------------------------- */
+void filter(gh_process *, void *ctx, int pass_on, FILE *report);
+void view(gh_frame *, long frameno, int need, gh_net *);
+gh_table *need_table(gh_frame *, long frameno, const char *name);
+void *need_col(void *col_or_null, long frameno);   /* exits on NULL */
+gh_table *add_table(gh_frame *, const char *name, size_t nrows);
+void *add_col(gh_table *, const char *name, int type);
+/* the frame's scene with the tool's options; says once on stderr when the
+ * options override the scene the stream carries */
+void frame_scene(gh_frame *, long frameno, const gh_scene_args *, gh_scene *);
+const char *timestep(const gh_frame *);     /* "0" when absent */
+
+#endif
