@@ -83,7 +83,7 @@ path() {
 }
 # shear NAME PREPDIR AX AXN SG RATE: a triaxial test from PREPDIR/s0 at 100 kPa
 # confinement, strain rate RATE (1/s) of axis AX (sign SG: 1 compression); the
-# confining walls: PI servo, top speed VC (1 m/s), kp KP (0.5), ki KI (1000 /s)
+# confining walls: PI servo, top speed VC (1 m/s), kp KP (0.5), ki KI (3000 /s)
 shear() {
 	d=$D/$1 p=$2/s0.restart
 	mkdir -p "$d"; cp "$2/s0.walls" "$2/s0.dump" "$d/"
@@ -93,7 +93,7 @@ shear() {
 	ch_=$(awk -v r=$6 -v dt=$DT 'BEGIN { print int(2.5e-4 / (r * dt)) }'); nmid_=$((20000 / ch_))
 	for e in 0.25 0.5 0.75 1 2 3 4 5 10 15 20 25 30; do
 		stage "$d" e$e shear.in "$p" -var ax $3 -var axn $4 -var sg $5 -var L0 $L0 -var e $e \
-			-var Vm $Vm -var Vc ${VC:-1.0} -var Kp ${KP:-0.5} -var Ki ${KI:-1000} -var Sc 1e5 \
+			-var Vm $Vm -var Vc ${VC:-1.0} -var Kp ${KP:-0.5} -var Ki ${KI:-3000} -var Sc 1e5 \
 			-var mu 0.5 -var mur 0 || return 1
 		p=$d/e$e.restart
 	done
@@ -126,8 +126,8 @@ job() {
 	triax_dense2) shear paper_triax_dense2 "$D/prep_dense2" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense_slow) shear paper_triax_dense_slow "$D/prep_dense" z 3 1 $(awk -v r=${RATE_TAC:-20} 'BEGIN { print r / 10 }') ;;
 	triax_loose) shear paper_triax_loose "$D/prep_loose" z 3 1 ${RATE_TAC:-20} ;;
-	latext) shear paper_latext "$D/prep_dense" x 1 -1 ${RATE_LE:-15} ;;
-	latcomp) shear paper_latcomp "$D/prep_dense" x 1 1 ${RATE_LC:-20} ;;
+	latext) shear paper_latext "$D/prep_dense" x 1 -1 ${RATE_LE:-8} ;;
+	latcomp) shear paper_latcomp "$D/prep_dense" x 1 1 ${RATE_LC:-10} ;;
 	esac
 }
 # assemble JOB: the wall table and dump of the finished checkpoints into ../data
