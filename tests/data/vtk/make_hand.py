@@ -48,7 +48,7 @@ rad = np.array([float(r[5]) for r in rows])
 vel = np.array([[float(r[6]), float(r[7]), float(r[8])] for r in rows])
 
 
-def polydata(single=False):
+def polydata(single=False, meta=False):
     pd = vtk.vtkPolyData()
     pts = vtk.vtkPoints()
     pts.SetDataType(vtk.VTK_FLOAT if single else vtk.VTK_DOUBLE)
@@ -63,7 +63,13 @@ def polydata(single=False):
     for name, a in (("id", ids), ("type", types), ("radius", rad), ("v", vel)):
         arr = ns.numpy_to_vtk(a, deep=1)
         arr.SetName(name)
+        if meta and name == "v":
+            for k, c in enumerate("xyz"):
+                arr.SetComponentName(k, c)
         pd.GetPointData().AddArray(arr)
+    if meta:    # L2_NORM_RANGE information: legacy METADATA blocks
+        pd.GetPoints().GetData().GetRange(-1)
+        pd.GetPointData().GetArray("radius").GetRange(-1)
     return pd
 
 
@@ -100,9 +106,9 @@ def box_xml(name, mode="ascii"):
     w.Write()
 
 
-def legacy(flavour, binary, version=None, single=False):
+def legacy(flavour, binary, version=None, single=False, meta=False):
     w = vtk.vtkPolyDataWriter()
-    w.SetInputData(polydata(single))
+    w.SetInputData(polydata(single, meta))
     w.SetFileName(os.path.join(OUT, "%s_%d.vtk" % (flavour, STEP)))
     w.SetFileTypeToBinary() if binary else w.SetFileTypeToASCII()
     if version:
@@ -161,6 +167,8 @@ legacy("legacy_ascii", False)
 legacy("legacy_binary", True)
 legacy("legacy42_ascii", False, 42)
 legacy("legacy42_binary", True, 42)
+legacy("legacy_meta_ascii", False, meta=True)     # with METADATA blocks
+legacy("legacy_meta_binary", True, meta=True)
 for ext in ("vtp", "vtu"):
     xml(ext + "_ascii", ext, "ascii")
     xml(ext + "_binary", ext, "binary")
