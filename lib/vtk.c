@@ -443,6 +443,26 @@ lattr(P *p, int binary, const char *name, int ncomp, size_t ntup,
 	lvalues(p, binary, t, ntup * (size_t)ncomp, a->d, a->i, name);
 }
 
+/* METADATA: lines up to an empty one */
+static void
+lmetadata(P *p)
+{
+	while (p->pos < p->n && p->b[p->pos] != '\n')
+		p->pos++;
+	while (p->pos < p->n) {
+		size_t q = p->pos + 1;
+		while (q < p->n && (p->b[q] == '\r' || p->b[q] == ' ' || p->b[q] == '\t'))
+			q++;
+		if (q >= p->n || p->b[q] == '\n') {
+			p->pos = q;
+			return;
+		}
+		p->pos = q;
+		while (p->pos < p->n && p->b[p->pos] != '\n')
+			p->pos++;
+	}
+}
+
 /* FIELD name k: k arrays "name ncomp ntuples type" (dataset level: TIME,
  * CYCLE; attribute level: per-point arrays) */
 static void
@@ -456,6 +476,13 @@ lfield(P *p, int binary, int where, size_t n)
 	for (k = 0; k < nar; k++) {
 		int ncomp;
 		size_t ntup;
+		if (lpeek(p, "METADATA")) {
+			/* VTK 9 writes one after an array: component names, ranges */
+			ltok(p, name, sizeof name);
+			lmetadata(p);
+			k--;
+			continue;
+		}
 		ltok_need(p, name, sizeof name, "a FIELD array name");
 		if (!strcmp(name, "NULL_ARRAY"))
 			continue;
@@ -481,26 +508,6 @@ lfield(P *p, int binary, int where, size_t n)
 			p->na = before;
 		} else
 			lattr(p, binary, name, ncomp, ntup, t, where == 1);
-	}
-}
-
-/* METADATA: lines up to an empty one */
-static void
-lmetadata(P *p)
-{
-	while (p->pos < p->n && p->b[p->pos] != '\n')
-		p->pos++;
-	while (p->pos < p->n) {
-		size_t q = p->pos + 1;
-		while (q < p->n && (p->b[q] == '\r' || p->b[q] == ' ' || p->b[q] == '\t'))
-			q++;
-		if (q >= p->n || p->b[q] == '\n') {
-			p->pos = q;
-			return;
-		}
-		p->pos = q;
-		while (p->pos < p->n && p->b[p->pos] != '\n')
-			p->pos++;
 	}
 }
 
