@@ -1,0 +1,53 @@
+#!/bin/sh
+# make fem: the finite-element reference of bench/fem (README.md there).
+# Installs python3-gmsh, python3-dolfinx-real and python3-meshio with
+# apt-get when /usr/bin/python3 cannot import gmsh and dolfinx, runs every
+# case of cases.txt (one FEM process at a time, nice 10, OMP_NUM_THREADS=1),
+# appending JSON lines to $FEMTMP/lattice.jsonl and $FEMTMP/random.jsonl
+# (meshes and logs stay in $FEMTMP, default /work/femtmp or /tmp/granheat-fem),
+# and rewrites bench/results/fem.tsv. A case whose result is in the JSON
+# files already is not run again: delete them (or FEM_REDO=1) to redo all.
+# FEM_ONLY=lattice or FEM_ONLY=random runs one kind only.
+set -e
+here=$(cd "$(dirname "$0")" && pwd)
+PY=/usr/bin/python3
+if ! $PY -c 'import gmsh, dolfinx' 2>/dev/null; then
+	echo "fem: installing python3-gmsh python3-dolfinx-real python3-meshio" >&2
+	SUDO=; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+	$SUDO apt-get update -qq
+	DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
+		python3-gmsh python3-dolfinx-real python3-meshio python3-scipy >/dev/null
+	$PY -c 'import gmsh, dolfinx' || { echo "fem: gmsh/dolfinx still missing" >&2; exit 1; }
+fi
+if [ -z "$FEMTMP" ]; then
+	if [ -d /work ] && [ -w /work ]; then FEMTMP=/work/femtmp; else FEMTMP=/tmp/granheat-fem; fi
+fi
+export FEMTMP OMP_NUM_THREADS=1
+mkdir -p "$FEMTMP"
+[ "${FEM_REDO:-0}" = 1 ] && rm -f "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl"
+touch "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl"
+cd "$FEMTMP"
+grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
+	[ -n "$kind" ] || continue
+	if [ "$kind" = lattice ]; then
+		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != lattice ] && continue
+		id="$a1 $a2 $a3 $a4 $a5"
+		grep -qF "\"id\": \"$id\"" lattice.jsonl && continue
+		opt=""
+		[ "$a6" = check ] && opt="--check"
+		[ "$a6" = patch ] && opt="--levels 1"
+		echo "fem: lattice $id $opt" >&2
+		nice -n 10 $PY "$here/lattice.py" $a1 $a2 $a3 $a4 $a5 $opt \
+			2>"$FEMTMP/last.err" | tee -a lattice.jsonl | grep '"result"' | cut -c1-300 >&2 ||
+			echo "fem: lattice $id failed, see $FEMTMP/last.err" >&2
+	else
+		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != random ] && continue
+		grep -qF "\"id\": \"$a1\"" random.jsonl && continue
+		spec=$(awk -v n="$a1" '$1 == n { print $2, $3, $4, $5, $6, $7 }' "$here/cases_random.txt")
+		echo "fem: random $a1 $spec" >&2
+		nice -n 10 $PY "$here/random_pack.py" $a1 $spec \
+			2>"$FEMTMP/last.err" | tee -a random.jsonl | grep '"result"' | cut -c1-300 >&2 ||
+			echo "fem: random $a1 failed, see $FEMTMP/last.err" >&2
+	fi
+done
+$PY "$here/make_tsv.py" "$here/../results/fem.tsv"
