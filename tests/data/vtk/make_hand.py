@@ -163,6 +163,22 @@ def bigendian():
     box_xml("bigendian_boundingBox_%d.vtr" % STEP)
 
 
+def scalars():
+    """legacy ASCII with SCALARS / VECTORS attributes instead of a FIELD
+    (as other writers do), the old VERTICES form, written by hand"""
+    s = ["# vtk DataFile Version 3.0\nscalars and vectors\nASCII\nDATASET POLYDATA\n",
+         "POINTS %d double\n" % N, "\n".join("%r %r %r" % tuple(p) for p in xyz), "\n",
+         "VERTICES %d %d\n" % (N, 2 * N), "".join("1 %d\n" % i for i in range(N)),
+         "POINT_DATA %d\n" % N,
+         "SCALARS id int 1\nLOOKUP_TABLE default\n", " ".join(map(str, ids)), "\n",
+         "SCALARS type int\nLOOKUP_TABLE default\n", " ".join(map(str, types)), "\n",
+         "SCALARS radius double 1\nLOOKUP_TABLE default\n", " ".join(map(repr, rad)), "\n",
+         "VECTORS v double\n", "\n".join("%r %r %r" % tuple(v) for v in vel), "\n"]
+    open(os.path.join(OUT, "scalars_%d.vtk" % STEP), "w").write("".join(s))
+    box_legacy("scalars_boundingBox_%d.vtk" % STEP)
+
+
+scalars()
 legacy("legacy_ascii", False)
 legacy("legacy_binary", True)
 legacy("legacy42_ascii", False, 42)
