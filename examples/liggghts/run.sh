@@ -132,26 +132,26 @@ job() {
 }
 # assemble JOB: the wall table and dump of the finished checkpoints into ../data
 assemble() {
-	j=$1 o=$(out $1); d=$D/$o
-	case $j in prep_*) return 0 ;; esac
+	aj=$1 ao=$(out $1); ad=$D/$ao
+	case $aj in prep_*) return 0 ;; esac
 	{ printf 'stage\tstep\ttime\txlo\txhi\tylo\tyhi\tzlo\tzhi\tsx\tsy\tsz\tporosity\n'
-	  for s in $(stages $j); do [ -f "$d/$s.walls" ] && cat "$d/$s.walls"; done; } > "$here/../data/${o}_walls.tsv.tmp"
-	mv "$here/../data/${o}_walls.tsv.tmp" "$here/../data/${o}_walls.tsv"
-	for s in $(stages $j); do [ -f "$d/$s.dump" ] && cat "$d/$s.dump"; done | gzip -9 > "$here/../data/$o.dump.gz.tmp"
-	mv "$here/../data/$o.dump.gz.tmp" "$here/../data/$o.dump.gz"
+	  for as_ in $(stages $aj); do [ -f "$ad/$as_.walls" ] && cat "$ad/$as_.walls"; done; } > "$here/../data/${ao}_walls.tsv.tmp"
+	mv "$here/../data/${ao}_walls.tsv.tmp" "$here/../data/${ao}_walls.tsv"
+	for as_ in $(stages $aj); do [ -f "$ad/$as_.dump" ] && cat "$ad/$as_.dump"; done | gzip -9 > "$here/../data/$ao.dump.gz.tmp"
+	mv "$here/../data/$ao.dump.gz.tmp" "$here/../data/$ao.dump.gz"
 }
 # keep JOB: its newest finished stage's restart into state/ (gzipped); for a
 # preparation also its s0 checkpoint (the first frame of its tests)
 keep() {
-	j=$1 o=$(out $1); d=$D/$o; last=
-	for s in prep prepB $(stages $j); do [ -f "$d/$s.done" ] && last=$s; done
-	[ -n "$last" ] || return 0
-	[ "$(cat "$here/state/$j.stage" 2>/dev/null)" = "$last $(cat "$d/$last.restart.step")" ] && return 0
+	kj=$1 ko=$(out $1); kd=$D/$ko; klast=
+	for ks in prep prepB $(stages $kj); do [ -f "$kd/$ks.done" ] && klast=$ks; done
+	[ -n "$klast" ] || return 0
+	[ "$(cat "$here/state/$kj.stage" 2>/dev/null)" = "$klast $(cat "$kd/$klast.restart.step")" ] && return 0
 	mkdir -p "$here/state"
-	gzip -c "$d/$last.restart" > "$here/state/$j.restart.gz.tmp" && mv "$here/state/$j.restart.gz.tmp" "$here/state/$j.restart.gz"
-	echo "$last $(cat "$d/$last.restart.step")" > "$here/state/$j.stage"
-	case $j in prep_*) [ -f "$d/s0.done" ] && cp "$d/s0.walls" "$here/state/$j.s0.walls" &&
-		gzip -9 -c "$d/s0.dump" > "$here/state/$j.s0.dump.gz" ;; esac
+	gzip -c "$kd/$klast.restart" > "$here/state/$kj.restart.gz.tmp" && mv "$here/state/$kj.restart.gz.tmp" "$here/state/$kj.restart.gz"
+	echo "$klast $(cat "$kd/$klast.restart.step")" > "$here/state/$kj.stage"
+	case $kj in prep_*) [ -f "$kd/s0.done" ] && cp "$kd/s0.walls" "$here/state/$kj.s0.walls" &&
+		gzip -9 -c "$kd/s0.dump" > "$here/state/$kj.s0.dump.gz" ;; esac
 }
 statefiles() {  # the committed state files of JOB
 	for f in "$1.restart.gz" "$1.stage" "$1.s0.walls" "$1.s0.dump.gz" finished; do
@@ -168,22 +168,22 @@ commit() {  # commit FILES... (ours only), retrying while another commit runs
 }
 # seed JOB: an empty $DEM/JOB from state/ and ../data (a new machine or session)
 seed() {
-	j=$1 o=$(out $1); d=$D/$o
-	[ -d "$d" ] || [ ! -f "$here/state/$j.stage" ] || {
-		mkdir -p "$d"; set -- $(cat "$here/state/$j.stage")
-		gunzip -c "$here/state/$j.restart.gz" > "$d/$1.restart"; echo "$2" > "$d/$1.restart.step"
-		for s in prep prepB $(stages $j); do touch "$d/$s.done"; [ $s = $1 ] && break; done
-		case $j in
-		prep_*) [ -f "$here/state/$j.s0.walls" ] && cp "$here/state/$j.s0.walls" "$d/s0.walls" &&
-			gunzip -c "$here/state/$j.s0.dump.gz" > "$d/s0.dump" ;;
-		*)	awk -F'\t' -v d="$d" 'NR > 1 { f = d "/" $1 ".walls"; print > f; close(f) }' "$here/../data/${o}_walls.tsv"
-			gunzip -c "$here/../data/$o.dump.gz" | awk -v d="$d" -v w="$here/../data/${o}_walls.tsv" '
+	sj=$1 so=$(out $1); sd=$D/$so
+	[ -d "$sd" ] || [ ! -f "$here/state/$sj.stage" ] || {
+		mkdir -p "$sd"; set -- $(cat "$here/state/$sj.stage")
+		gunzip -c "$here/state/$sj.restart.gz" > "$sd/$1.restart"; echo "$2" > "$sd/$1.restart.step"
+		for ss in prep prepB $(stages $sj); do touch "$sd/$ss.done"; [ $ss = $1 ] && break; done
+		case $sj in
+		prep_*) [ -f "$here/state/$sj.s0.walls" ] && cp "$here/state/$sj.s0.walls" "$sd/s0.walls" &&
+			gunzip -c "$here/state/$sj.s0.dump.gz" > "$sd/s0.dump" ;;
+		*)	awk -F'\t' -v sd="$sd" 'NR > 1 { f = sd "/" $1 ".walls"; print > f; close(f) }' "$here/../data/${so}_walls.tsv"
+			gunzip -c "$here/../data/$so.dump.gz" | awk -v sd="$sd" -v w="$here/../data/${so}_walls.tsv" '
 				BEGIN { while ((getline l < w) > 0) { split(l, a, "\t"); st[a[2]] = a[1] } }
-				/^ITEM: TIMESTEP/ { getline n; f = d "/" st[n] ".dump"; print "ITEM: TIMESTEP" > f; print n > f; next }
+				/^ITEM: TIMESTEP/ { getline n; f = sd "/" st[n] ".dump"; print "ITEM: TIMESTEP" > f; print n > f; next }
 				{ print > f }' ;;
 		esac
-		sh "$S/walls.sh" "$d/stl" 0.036 0 0.015 0 0.015 0 0.030   # topology only: meshes come from the restart
-		log "$j seeded from state/ at stage $1"
+		sh "$S/walls.sh" "$sd/stl" 0.036 0 0.015 0 0.015 0 0.030   # topology only: meshes come from the restart
+		log "$sj seeded from state/ at stage $1"
 	}
 }
 jobdone() { [ -f "$D/jobs/$1.done" ] || grep -qx "$1" "$here/state/finished" 2>/dev/null; }
