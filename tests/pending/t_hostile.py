@@ -83,7 +83,9 @@ def peak_rss(cmd, infile):
 
 def refusal(rc, out, err):
     """a proper refusal: exit 1 or 2, one line on stderr, nothing on stdout"""
-    return rc in (1, 2) and len(err.strip().split("\n")) == 1 and err.strip() and not out
+    # every input here is small: "out of memory" is a wrong count, not a refusal
+    return (rc in (1, 2) and len(err.strip().split("\n")) == 1 and err.strip() and not out
+            and "out of memory" not in err)
 
 
 def read_tables(out):
@@ -244,7 +246,7 @@ for far in ("1e12", "1e15", "1e100", "1e300"):
         if rc == 0:
             ok(name, mb < limit_mb, "peak RSS %.0f MB" % mb)
         else:
-            ok(name + " (or refused)", rc in (1, 2) and len(err.strip().split("\n")) == 1,
+            ok(name + " (or refused)", refusal(rc, b"", err),
                "exit %s, %.0f MB: %s" % (rc, mb, err.strip()[:200]))
 
 # ---- 4: no nan (or inf) with exit 0, whatever the frame -------------------------

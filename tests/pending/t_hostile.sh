@@ -36,14 +36,16 @@ _why() { head -c 300 "$1" | tr -c '[:print:]\n\t' '?' | tr '\n\t' '|  '; }
 _refusal() {
 	why=
 	case " $1 " in *" $crc "*) ;; *)
-		if [ "$crc" -eq 124 ]; then why="timeout (20 s) in stage $cstage"
-		else why="stage $cstage: exit $crc, want $1: $(_why "$T/c.err")"; fi
+		if [ "$crc" -eq 124 ]; then why="expected an end within 20 s, got a timeout in stage $cstage"
+		else why="expected exit $1, got stage $cstage: exit $crc: $(_why "$T/c.err")"; fi
 		return 1 ;;
 	esac
 	if [ "$(wc -l < "$T/c.err")" -ne 1 ]; then
-		why="stage $cstage: $(wc -l < "$T/c.err") lines on stderr: $(_why "$T/c.err")"; return 1; fi
-	if ! grep -q -- "$2" "$T/c.err"; then why="stage $cstage: '$(_why "$T/c.err")' lacks '$2'"; return 1; fi
-	if [ -s "$T/c.out" ]; then why="stage $cstage: wrote $(wc -c < "$T/c.out") bytes to stdout"; return 1; fi
+		why="expected one line on stderr, got stage $cstage: $(wc -l < "$T/c.err") lines: $(_why "$T/c.err")"; return 1; fi
+	if ! grep -q -- "$2" "$T/c.err"; then why="expected a message matching '$2', got stage $cstage: '$(_why "$T/c.err")'"; return 1; fi
+	# every input here is small: "out of memory" is a wrong count, not a refusal
+	if grep -q "out of memory" "$T/c.err"; then why="expected a message on the input, got stage $cstage: a bogus '$(_why "$T/c.err")'"; return 1; fi
+	if [ -s "$T/c.out" ]; then why="expected nothing on stdout, got stage $cstage: $(wc -c < "$T/c.out") bytes"; return 1; fi
 	return 0
 }
 # refused NAME CODES PAT IN STAGE...: some stage refuses (exit in CODES, one
@@ -51,7 +53,7 @@ _refusal() {
 refused() {
 	n=$1 codes=$2 pat=$3 in=$4; shift 4
 	chain "$in" "$@"
-	if [ "$crc" -eq 0 ]; then fail "$n" "accepted (exit 0): $(_why "$T/c.out")"
+	if [ "$crc" -eq 0 ]; then fail "$n" "expected a refusal (exit $codes, one line), got exit 0: $(_why "$T/c.out")"
 	elif _refusal "$codes" "$pat"; then ok "$n"; else fail "$n" "$why"; fi
 }
 # accepted NAME IN CHECK STAGE...: every stage exits 0 and CHECK (a shell
@@ -60,8 +62,8 @@ accepted() {
 	n=$1 in=$2 chk=$3; shift 3
 	chain "$in" "$@"
 	why=
-	if [ "$crc" -ne 0 ]; then fail "$n" "stage $cstage: exit $crc: $(_why "$T/c.err")"
-	elif $chk "$T/c.out"; then ok "$n"; else fail "$n" "${why:-check $chk failed}: $(_why "$T/c.out")"; fi
+	if [ "$crc" -ne 0 ]; then fail "$n" "expected exit 0, got stage $cstage: exit $crc: $(_why "$T/c.err")"
+	elif $chk "$T/c.out"; then ok "$n"; else fail "$n" "expected ${why:-$chk}, got: $(_why "$T/c.out")"; fi
 }
 # either NAME IN CHECK STAGE...: a refusal (exit 1 or 2, one line), or
 # exit 0 with CHECK holding: never a crash, a timeout, or a wrong number
@@ -70,17 +72,17 @@ either() {
 	chain "$in" "$@"
 	why=
 	if [ "$crc" -eq 0 ]; then
-		if $chk "$T/c.out"; then ok "$n"; else fail "$n" "exit 0 but ${why:-$chk failed}: $(_why "$T/c.out")"; fi
+		if $chk "$T/c.out"; then ok "$n"; else fail "$n" "expected a refusal or ${why:-$chk}, got exit 0 with: $(_why "$T/c.out")"; fi
 	elif _refusal "1 2" ""; then ok "$n"; else fail "$n" "$why"; fi
 }
 # finite FILE: no nan or inf anywhere (a tool never prints them with exit 0)
 finite() {
-	why="non-finite number"
+	why="no nan or inf"
 	! grep -qiwE 'nan|inf|infinity' "$1"
 }
 # no_nan FILE: no nan (gh-directed's R = inf, with a message, is its answer
 # for a sample without a path, as k_eff = 0 is gh-solve's)
-no_nan() { why="nan in the output"; ! grep -qiw 'nan' "$1"; }
+no_nan() { why="no nan"; ! grep -qiw 'nan' "$1"; }
 # a virtual memory limit for a command, except under ASan (which reserves
 # terabytes of address space at start)
 if grep -q __asan_init "$(command -v gh-read)" 2>/dev/null; then vlimit=; else vlimit="ulimit -v 4000000 2>/dev/null;"; fi
@@ -94,11 +96,11 @@ close() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN{ if (a !~ /^[-+0-9.eE]+$/ || 
 same_col() {
 	paste "$1" "$2" > "$T/pp" || return 1
 	nA=$(awk -F'\t' 'NR==1{print NF; exit}' "$1")
-	why="column $3 differs from the reference"
-	awk -F'\t' -v c="$3" -v t="$4" -v n="$nA" 'NR==1{for(i=1;i<=n;i++) if($i==c) k=i; if(!k) exit 2; next}
-	{ a=$k; b=$(k+n); if (a !~ /^[-+0-9.eE]+$/ || b !~ /^[-+0-9.eE]+$/) exit 1;
-	  d=a-b; if(d<0)d=-d; m=b<0?-b:b; if (d > t*m) exit 1; rows++ }
-	END{ exit !(rows > 0) }' "$T/pp"
+	why="column $3 equal to the reference"
+	awk -F'\t' -v c="$3" -v t="$4" -v n="$nA" 'NR==1{for(i=1;i<=n;i++) if($i==c) k=i; if(!k) {bad=1; exit} next}
+	{ a=$k; b=$(k+n); if (a !~ /^[-+0-9.eE]+$/ || b !~ /^[-+0-9.eE]+$/) {bad=1; exit}
+	  d=a-b; if(d<0)d=-d; m=b<0?-b:b; if (d > t*m) {bad=1; exit} rows++ }
+	END{ exit bad || !(rows > 0) }' "$T/pp"
 }
 
 # ---- inputs ----------------------------------------------------------------
@@ -139,7 +141,7 @@ finite "$T/k.ref" && [ "$(wc -l < "$T/k.ref")" = 4 ] && ok "hostile: reference r
 # ============================================================================
 # 1. coordinates that overflow the grid: refused, or the right contacts
 #    (rows 2 and 3 touch, overlap 0.1; the two far spheres touch nothing)
-one_edge_23() { why="want the one edge 2-3"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "2 3 1" ]; }
+one_edge_23() { why="the one edge 2-3"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "2 3 1" ]; }
 for v in 1.7e308 1e300 1e200; do
 	for ax in x y z; do
 		case $ax in
@@ -153,7 +155,7 @@ for v in 1.7e308 1e300 1e200; do
 done
 printf '1.7e308 1.7e308 1.7e308 1\n-1.7e308 -1.7e308 -1.7e308 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
 either "1: spheres at +-1.7e308 on the diagonal" "$T/far.xyzr" one_edge_23 "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
-one_edge_12() { why="want the one edge 1-2"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "1 2 1" ]; }
+one_edge_12() { why="the one edge 1-2"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "1 2 1" ]; }
 printf '1.7e308 0 0 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
 either "1: one sphere at 1.7e308 (extent finite, cell count not)" "$T/far.xyzr" one_edge_12 "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
 # non-finite values through the tsv view reach every tool: refused
@@ -170,8 +172,9 @@ refused "1: gh-stats --sample refuses an infinite coordinate" "1 2" "" "$T/bad.t
 # an infinite coordinate in a network (after gh-resist): gh-solve, gh-directed, gh-stats
 gh-cat < "$T/r.gh" | awk -F'\t' 'BEGIN{OFS="\t"} /^# table particles/{p=1; h=0; print; next}
 	/^# table/{p=0} p && /^#/{print; next} p && !h {h=1; print; next} p && !done {$3="inf"; done=1} {print}' > "$T/rinf.tsv"
-for tool in "gh-solve -x" "gh-solve -a --solver cg" "gh-directed -x" "gh-stats --sample --coord --fabric"; do
-	either "1: $tool: an infinite coordinate refused, no nan/inf" "$T/rinf.tsv" finite "gh-read -f tsv" "$tool"
+for tool in "gh-solve -x" "gh-solve -a --solver cg" "gh-solve --tensor" "gh-directed -x" "gh-directed -a" \
+	"gh-stats --sample --coord --fabric"; do
+	refused "1: $tool refuses an infinite coordinate in a network" "1 2" "" "$T/rinf.tsv" "gh-read -f tsv" "$tool"
 done
 printf '1.7e308 0 0 1\n-1.7e308 0 0 1\n0 0 0 1\n1.9 0 0 1\n' > "$T/far.xyzr"
 either "1: gh-stats --sample on a 3.4e308-wide sample: no inf" "$T/far.xyzr" finite "gh-read -f xyzr" "gh-stats --sample"
@@ -189,7 +192,7 @@ for i in range(n):
 $TO gh-read -f xyzr "$T/u.xyzr" | $TO gh-neighbors | $TO gh-cat -t edges > "$T/u.edges"
 [ "$(wc -l < "$T/u.edges")" -gt 10000 ] && ok "2: 1e5 uniform spheres: reference edges" \
 	|| fail "2: 1e5 uniform spheres: reference edges" "$(wc -l < "$T/u.edges") lines"
-same_edges() { why="edges differ from those without the outliers"; cmp -s "$1" "$T/u.edges"; }
+same_edges() { why="the edges without the outliers"; cmp -s "$1" "$T/u.edges"; }
 for o in "1e9 0 0 1" "0 0 -1e12 1|1e12 1e12 1e12 1" "-1e9 5 5 0.5|5 1e9 5 0.5|5 5 1e9 0.5|1e15 1e15 -1e15 2"; do
 	{ cat "$T/u.xyzr"; echo "$o" | tr '|' '\n'; } > "$T/o.xyzr"
 	either "2: 1e5 spheres + outliers ($o): finishes, same edges" "$T/o.xyzr" same_edges \
@@ -197,19 +200,19 @@ for o in "1e9 0 0 1" "0 0 -1e12 1|1e12 1e12 1e12 1" "-1e9 5 5 0.5|5 1e9 5 0.5|5 
 done
 # the far sphere first: row numbers shift by one, edges otherwise equal
 awk 'NR>1{printf "%d\t%d\n", $2 + 1, $3 + 1}' "$T/u.edges" > "$T/u.shift"
-shifted() { why="edges differ"; awk 'NR>1{printf "%d\t%d\n", $2, $3}' "$1" | cmp -s - "$T/u.shift"; }
+shifted() { why="the same pairs"; awk 'NR>1{printf "%d\t%d\n", $2, $3}' "$1" | cmp -s - "$T/u.shift"; }
 { echo "-1e10 -1e10 -1e10 1"; cat "$T/u.xyzr"; } > "$T/o.xyzr"
 either "2: an outlier as the first row: finishes, same pairs" "$T/o.xyzr" shifted "gh-read -f xyzr" "gh-neighbors" "gh-cat -t edges"
 # three spheres, one 1e12 m away (3.5 GB before): the memory is O(N)
 printf '0 0 0 1\n1.9 0 0 1\n1e12 0 0 1\n' > "$T/o3.xyzr"
-one_edge_01() { why="want the one edge 0-1"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "0 1 1" ]; }
+one_edge_01() { why="the one edge 0-1"; [ "$(awk 'NR>1{print $2, $3, $10}' "$1")" = "0 1 1" ]; }
 either "2: three spheres, one 1e12 m away" "$T/o3.xyzr" one_edge_01 "gh-read -f xyzr" \
 	"($vlimit gh-neighbors)" "gh-cat -t edges"
 # a periodic cell with one particle far outside it (unwrapped): wrapped, found
 { sed -n 1,9p "$T/per.dump"; sed -n '10,$p' "$T/per.dump" | awk -v L="$L" '{ if (NR == 1) $3 = sprintf("%.17g", $3 + 1e6 * L); print }'; } > "$T/perfar.dump"
 nb_count() { awk '/^# neighbors/{for(i=1;i<=NF;i++) if($i ~ /^contacts=/) print $i}' "$1"; }
 gh-cat -m < "$T/pr.gh" | nb_count /dev/stdin > "$T/pc.ref"
-same_contacts() { why="contacts $(nb_count "$1"), want $(cat "$T/pc.ref")"; [ "$(nb_count "$1")" = "$(cat "$T/pc.ref")" ]; }
+same_contacts() { why="$(cat "$T/pc.ref") (got $(nb_count "$1"))"; [ "$(nb_count "$1")" = "$(cat "$T/pc.ref")" ]; }
 either "2: periodic cell, one particle 1e6 cells away: same contacts" "$T/perfar.dump" same_contacts \
 	"gh-read" "gh-neighbors" "gh-cat -m"
 
@@ -222,14 +225,14 @@ for s in "--set solid.k=0.02" "--set solid.k=0.025" "--set gas=helium --set soli
 done
 printf 'solid.k = 0.02\n' > "$T/lowk.scene"
 refused "3: a scene file with solid.k below the gas" "1 2" "$K" "$T/n.gh" "gh-resist -s $T/lowk.scene"
-positive_k() { why="want 0 < k_x < 1e308"; k=$(col "$1" k_eff); finite "$1" && close "$k" 1 1e300 && awk -v k="$k" 'BEGIN{exit !(k > 0)}'; }
+positive_k() { why="0 < k_x < 1e308"; k=$(col "$1" k_eff); finite "$1" && close "$k" 1 1e300 && awk -v k="$k" 'BEGIN{exit !(k > 0)}'; }
 accepted "3: vacuum has no k_f: solid.k = 0.02 is fine" "$T/n.gh" positive_k \
 	"gh-resist --set gas=vacuum --set solid.k=0.02" "gh-solve -x"
 
 # ============================================================================
 # 4. no nan or inf with exit 0: k_eff does not depend on the temperatures
 kx=$(col "$T/k.ref" k_eff 1)
-same_kx() { k=$(col "$1" k_eff); why="k_x $k, want $kx"; finite "$1" && close "$k" "$kx" 1e-9; }
+same_kx() { k=$(col "$1" k_eff); why="k_x = $kx (got $k)"; finite "$1" && close "$k" "$kx" 1e-9; }
 for opt in "--gradient 1e-15" "--tin 1e308 --tout -1e308" "--tin 1e300 --tout 0" \
 	"--tin 1e-300 --tout 0" "--gradient 1e300" "--tin 293 --tout 292.99999999999" ; do
 	either "4: gh-solve -x $opt: refused, or k_x unchanged" "$T/r.gh" same_kx "gh-solve -x $opt"
@@ -325,7 +328,7 @@ either "5: the 27-sphere unwrapped seed: R of the wrapped cell" "$top/tests/fuzz
 # ============================================================================
 # 6. scene lines of any length; line numbers right after a long line
 gh-cat -m < "$T/r.gh" | grep '^# scene' > "$T/scene.ref"
-same_scene() { why="scene differs from the default"; grep '^# scene' "$1" | cmp -s - "$T/scene.ref"; }
+same_scene() { why="the default scene"; grep '^# scene' "$1" | cmp -s - "$T/scene.ref"; }
 for n in 1021 1022 1023 1024 5000 100000; do
 	python3 -c "print('# ' + 'x' * $n + ' solid.k = 100')" > "$T/long.scene"
 	accepted "6: a $n-char comment ending in 'solid.k = 100' is a comment" "$T/n.gh" same_scene \
@@ -392,7 +395,7 @@ for b in "layer:1" "touch:1e6" "layer:0.02"; do
 	refused "8: gh-directed -x --boundary $b" "1 2" "" "$T/r.gh" "gh-directed -x --boundary $b"
 	refused "8: gh-solve --tensor --boundary $b" "1 2" "" "$T/r.gh" "gh-solve --tensor --boundary $b"
 done
-lower_k() { k=$(col "$1" k_eff); why="k_x $k: above k_s = 3"; finite "$1" && awk -v k="$k" 'BEGIN{exit !(k > 0 && k < 3)}'; }
+lower_k() { k=$(col "$1" k_eff); why="0 < k_x < k_s = 3 (got $k)"; finite "$1" && awk -v k="$k" 'BEGIN{exit !(k > 0 && k < 3)}'; }
 accepted "8: --boundary layer:0 is a plate of one particle" "$T/r.gh" lower_k "gh-solve -x --boundary layer:0"
 for m in -5 nan -1e-300 abc; do
 	refused "8: gh-solve --mem-limit $m" 2 "mem-limit" "$T/r.gh" "gh-solve -x --mem-limit $m"
@@ -424,11 +427,11 @@ for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-
 	done
 done
 # --set and -s win over the frame's scene metadata in gh-stats --bounds
-ks10() { k=$(col "$1" k_s); why="k_s $k, want 10"; [ "$k" = 10 ]; }
+ks10() { k=$(col "$1" k_s); why="k_s = 10 (got $k)"; [ "$k" = 10 ]; }
 accepted "9: gh-stats --bounds --set solid.k=10 on a frame with a scene" "$T/r.gh" ks10 "gh-stats --bounds --set solid.k=10"
 printf 'solid.k = 10\n' > "$T/k10.scene"
 accepted "9: gh-stats --bounds -s (solid.k = 10) on a frame with a scene" "$T/r.gh" ks10 "gh-stats --bounds -s $T/k10.scene"
-kf05() { k=$(col "$1" k_f); why="k_f $k, want 0.05"; [ "$k" = 0.050000000000000003 ] || [ "$k" = 0.05 ]; }
+kf05() { k=$(col "$1" k_f); why="k_f = 0.05 (got $k)"; [ "$k" = 0.050000000000000003 ] || [ "$k" = 0.05 ]; }
 accepted "9: gh-stats --bounds --set gas.k on a frame with a scene" "$T/r.gh" kf05 "gh-stats --bounds --set gas=custom --set gas.k=0.05"
 gh-cat < "$T/r.gh" | sed 's/^# scene = solid.k=3 /# scene = solid.k=nan /' > "$T/snan.tsv"
 either "9: gh-stats --bounds with solid.k=nan in the frame's scene: no nan" "$T/snan.tsv" finite "gh-read -f tsv" "gh-stats --bounds"
@@ -465,14 +468,14 @@ for dom in "0 nan 0 0.00605085 0 0.00605085" "0 inf 0 0.00605085 0 0.00605085" \
 done
 # porosity of coincident and nested spheres: the union of the spheres
 por() { col "$1" porosity; }
-por_one() { p=$(por "$1"); why="porosity $p, want 1 - pi/6 = 0.47640 (one sphere in its box)"; close "$p" 0.47640122440170061 1e-9; }
+por_one() { p=$(por "$1"); why="porosity 1 - pi/6 = 0.47640, the big sphere alone in its box (got $p)"; close "$p" 0.47640122440170061 1e-9; }
 for s in "0 0 0 1|0 0 0 1" "0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1|0 0 0 1" \
 	"0 0 0 1|0.1 0 0 0.5" "0 0 0 1|0.1 0 0 0.5|0 -0.2 0.1 0.3|0 0 0 1e-3"; do
 	echo "$s" | tr '|' '\n' > "$T/c.xyzr"
 	either "9: porosity of ($s): the one big sphere's, 0.4764" "$T/c.xyzr" por_one \
 		"gh-read -f xyzr" "gh-neighbors" "gh-stats --sample"
 done
-por_range() { p=$(por "$1"); finite "$1" && why="porosity $p outside [0, 1]" && awk -v p="$p" 'BEGIN{exit !(p >= 0 && p <= 1)}'; }
+por_range() { p=$(por "$1"); finite "$1" && why="porosity in [0, 1] (got $p)" && awk -v p="$p" 'BEGIN{exit !(p >= 0 && p <= 1)}'; }
 python3 -c "
 for i in range(200): print(0.001 * (i % 7), 0.001 * (i % 3), 0, 1)" > "$T/c.xyzr"
 either "9: porosity of 200 nearly coincident spheres is in [0, 1]" "$T/c.xyzr" por_range "gh-read -f xyzr" "gh-neighbors" "gh-stats --sample"
