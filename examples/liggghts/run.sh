@@ -146,10 +146,10 @@ keep() {
 	kj=$1 ko=$(out $1); kd=$D/$ko; klast=
 	for ks in prep prepB $(stages $kj); do [ -f "$kd/$ks.done" ] && klast=$ks; done
 	[ -n "$klast" ] || return 0
-	[ "$(cat "$here/state/$kj.stage" 2>/dev/null)" = "$klast $(cat "$kd/$klast.restart.step")" ] && return 0
+	[ "$(cut -d' ' -f1-2 "$here/state/$kj.stage" 2>/dev/null)" = "$klast $(cat "$kd/$klast.restart.step")" ] && return 0
 	mkdir -p "$here/state"
 	gzip -c "$kd/$klast.restart" > "$here/state/$kj.restart.gz.tmp" && mv "$here/state/$kj.restart.gz.tmp" "$here/state/$kj.restart.gz"
-	echo "$klast $(cat "$kd/$klast.restart.step")" > "$here/state/$kj.stage"
+	echo "$klast $(cat "$kd/$klast.restart.step") $(cat "$kd/$klast.restart.time" 2>/dev/null)" > "$here/state/$kj.stage"
 	case $kj in prep_*) [ -f "$kd/s0.done" ] && cp "$kd/s0.walls" "$here/state/$kj.s0.walls" &&
 		gzip -9 -c "$kd/s0.dump" > "$here/state/$kj.s0.dump.gz" ;; esac
 }
@@ -172,6 +172,7 @@ seed() {
 	[ -d "$sd" ] || [ ! -f "$here/state/$sj.stage" ] || {
 		mkdir -p "$sd"; set -- $(cat "$here/state/$sj.stage")
 		gunzip -c "$here/state/$sj.restart.gz" > "$sd/$1.restart"; echo "$2" > "$sd/$1.restart.step"
+		[ -z "$3" ] || echo "$3" > "$sd/$1.restart.time"
 		for ss in prep prepB $(stages $sj); do touch "$sd/$ss.done"; [ $ss = $1 ] && break; done
 		case $sj in
 		prep_*) [ -f "$here/state/$sj.s0.walls" ] && cp "$here/state/$sj.s0.walls" "$sd/s0.walls" &&
