@@ -261,26 +261,38 @@ class System:
         return out, nfac, nsteps
 
 
-    def adaptive_bdf2(self, TF0, times, tol, span, F=4.0, hmin_frac=1e-12):
+    def adaptive_bdf2(self, TF0, times, tol, span, F=4.0, hmin_frac=1e-12, flc=True,
+                      grow=2.0, cool=0):
         """Variable-step BDF2 with the proposed error control of gh-transient.
 
-        - steps h0 * 2^k only, so that only a few distinct matrices
-          (a C/h + L_FF) are ever factorised (cached by (h, w));
+        - steps h0 * 2^k only, so that only a few distinct matrices are ever
+          factorised (cached by step size);
+        - flc=True (the proposal): fixed leading coefficient, every step the
+          constant-step formula
+            (1.5 C/h + L) T_{n+1} = C/h (2 T_n - 0.5 T(t_n - h)) + f,
+          T(t_n - h) a past solution after a doubling (t_n - 2 h_old), else
+          the quadratic through the last three solutions: ONE matrix per step
+          size; flc=False: the variable-coefficient formula of ratio
+          w = h/h_prev (a matrix per (h, w): about twice the factorisations);
         - the local tolerance ltol = F tol sqrt(tol / span), span the
           temperature span of the problem (max |T_hold - T_0|): a per-step
           control gives a global error that grows as ltol^(2/3) (the number
           of steps grows as ltol^(-1/3)); this scaling makes the global
-          error proportional to tol (measured, adaptive.py: 0.23 to 0.62
+          error proportional to tol (measured, adaptive.py: 0.21 to 0.39
           tol with F = 4 on four problems, tol from 1e-6 to 1e-2 span);
         - h0 from the second derivative at t = 0:
-          BE's local error h^2/2 |T''| = ltol, T'' = -C^-1 L_FF T';
-        - step 1 backward Euler, then BDF2 of ratio w = h/h_prev; from step 3
-          the local error by Milne's device against the quadratic
-          extrapolation through the last three solutions:
-            est = c h^3 / (h H1 H2 / 6 - c h^3) |T - T_pred|_inf,
-            c = (1+w)^2 / (6 w (1+2w)),  H1 = h + h_prev, H2 = H1 + h_prev2;
-        - reject and halve when est > ltol; double when the doubled
-          step's error (8 est) stays below it; never step past the last time;
+          BE's local error h^2/2 |T''| = ltol, T'' = -C^-1 L_FF T', h0 then
+          rounded down to t_end / 2^j;
+        - step 1 backward Euler, then BDF2; from step 3 the local error by
+          Milne's device against the quadratic extrapolation T_pred through
+          the last three solutions (times t_a < t_b < t_c = t_n):
+            est = c h^3 / (P - c h^3) |T - T_pred|_inf,
+            P = (t_n+1 - t_c)(t_n+1 - t_b)(t_n+1 - t_a) / 6,
+            c = 2/9 (flc), (1+w)^2 / (6 w (1+2w)) (variable coefficients);
+        - reject and halve when est > ltol; double when the doubled step's
+          error (8 est) stays below ltol/grow, grow = 2 (with grow = 1 a third
+          of the fixed-coefficient steps after a doubling were rejected, with
+          2 none on the four problems); never step past the last time;
         - outputs by quadratic interpolation through the last three
           solutions (dense output), so outputs do not perturb the steps.
         Returns (list of T_F at times, dict of counters)."""
@@ -307,6 +319,7 @@ class System:
             return facs[key].solve(rhs)
 
         hist = [(0.0, T.copy())]          # (t, T) of the last accepted steps
+        wait = 0                           # steps before the next doubling
         hprev = None
         t = 0.0
         out = []
@@ -319,6 +332,40 @@ class System:
             if hprev is None:
                 T1 = solve(1.0 / h, C / h * T + self.f, ("be", h))
                 est = 0.0
+            elif flc:
+                # fixed leading coefficient: constant-step BDF2 from T(t) and
+                # T(t - h); T(t - h) is a past solution after a doubling
+                # (t - 2 h_old), else the quadratic through the last three
+                # solutions: one matrix 1.5 C/h + L per step size h
+                tb_ = t - h
+                Tb_ = None
+                for (th, Th) in hist:
+                    if abs(th - tb_) <= 1e-12 * max(h, abs(t)):
+                        Tb_ = Th
+                if Tb_ is None:
+                    if len(hist) >= 3:
+                        (ta, Ta), (tb, Tb), (tc, Tc) = hist[-3], hist[-2], hist[-1]
+                        la = (tb_ - tb) * (tb_ - tc) / ((ta - tb) * (ta - tc))
+                        lb = (tb_ - ta) * (tb_ - tc) / ((tb - ta) * (tb - tc))
+                        lc = (tb_ - ta) * (tb_ - tb) / ((tc - ta) * (tc - tb))
+                        Tb_ = la * Ta + lb * Tb + lc * Tc
+                    else:
+                        (tb, Tb), (tc, Tc) = hist[-2], hist[-1]
+                        s_ = (tb_ - tb) / (tc - tb)
+                        Tb_ = (1 - s_) * Tb + s_ * Tc
+                T1 = solve(1.5 / h, C / h * (2 * T - 0.5 * Tb_) + self.f, ("bdf2c", h))
+                if len(hist) >= 3:
+                    (ta, Ta), (tb, Tb), (tc, Tc) = hist[-3], hist[-2], hist[-1]
+                    tn = t + h
+                    la = (tn - tb) * (tn - tc) / ((ta - tb) * (ta - tc))
+                    lb = (tn - ta) * (tn - tc) / ((tb - ta) * (tb - tc))
+                    lc = (tn - ta) * (tn - tb) / ((tc - ta) * (tc - tb))
+                    Tp = la * Ta + lb * Tb + lc * Tc
+                    c = 2.0 / 9.0
+                    P = (tn - tc) * (tn - tb) * (tn - ta) / 6
+                    est = c * h ** 3 / (P - c * h ** 3) * np.abs(T1 - Tp).max()
+                else:
+                    est = 0.0
             else:
                 w = h / hprev
                 a1 = (1 + 2 * w) / (1 + w)
@@ -340,6 +387,7 @@ class System:
             if est > ltol and h > hmin_frac * tend:
                 h /= 2
                 cnt["rejected"] += 1
+                wait = cool
                 continue
             tn = t + h
             hist.append((tn, T1.copy()))
@@ -361,7 +409,9 @@ class System:
             t = tn
             hprev = h
             cnt["steps"] += 1
-            if len(hist) >= 3 and 8 * est < ltol:
+            if wait > 0:
+                wait -= 1
+            elif len(hist) >= 3 and 8 * est * grow < ltol:
                 h *= 2
         cnt["h0"] = tend / 2.0 ** j
         cnt["hlast"] = hprev
