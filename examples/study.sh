@@ -137,6 +137,8 @@ awk -F'\t' "$HDR"'
 	  vx = N*sxx[K] - sx[K]*sx[K]; vy = N*syy[K] - sy[K]*sy[K]; c = N*sxy[K] - sx[K]*sy[K]
 	  printf "%s\t%s against 1/k\t%d\t%.4f\t%.4g\n", g, qn[m], N, (vx > 0 && vy > 0) ? c / sqrt(vx*vy) : 0, (vx > 0) ? c / vx : 0 } }' "$S" |
 	{ IFS= read -r h; echo "$h"; sort; } > "$O/fit.tsv"
+# the paper's claims beside the paper-scale results
+sh "$here/findings.sh" "$O"
 rm -f "$O/net.gh" "$O/frame.gh" "$O/rows.txt" "$O"/st.*.tsv "$O"/k.tsv "$O"/R.tsv "$O"/Ra.tsv
 if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/dev/null 2>&1; then
 	gnuplot -e "O='$O'; P='$(awk -F"\t" 'NR > 1 { print $1 }' "$S" | sort -u | tr "\n" " ")'" "$here/plots.gp"
