@@ -21,4 +21,5 @@ S=tests/data/iso_N6000_s3_iso1500kPa.dump.gz
 gh-read $S | gh-neighbors | gh-resist | gh-solve -z --temps -o "$w/solve.tsv" | gh-cat > "$w/net.tsv"
 n=$(gh-read $S | gh-neighbors | gh-stats --sample | awk -F'\t' 'NR == 2 {print $NF}')
 nice -n 10 $py bench/transient/diffusivity.py "$w/net.tsv" "$w/solve.tsv" "$n" > "$R/diffusivity.tsv"
+nice -n 10 $py bench/transient/cg.py "$w/net.tsv" > "$R/cg.tsv"
 echo "bench/transient: results in $R"
