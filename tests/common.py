@@ -12,18 +12,26 @@ REAL = os.path.join(DATA, "iso_N6000_s3_iso1500kPa.dump.gz")
 failed = 0
 
 
-def ok(name, cond, why=""):
+def ok(name, cond, why="", want=None):
+    """one check; on failure the message says what was expected and what came:
+    want (or the check's name) against why, the value got"""
     global failed
     if cond:
         print("ok " + name)
     else:
         failed += 1
-        print("FAIL %s: %s" % (name, why))
+        why = str(why)
+        if want is not None:
+            print("FAIL %s: expected %s, got %s" % (name, want, why))
+        elif why.startswith("expected") or " want " in why or "want " in why[:5]:
+            print("FAIL %s: %s" % (name, why))
+        else:
+            print("FAIL %s: expected %s, got %s" % (name, name, why or "false"))
 
 
 def close(name, got, want, rel):
-    ok(name, abs(got - want) <= rel * abs(want), "got %.17g want %.17g (rel %.3g)"
-       % (got, want, abs(got - want) / abs(want) if want else abs(got)))
+    ok(name, abs(got - want) <= rel * abs(want), "expected %.17g (to rel %.3g), got %.17g (rel %.3g)"
+       % (want, rel, got, abs(got - want) / abs(want) if want else abs(got)))
 
 
 def run(cmd, data=None, check=True):
@@ -55,4 +63,5 @@ def tsv_frame(tables, meta=None):
 
 
 def finish():
-    sys.exit(0)
+    """the program's verdict: non-zero when a check failed"""
+    sys.exit(1 if failed else 0)

@@ -1,12 +1,19 @@
 # Helpers for the shell tests: each check prints "ok NAME" or "FAIL NAME: why".
 D=$top/tests/data
 ok() { echo "ok $1"; }
-fail() { echo "FAIL $1: $2"; }
+# fail NAME WHAT: WHAT says what came; unless it says both, the check's
+# name stands for what was expected
+fail() {
+	case $2 in
+	expected*) echo "FAIL $1: $2" ;;
+	*) echo "FAIL $1: expected $1, got ${2:-nothing}" ;;
+	esac
+}
 
 # check NAME CMD...: passes when CMD exits 0
 check() {
 	n=$1; shift
-	if "$@" > "$T/out" 2> "$T/err"; then ok "$n"; else fail "$n" "exit $? $(head -c 300 "$T/err")"; fi
+	if "$@" > "$T/out" 2> "$T/err"; then ok "$n"; else fail "$n" "expected exit 0, got exit $?: $(head -c 300 "$T/err")"; fi
 }
 
 # expect_error NAME CODE PATTERN CMD...: CMD exits CODE, prints one line on
@@ -16,9 +23,9 @@ expect_error() {
 	"$@" > "$T/out" 2> "$T/err"
 	rc=$?
 	lines=$(wc -l < "$T/err")
-	if [ "$rc" -ne "$code" ]; then fail "$n" "exit $rc, want $code: $(head -c 300 "$T/err")"
-	elif [ "$lines" -ne 1 ]; then fail "$n" "$lines lines on stderr: $(head -c 300 "$T/err")"
-	elif ! grep -q -- "$pat" "$T/err"; then fail "$n" "stderr '$(cat "$T/err")' lacks '$pat'"
-	elif [ -s "$T/out" ]; then fail "$n" "wrote $(wc -c < "$T/out") bytes to stdout"
+	if [ "$rc" -ne "$code" ]; then fail "$n" "expected exit $code, got exit $rc: $(head -c 300 "$T/err")"
+	elif [ "$lines" -ne 1 ]; then fail "$n" "expected 1 line on stderr, got $lines: $(head -c 300 "$T/err")"
+	elif ! grep -q -- "$pat" "$T/err"; then fail "$n" "expected stderr matching '$pat', got '$(cat "$T/err")'"
+	elif [ -s "$T/out" ]; then fail "$n" "expected nothing on stdout, got $(wc -c < "$T/out") bytes"
 	else ok "$n"; fi
 }

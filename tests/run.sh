@@ -1,6 +1,8 @@
 #!/bin/sh
 # Run every test: the C unit tests, then tests/t_*.sh and tests/t_*.py.
-# Each prints "ok NAME" or "FAIL NAME: why"; the last line is the count.
+# Each check prints "ok NAME" or "FAIL NAME: expected ..., got ..."; a test
+# program fails as a whole when it exits non-zero or runs no check at all.
+# The last line is the count.
 B=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd)
 case $B in /*) ;; *) B=$top/$B ;; esac
@@ -18,12 +20,27 @@ trap 'rm -rf "$T"' EXIT INT TERM
 export T
 log=$T/log
 : > "$log"
-"$B/unit" >> "$log" 2>&1 || echo "FAIL unit: exit $?" >> "$log"
+
+# one_program NAME CMD...: its checks into the log, then its verdict
+one_program() {
+	name=$1; shift
+	"$@" > "$T/prog.out" 2>&1
+	rc=$?
+	cat "$T/prog.out" >> "$log"
+	n=$(grep -c -e '^ok ' -e '^FAIL ' "$T/prog.out")
+	nf=$(grep -c '^FAIL ' "$T/prog.out")
+	if [ "$rc" -ne 0 ] && [ "$nf" -eq 0 ]; then
+		echo "FAIL $name: expected exit 0, got exit $rc (after $n checks)" >> "$log"
+	elif [ "$n" -eq 0 ]; then
+		echo "FAIL $name: expected at least one check, got none" >> "$log"
+	fi
+}
+one_program unit "$B/unit"
 for t in "$top"/tests/t_*.sh; do
-	sh "$t" >> "$log" 2>&1 || echo "FAIL $(basename "$t"): exit $?" >> "$log"
+	one_program "$(basename "$t")" sh "$t"
 done
 for t in "$top"/tests/t_*.py; do
-	python3 "$t" >> "$log" 2>&1 || echo "FAIL $(basename "$t"): exit $?" >> "$log"
+	one_program "$(basename "$t")" python3 "$t"
 done
 grep -v '^ok ' "$log" | sed 's/^/  /'
 pass=$(grep -c '^ok ' "$log")

@@ -16,3 +16,12 @@ for t in gh-cat gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats 
 	expect_error "$t rejects a bad header" 1 "<stdin>: frame 0" $t < "$T/badsig"
 done
 expect_error "gh-read rejects binary garbage" 1 "gh-read: " gh-read "$T/garbage"
+
+# one option parser: an option's argument is the next word, whatever it is;
+# a missing argument is one message in every tool
+expect_error "gh-stats -o -h: -h is the prefix, not help" 2 "choose a table" gh-stats -o -h
+for tc in "gh-solve -x --tol" "gh-read -f" "gh-cat -t" "gh-neighbors --cutoff" \
+    "gh-stats --bin" "gh-directed -x --mode" "gh-resist --set" "gh-vtk -o"; do
+	expect_error "$tc: missing argument" 2 "needs an argument" $tc
+done
+expect_error "gh-solve --tol=x: one message for a bad number" 2 "\-\-tol: not a number: 'x'" gh-solve -x --tol=x

@@ -45,7 +45,6 @@ close("perpendicular edge dropped", rows[0]["R"], 1.5 / math.sqrt(2), 1e-15)
 # at M with 2/3 in series: R = 7/3.  all: two resistors of 5/3: R = 5/6.
 un = [(0, 0, 2), (0.001, 0, 2), (0, 0, 1), (0, 0, 0)]
 upairs = [(0, 2), (1, 2), (2, 3)]
-rows, _ = directed(net(un, upairs, [1, 2 * math.dist(un[1], un[2]) / 1, 1]))
 # (R of A2 M chosen so that R cos = 2)
 rows, _ = directed(net(un, upairs, [1, 2 / (1 / math.dist(un[1], un[2])), 1]))
 close("pairing rule: unpaired inlet joins in series (R = 7/3)", rows[0]["R"], 7 / 3, 1e-14)

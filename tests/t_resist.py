@@ -80,4 +80,22 @@ open(path, "w").write("solid.k = 2.5\nsolid.conductivity = 3\n")
 out, err = run("gh-resist -s %s < /dev/null" % path, check=False)
 ok("scene file error names file and line", err.strip() == "gh-resist: %s:2: unknown scene key "
    "'solid.conductivity'" % path, err)
+
+# the scene travels: given to gh-neighbors, it is the scene of gh-resist
+# (the old build computed air resistances on a contacts-only network here)
+one = frames("gh-read %s | gh-neighbors --set gas=vacuum | gh-resist" % REAL)[0]
+both = frames("gh-read %s | gh-neighbors --set gas=vacuum | gh-resist --set gas=vacuum" % REAL)[0]
+ok("scene given to gh-neighbors travels to gh-resist (vacuum R)",
+   one["tables"]["edges"]["R"] == both["tables"]["edges"]["R"] and "gas=vacuum" in one["meta"]["scene"],
+   one["meta"].get("scene"), want="the R of the vacuum scene")
+# a contact's vacuum resistance by hand: R_m = 1/(2 k_s r_c)
+e = one["tables"]["edges"]
+k = next(q for q, h in enumerate(e["h"]) if h < 0)
+close("travelled vacuum scene: R_m = 1/(2 k_s rc)", e["R_m"][k], 1 / (2 * 3 * e["rc_eff"][k]), 1e-14)
+out, err = run("gh-read %s | gh-neighbors --set gas=vacuum | gh-resist --set gas=air > /dev/null" % REAL)
+ok("--set over the stream's scene is said on stderr",
+   "override the scene the stream carries: gas vacuum -> air" in err and "contacts only" in err, err,
+   want="a note naming gas vacuum -> air and the missing near-contacts")
+out, err = run("gh-read %s | gh-neighbors | gh-resist --set gas=helium > /dev/null" % REAL)
+ok("no note when the stream carries no scene", err == "", err, want="nothing on stderr")
 finish()

@@ -7,7 +7,7 @@ import ghtsv
 import ref
 
 COLS = ("frame timestep axis k_eff q_in q_out n_inlet n_outlet n_removed length area "
-        "solver residual seconds").split()
+        "solver residual seconds iterations status").split()
 
 
 def lattice_frame(kind, m, a, R=2.5, extra=(), extra_edges=()):
@@ -29,6 +29,8 @@ def solve(text, args="-a"):
 
 # header and columns, in order
 rows, _ = solve(lattice_frame("sc", 4, 1.0)[3], "-x")
+ok("-x: one row, axis x, status ok", len(rows) == 1 and rows[0]["axis"] == "x" and rows[0]["status"] == "ok",
+   [(r["axis"], r["status"]) for r in rows], want="[('x', 'ok')]")
 out, _ = run("gh-read -f tsv | gh-solve -x", lattice_frame("sc", 4, 1.0)[3])
 ok("columns in the order of the interface",
    out.decode().split("\n")[0].split("\t")[:len(COLS)] == COLS, out.decode().split("\n")[0])
@@ -172,4 +174,12 @@ ok("a factor too large is refused before trying, suggesting cg", "use --solver c
 # several frames: one row per frame and axis
 rows, _ = tsv("gh-read %s %s | gh-neighbors | gh-resist | gh-solve -a" % (REAL, REAL))
 ok("two frames, three axes: six rows", [r["frame"] for r in rows] == [0, 0, 0, 1, 1, 1], rows)
+# CG stopped at --maxit: a warning on stderr and the row marked
+rows, err = tsv("gh-read %s | gh-neighbors | gh-resist | gh-solve -z --solver cg --maxit 2" % REAL)
+ok("CG at maxit: row status maxit", rows[0]["status"] == "maxit" and rows[0]["iterations"] == 2,
+   (rows[0]["status"], rows[0]["iterations"]), want="('maxit', 2)")
+ok("CG at maxit: warned on stderr", "CG stopped at 2 iterations" in err, err, want="a warning")
+# the default solver: auto, CHOLMOD at this size
+rows, _ = solve(lattice_frame("sc", 3, 1e-3)[3], "-x")
+ok("default solver at small size: cholmod", rows[0]["solver"] == "cholmod", rows[0]["solver"], want="cholmod")
 finish()
