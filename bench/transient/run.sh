@@ -22,4 +22,8 @@ gh-read $S | gh-neighbors | gh-resist | gh-solve -z --temps -o "$w/solve.tsv" | 
 n=$(gh-read $S | gh-neighbors | gh-stats --sample | awk -F'\t' 'NR == 2 {print $NF}')
 nice -n 10 $py bench/transient/diffusivity.py "$w/net.tsv" "$w/solve.tsv" "$n" > "$R/diffusivity.tsv"
 nice -n 10 $py bench/transient/cg.py "$w/net.tsv" > "$R/cg.tsv"
+# the C tool against the exact solutions, once it exists
+if [ -x "$B/gh-transient" ]; then
+	nice -n 10 $py bench/transient/tool_bench.py 5 > "$R/tool.tsv"
+fi
 echo "bench/transient: results in $R"
