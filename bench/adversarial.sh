@@ -2,7 +2,8 @@
 # gh-neighbors under adversarial layouts (issue 14): time and peak RSS per
 # layout and size, as ratios against the uniform random layout of the same N
 # measured in the same command.  A case that runs past ADV_TIMEOUT seconds
-# (default 60) is recorded as "timeout" (seconds = the limit, a lower bound).
+# (default 60) is recorded as "timeout" (seconds = the limit, a lower bound;
+# its peak RSS is the peak until it was stopped).
 #
 #   sh bench/adversarial.sh [BUILD]     # BUILD: the tools' directory (default build)
 #   ADV_SIZES="10000 100000" ADV_TIMEOUT=60 sh bench/adversarial.sh /work/ref/build
@@ -64,7 +65,8 @@ for n in $sizes; do
 	ut= ur=
 	for lay in $layouts; do
 		gen "$lay" "$n" | "$B/gh-read" -f xyzr > "$W/in.gh" || { echo "adversarial: gh-read failed" >&2; exit 1; }
-		timeout "$limit" /usr/bin/time -v -o "$W/time" "$B/gh-neighbors" < "$W/in.gh" > "$W/out.gh" 2> "$W/err"
+		# time outside timeout: the peak RSS of a case killed at the limit is kept
+		/usr/bin/time -v -o "$W/time" timeout "$limit" "$B/gh-neighbors" < "$W/in.gh" > "$W/out.gh" 2> "$W/err"
 		rc=$?
 		s=$(awk -F': ' '/Elapsed \(wall clock\)/{n = split($2, t, ":"); v = 0; for (i = 1; i <= n; i++) v = v * 60 + t[i]; print v}' "$W/time" 2>/dev/null)
 		m=$(awk -F': ' '/Maximum resident set size/{printf "%.1f", $2 / 1024}' "$W/time" 2>/dev/null)
@@ -72,7 +74,7 @@ for n in $sizes; do
 		if [ $rc -eq 0 ]; then
 			status=ok
 			edges=$("$B/gh-cat" -m < "$W/out.gh" | awk '/^# neighbors/{for (i = 1; i <= NF; i++) {split($i, kv, "="); if (kv[1] == "contacts") c = kv[2]; if (kv[1] == "near") e = kv[2]}; print c + e}')
-		elif [ $rc -eq 124 ]; then status=timeout; s=$limit; m=NA
+		elif [ $rc -eq 124 ]; then status=timeout; s=$limit
 		else status="exit$rc"; fi
 		[ -n "$s" ] || s=NA
 		[ -n "$m" ] || m=NA

@@ -70,7 +70,12 @@ def stages(data, cmds):
 def peak_rss(cmd, infile):
     """exit and peak RSS (MB) of one process reading infile (os.wait4)"""
     with open(infile, "rb") as f, open(os.devnull, "wb") as null:
-        p = subprocess.Popen(cmd, shell=False, stdin=f, stdout=null, stderr=subprocess.PIPE)
+        def limit():
+            if VLIMIT:
+                import resource
+                resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
+        p = subprocess.Popen(cmd, shell=False, stdin=f, stdout=null, stderr=subprocess.PIPE,
+                             preexec_fn=limit)
         import threading
         timer = threading.Timer(TIMEOUT, p.kill)
         timer.start()

@@ -225,14 +225,14 @@ for s in "--set solid.k=0.02" "--set solid.k=0.025" "--set gas=helium --set soli
 done
 printf 'solid.k = 0.02\n' > "$T/lowk.scene"
 refused "3: a scene file with solid.k below the gas" "1 2" "$K" "$T/n.gh" "gh-resist -s $T/lowk.scene"
-positive_k() { why="0 < k_x < 1e308"; k=$(col "$1" k_eff); finite "$1" && close "$k" 1 1e300 && awk -v k="$k" 'BEGIN{exit !(k > 0)}'; }
+positive_k() { k=$(col "$1" k_eff); finite "$1" && why="0 < k_x < 1e308 (got $k)" && close "$k" 1 1e300 && awk -v k="$k" 'BEGIN{exit !(k > 0)}'; }
 accepted "3: vacuum has no k_f: solid.k = 0.02 is fine" "$T/n.gh" positive_k \
 	"gh-resist --set gas=vacuum --set solid.k=0.02" "gh-solve -x"
 
 # ============================================================================
 # 4. no nan or inf with exit 0: k_eff does not depend on the temperatures
 kx=$(col "$T/k.ref" k_eff 1)
-same_kx() { k=$(col "$1" k_eff); why="k_x = $kx (got $k)"; finite "$1" && close "$k" "$kx" 1e-9; }
+same_kx() { k=$(col "$1" k_eff); finite "$1" && why="k_x = $kx (got $k)" && close "$k" "$kx" 1e-9; }
 for opt in "--gradient 1e-15" "--tin 1e308 --tout -1e308" "--tin 1e300 --tout 0" \
 	"--tin 1e-300 --tout 0" "--gradient 1e300" "--tin 293 --tout 292.99999999999" ; do
 	either "4: gh-solve -x $opt: refused, or k_x unchanged" "$T/r.gh" same_kx "gh-solve -x $opt"
@@ -395,7 +395,7 @@ for b in "layer:1" "touch:1e6" "layer:0.02"; do
 	refused "8: gh-directed -x --boundary $b" "1 2" "" "$T/r.gh" "gh-directed -x --boundary $b"
 	refused "8: gh-solve --tensor --boundary $b" "1 2" "" "$T/r.gh" "gh-solve --tensor --boundary $b"
 done
-lower_k() { k=$(col "$1" k_eff); why="0 < k_x < k_s = 3 (got $k)"; finite "$1" && awk -v k="$k" 'BEGIN{exit !(k > 0 && k < 3)}'; }
+lower_k() { k=$(col "$1" k_eff); finite "$1" && why="0 < k_x < k_s = 3 (got $k)" && awk -v k="$k" 'BEGIN{exit !(k > 0 && k < 3)}'; }
 accepted "8: --boundary layer:0 is a plate of one particle" "$T/r.gh" lower_k "gh-solve -x --boundary layer:0"
 for m in -5 nan -1e-300 abc; do
 	refused "8: gh-solve --mem-limit $m" 2 "mem-limit" "$T/r.gh" "gh-solve -x --mem-limit $m"
