@@ -77,15 +77,17 @@ END {
 		txt = ""; for (e in n) if (("" e, "R A/L paired against 1/k") in fit) txt = txt sprintf(" %s %.2f;", substr(e, 7), fit[e, "R A/L paired against 1/k"])
 		print c, p, sprintf("Pearson r of R A/L (paired) with 1/k over all paper_* frames: %.3f (R alone: %.3f); per experiment:%s", r,
 			fit["all paper_*", "R paired against 1/k"], txt), (r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", "" }
-	# 9. R_z/R_x tracks k_z/k_x in the triaxial tests
-	c = "R_z/R_x tracks k_z/k_x in TAC, TLE, TLC"; p = "the anisotropy of R follows the anisotropy of k"
-	split("paper_triax_dense paper_triax_loose paper_latext paper_latcomp", T, " "); N = 0; X = 0; Y = 0; XX = 0; YY = 0; XY = 0
-	for (q = 1; q <= 4; q++) { e = T[q]; for (i = 1; i <= n[e]; i++) { s = S[e, i]
-		x = kx[e, s] / kz[e, s]; y = Rz[e, s] / Rx[e, s]; N++; X += x; Y += y; XX += x*x; YY += y*y; XY += x*y } }
+	# 9. R_z/R_x tracks k_z/k_x in the triaxial tests (R a resistance: the
+	# inverse relation asks R_z/R_x to follow k_x/k_z)
+	c = "R_z/R_x tracks k_z/k_x in TAC, TLE, TLC"; p = "the anisotropy of R follows the anisotropy of k (R_z/R_x up where k_z/k_x is down)"
+	split("paper_triax_dense paper_triax_loose paper_latext paper_latcomp", T, " "); N = 0; X = 0; Y = 0; XX = 0; YY = 0; XY = 0; X2 = 0; XX2 = 0; XY2 = 0; txt = ""
+	for (q = 1; q <= 4; q++) { e = T[q]; if (n[e] > 0) txt = txt " " substr(e, 7); for (i = 1; i <= n[e]; i++) { s = S[e, i]
+		x = kx[e, s] / kz[e, s]; x2 = kz[e, s] / kx[e, s]; y = Rz[e, s] / Rx[e, s]; N++
+		X += x; Y += y; XX += x*x; YY += y*y; XY += x*y; X2 += x2; XX2 += x2*x2; XY2 += x2*y } }
 	if (N < 3) none(c, p, "triaxial tests"); else {
-		r = (N*XY - X*Y) / sqrt((N*XX - X*X) * (N*YY - Y*Y))
-		print c, p, sprintf("Pearson r of (R A/L)_z / (R A/L)_x with k_x / k_z over %d frames: %.3f", N, r),
-			(r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", "R normalised by the box (R A / L), paired mode" }
+		r = (N*XY - X*Y) / sqrt((N*XX - X*X) * (N*YY - Y*Y)); r2 = (N*XY2 - X2*Y) / sqrt((N*XX2 - X2*X2) * (N*YY - Y*Y))
+		print c, p, sprintf("over %d frames (%s): Pearson r of (R A/L)_z / (R A/L)_x with k_x / k_z %.3f, with k_z / k_x %.3f", N, substr(txt, 2), r, r2),
+			(r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", (r2 > 0.6) ? "R_z/R_x rises with k_z/k_x: R follows k in the same sense, not inversely" : "R normalised by the box (R A / L), paired mode" }
 	# 10. the quasi-static check
 	c = "quasi-static: ten times slower loading changes k less than the seed scatter"; p = "I < 2.5e-3 is quasi-static"
 	a = "paper_triax_dense"; b = "paper_triax_dense_slow"; d2 = "paper_triax_dense2"

@@ -125,7 +125,7 @@ job() {
 	triax_dense) shear paper_triax_dense "$D/prep_dense" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense2) shear paper_triax_dense2 "$D/prep_dense2" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense_slow) shear paper_triax_dense_slow "$D/prep_dense" z 3 1 $(awk -v r=${RATE_TAC:-20} 'BEGIN { print r / 10 }') ;;
-	triax_loose) shear paper_triax_loose "$D/prep_loose" z 3 1 ${RATE_TAC:-20} ;;
+	triax_loose) shear paper_triax_loose "$D/prep_loose" z 3 1 ${RATE_LOOSE:-19} ;;
 	latext) shear paper_latext "$D/prep_dense" x 1 -1 ${RATE_LE:-8} ;;
 	latcomp) shear paper_latcomp "$D/prep_dense" x 1 1 ${RATE_LC:-10} ;;
 	esac
