@@ -25,7 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LIB = os.path.join(HERE, "..", "lib")
 sys.path.insert(0, LIB)
 import granheat  # noqa: E402
-from common import DATA, REAL, TMP, ok, run, finish  # noqa: E402
+from common import REAL, TMP, ok, finish  # noqa: E402
 import ghtsv  # noqa: E402
 
 env = dict(os.environ, PYTHONPATH=LIB + os.pathsep + os.environ.get("PYTHONPATH", ""))
