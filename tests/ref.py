@@ -1,4 +1,4 @@
-"""Independent reference implementations for the tests: physics.md written
+"""Independent reference implementations for the tests: gh-physics(7) written
 again in Python (contact radius in exact rational arithmetic), a brute-force
 O(N^2) neighbour search, and a brute-force directed resistance (Dijkstra
 from every inlet).  None of it calls the C code."""
@@ -28,7 +28,7 @@ def rc_exact(d, ri, rj):
 
 
 def resistance(ri, rj, d, h, ks=3.0, kf=0.025, chi=0.5, rc_scale=1.0, vacuum=False):
-    """(R_pi, R_m, R_pj) of physics.md section 2"""
+    """(R_pi, R_m, R_pj) of gh-physics(7), the resistance of one edge"""
     r = rij(ri, rj)
     rpi = ri / (PI * ks * (chi * r) ** 2)
     rpj = rj / (PI * ks * (chi * r) ** 2)

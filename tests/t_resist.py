@@ -1,4 +1,4 @@
-"""gh-resist against an independent Python calculation of physics.md, and
+"""gh-resist against an independent Python calculation of gh-physics(7), and
 the scenes: only the effects they call for."""
 import os
 
@@ -15,7 +15,7 @@ for k in range(len(e["i"])):
     for c in range(3):
         worst[c] = max(worst[c], abs(got[c] - want[c]) / want[c])
     worst[3] = max(worst[3], abs(e["R"][k] - sum(want)) / sum(want))
-ok("real sample: R = physics.md to 1e-12 (worst rel %.2g, %d edges)" % (worst[3], len(e["i"])),
+ok("real sample: R = gh-physics(7) to 1e-12 (worst rel %.2g, %d edges)" % (worst[3], len(e["i"])),
    max(worst) < 1e-12, worst)
 ok("paper scene: effects contact,gas", fr["meta"]["effects"] == "contact,gas", fr["meta"]["effects"])
 ok("history names every stage", fr["meta"]["history"].count(";") == 2 and
