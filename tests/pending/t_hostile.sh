@@ -482,7 +482,8 @@ either "9: porosity of 200 nearly coincident spheres is in [0, 1]" "$T/c.xyzr" p
 
 # ============================================================================
 # the fuzzer's hangs (tests/fuzz/hangs/, minimised): every tool ends, in 20 s,
-# with 0 or an error message; never a signal, a sanitizer report or a timeout
+# with 0 or an error message; never a signal, a sanitizer report, a timeout or
+# "out of memory" (they are small)
 for f in "$top"/tests/fuzz/hangs/*; do
 	[ -f "$f" ] || continue
 	case $f in *.gh) cmds="gh-cat|gh-neighbors|gh-resist|gh-solve -a|gh-directed -a|gh-stats --all" ;;
@@ -492,7 +493,7 @@ for f in "$top"/tests/fuzz/hangs/*; do
 	while read -r c; do
 		if [ "$c" = gh-read ]; then $TO sh -c "$vlimit gh-read $f" > /dev/null 2> "$T/err" < /dev/null; rc=$?
 		else $TO sh -c "$vlimit $c" < "$f" > /dev/null 2> "$T/err"; rc=$?; fi
-		if [ $rc -gt 1 ] || grep -q "Sanitizer\|runtime error" "$T/err"; then bad="$c: exit $rc $(_why "$T/err")"; break; fi
+		if [ $rc -gt 1 ] || grep -q "Sanitizer\|runtime error\|out of memory" "$T/err"; then bad="$c: exit $rc $(_why "$T/err")"; break; fi
 	done < "$T/cmds"
 	[ -z "$bad" ] && ok "fuzz hang $(basename "$f"): every tool ends" || fail "fuzz hang $(basename "$f")" "$bad"
 done
