@@ -59,9 +59,11 @@ do for [t in "triax_dense triax_loose latext latcomp"] {
 	col = (t eq "latext" || t eq "latcomp") ? 5 : 7
 	sg = (t eq "latext") ? -100 : 100
 	if (!here(e)) { set xrange [0:30]; set yrange [0:1]; set label 1 "not run yet" at 10,0.5; plot 1/0 notitle; unset label 1; set autoscale } else {
+	set xrange [0:30]
 	plot S using (strcol(1) eq e ? sg*column(col) : 1/0):12 with linespoints pt 7 title "k_x", \
 	     S using (strcol(1) eq e ? sg*column(col) : 1/0):13 with linespoints pt 5 title "k_y", \
-	     S using (strcol(1) eq e ? sg*column(col) : 1/0):14 with linespoints pt 9 title "k_z" }
+	     S using (strcol(1) eq e ? sg*column(col) : 1/0):14 with linespoints pt 9 title "k_z"
+	set autoscale }
 }
 unset multiplot
 }
