@@ -20,8 +20,8 @@ PATH=$W/bin:$PATH
 mkdir -p "$R"
 MAX=${BENCH_MAX:-1100000}
 [ -n "$BENCH_QUICK" ] && MAX=30000
-CFLAGS="-std=c11 -O2 -I$top/lib `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
-LIBS="$top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"
+CFLAGS="-std=c11 -O2 -I$top/lib -I$top/tools `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
+LIBS="$top/$B/tool.o $top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"
 cc $CFLAGS "$top/bench/tile.c" $LIBS -o "$W/tile"
 cc $CFLAGS "$top/bench/passthru.c" $LIBS -o "$W/passthru"
 PY=/usr/bin/python3
@@ -82,7 +82,7 @@ for n in $sizes; do
 	timed "$S" pipe "$n" "$W/passthru < $W/e$n.gh > /dev/null"
 	for ax in x y z; do
 		if [ "$n" -le 100000 ]; then
-			timed "$S" "solve_cholmod_$ax" "$n" "gh-solve -$ax < $W/e$n.gh > $W/k_$ax.tsv"
+			timed "$S" "solve_cholmod_$ax" "$n" "gh-solve -$ax --solver cholmod < $W/e$n.gh > $W/k_$ax.tsv"
 		fi
 		timed "$S" "solve_cg_$ax" "$n" "gh-solve -$ax --solver cg --tol 1e-8 < $W/e$n.gh > /dev/null"
 	done
@@ -141,8 +141,8 @@ for n in $sizes; do
 	e=$W/e$n.gh
 	# the solver: reference = CHOLMOD where it fits, else CG at 1e-12
 	if [ "$n" -le 100000 ]; then
-		ref=$(gh-solve -z < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cholmod
-		acc $n solver cholmod "$ref" $refname "gh-solve -z < $e"
+		ref=$(gh-solve -z --solver cholmod < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cholmod
+		acc $n solver cholmod "$ref" $refname "gh-solve -z --solver cholmod < $e"
 	else
 		ref=$(gh-solve -z --solver cg --tol 1e-12 < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cg_1e-12
 	fi
@@ -197,7 +197,7 @@ if [ -f "$W/p24000.xyzr" ]; then
 	printf 'n\tpipeline_cg_all_s\tsolve_cholmod_3axes_s\n' > "$T2"
 	med() { sort -g | sed -n 3p; }
 	pl=$(for i in 1 2 3 4 5; do /usr/bin/time -f "%e" sh -c "gh-read -f xyzr $W/p20000.xyzr | gh-neighbors | gh-resist > $W/pp.gh && gh-solve -a --solver cg --tol 1e-8 < $W/pp.gh > /dev/null && gh-directed -a --mode all < $W/pp.gh > /dev/null" 2>&1; done | med)
-	dc=$(for i in 1 2 3 4 5; do /usr/bin/time -f "%e" sh -c "gh-solve -a < $W/pp.gh > /dev/null" 2>&1; done | med)
+	dc=$(for i in 1 2 3 4 5; do /usr/bin/time -f "%e" sh -c "gh-solve -a --solver cholmod < $W/pp.gh > /dev/null" 2>&1; done | med)
 	printf '20000\t%s\t%s\n' "$pl" "$dc" >> "$T2"
 fi
 

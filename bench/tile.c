@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gh.h"
+#include "tool.h"
 
 int
 main(int argc, char **argv)
@@ -29,17 +29,23 @@ main(int argc, char **argv)
 	if (argc != 4 && argc != 5)
 		usage_error("usage: tile NX NY NZ [xlo,xhi,ylo,yhi,zlo,zhi] < stream > stream");
 	for (a = 0; a < 3; a++)
-		n[a] = opt_long("count", argv[a + 1], 1);
+		if (!parse_long(argv[a + 1], &n[a]) || n[a] < 1)
+			usage_error("count: not an integer >= 1: '%s'", argv[a + 1]);
 	gh_reader_open(&rd, stdin, "<stdin>");
-	if (!gh_frame_read(&rd, &f))
-		eprintf("no frame");
-	pt = gh_table_need(&f, "particles");
+	if ((a = gh_frame_read(&rd, &f)) <= 0)
+		eprintf("%s", a < 0 ? gh_error() : "no frame");
+	pt = need_table(&f, 0, GH_PARTICLES);
 	np = pt->nrows;
-	x[0] = gh_f64(pt, "x"); x[1] = gh_f64(pt, "y"); x[2] = gh_f64(pt, "z");
-	r = gh_f64(pt, "r");
+	for (a = 0; a < 3; a++)
+		x[a] = need_col(gh_f64(pt, gh_xyz_col[a]), 0);
+	r = need_col(gh_f64(pt, "r"), 0);
 	/* the tight box of the spheres, or the walls' box given */
-	if (argc == 5)
-		plates_option(&pl, "--box", argv[4]);
+	if (argc == 5) {
+		gh_args box_arg = { 0 };
+		box_arg.name = "--box";
+		box_arg.arg = argv[4];
+		opt_plates(&box_arg, &pl);
+	}
 	sample_box(&pl, np, x, r, box);
 	for (a = 0; a < 3; a++) {
 		lo[a] = box[2 * a];
@@ -71,7 +77,8 @@ main(int argc, char **argv)
 			type[m] = 1;
 		}
 	}
-	gh_frame_write(stdout, &g);
+	if (gh_frame_write(stdout, &g))
+		eprintf("%s", gh_error());
 	gh_frame_free(&f);
 	gh_frame_free(&g);
 	close_stdout();
