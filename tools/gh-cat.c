@@ -68,7 +68,7 @@ print_frame(gh_frame *f, long n)
 	if (only) {
 		if (!(t = gh_table_get(f, only)))
 			eprintf("frame %ld has no table '%s'", n, only);
-		if (!header_done++)
+		if (!header_done++ && !opt_noheader)
 			print_header(t, "frame\t");
 		print_rows(t, n);
 		return;

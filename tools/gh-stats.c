@@ -37,21 +37,32 @@ typedef struct {
 	gh_scene_args scene;
 	double len0[3];          /* box extents of the first frame */
 	int have_len0;
+	long frame;              /* this frame's index in gh-read's input */
+	const char *source;      /* and its file */
 } ctx;
 
-/* the line's leading fields: table name (when several share stdout), frame */
+/* the line's leading fields: table name (when several share stdout), frame
+ * (its number in gh-read's input), timestep; the row ends with endrow() */
 static FILE *
 row(ctx *c, int t, long frame, const char *ts, const char *header)
 {
 	FILE *fp = c->tout[t];
 	int lead = !c->prefix && c->nwant > 1;
 
-	if (!c->header_done[t]++)
-		fprintf(fp, "%sframe\ttimestep\t%s\n", lead ? "table\t" : "", header);
+	if (!c->header_done[t]++ && !opt_noheader)
+		fprintf(fp, "%sframe\ttimestep\t%s\tsource\n", lead ? "table\t" : "",
+		    header);
 	if (lead)
 		fprintf(fp, "%s\t", tname[t]);
-	fprintf(fp, "%ld\t%s\t", frame, ts);
+	fprintf(fp, "%ld\t%s\t", c->frame >= 0 ? c->frame : frame, ts);
 	return fp;
+}
+
+/* the last field, what identifies the row beside frame and timestep */
+static void
+endrow(const ctx *c, FILE *fp)
+{
+	fprintf(fp, "\t%s\n", c->source);
 }
 
 static void
@@ -77,8 +88,9 @@ t_sample(ctx *c, gh_net *N, long fr, const char *ts, const double box[6], double
 		fprintf(fp, "\t%.17g", box[a]);
 	for (a = 0; a < 3; a++)
 		fprintf(fp, "\t%.17g", L[a]);
-	fprintf(fp, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", e[0], e[1], e[2],
+	fprintf(fp, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", e[0], e[1], e[2],
 	    (v0 - v) / v0, n);
+	endrow(c, fp);
 }
 
 static void
@@ -86,6 +98,7 @@ t_coord(ctx *c, gh_net *N, long fr, const char *ts)
 {
 	size_t np = N->np, i, nc = 0, nn = 0, n0 = 0, n1 = 0;
 	size_t *cnt = ecalloc(np ? np : 1, sizeof *cnt);
+	FILE *fp;
 
 	for (i = 0; i < N->ne; i++) {
 		if (N->kind[i] == 1) {
@@ -101,10 +114,12 @@ t_coord(ctx *c, gh_net *N, long fr, const char *ts)
 		n1 += cnt[i] == 1;
 	}
 	free(cnt);
-	fprintf(row(c, T_COORD, fr, ts, "n_particles\tn_contacts\tn_near\tz_contact\t"
-	    "z_near\tz_mech\tn_rattlers"), "%zu\t%zu\t%zu\t%.17g\t%.17g\t%.17g\t%zu\n",
+	fp = row(c, T_COORD, fr, ts, "n_particles\tn_contacts\tn_near\tz_contact\t"
+	    "z_near\tz_mech\tn_rattlers");
+	fprintf(fp, "%zu\t%zu\t%zu\t%.17g\t%.17g\t%.17g\t%zu",
 	    np, nc, nn, np ? 2.0 * nc / np : 0, np ? 2.0 * nn / np : 0,
 	    z_mech(np, nc, n0, n1), n0 + n1);
+	endrow(c, fp);
 }
 
 static int
@@ -151,9 +166,10 @@ t_orient(ctx *c, gh_frame *f, gh_net *N, long fr, const char *ts)
 				    fmin(90, (b + 1) * c->bin), k == 1 ? "contact" : "near", cnt[b],
 				    tot ? (double)cnt[b] / tot : 0);
 				if (R && cnt[b])
-					fprintf(fp, "%.17g\n", sr[b] / cnt[b]);
+					fprintf(fp, "%.17g", sr[b] / cnt[b]);
 				else
-					fprintf(fp, "nan\n");
+					fprintf(fp, "nan");
+				endrow(c, fp);
 			}
 			free(cnt);
 			free(sr);
@@ -185,9 +201,10 @@ t_fabric(ctx *c, gh_net *N, long fr, const char *ts)
 	fp = row(c, T_FABRIC, fr, ts, "n_contacts\tF_xx\tF_xy\tF_xz\tF_yy\tF_yz\tF_zz\t"
 	    "lambda_1\tlambda_2\tlambda_3\tv1_x\tv1_y\tv1_z\tv3_x\tv3_y\tv3_z\tanisotropy");
 	fprintf(fp, "%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t"
-	    "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", nc, F[0][0], F[0][1],
+	    "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", nc, F[0][0], F[0][1],
 	    F[0][2], F[1][1], F[1][2], F[2][2], w[0], w[1], w[2], v[0][0], v[1][0],
 	    v[2][0], v[0][2], v[1][2], v[2][2], an);
+	endrow(c, fp);
 }
 
 static void
@@ -196,6 +213,7 @@ t_bounds(ctx *c, gh_frame *f, long fr, const char *ts, double n)
 	gh_scene s;
 	gh_physics p;
 	double ks, kf;
+	FILE *fp;
 
 	frame_scene(f, fr, &c->scene, &s);
 	if (scene_resolve(&s, 1e-3, &p))
@@ -204,12 +222,13 @@ t_bounds(ctx *c, gh_frame *f, long fr, const char *ts, double n)
 	kf = p.kf;
 	if (!(kf > 0))
 		eprintf("frame %ld: bounds need a gas (k_f > 0)", fr);
-	fprintf(row(c, T_BOUNDS, fr, ts, "porosity\tk_s\tk_f\tseries\tparallel\t"
-	    "geometric\ths_upper\ths_lower\tself_consistent"),
-	    "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", n, ks, kf,
+	fp = row(c, T_BOUNDS, fr, ts, "porosity\tk_s\tk_f\tseries\tparallel\t"
+	    "geometric\ths_upper\ths_lower\tself_consistent");
+	fprintf(fp, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", n, ks, kf,
 	    bound_series(n, ks, kf), bound_parallel(n, ks, kf),
 	    bound_geometric(n, ks, kf), bound_hs(1 - n, ks, kf), bound_hs(n, kf, ks),
 	    bound_self_consistent(n, ks, kf));
+	endrow(c, fp);
 }
 
 /* Which edges carry the heat: each edge's share of sum |q d n_a|, the
@@ -236,10 +255,14 @@ t_heat(ctx *c, gh_frame *f, gh_net *N, long fr, const char *ts)
 		}
 		for (k = 0; k < 2; k++)
 			for (b = 0; b < nb; b++)
-				fprintf(row(c, T_HEAT, fr, ts, "axis\ttheta_lo\ttheta_hi\tkind\t"
-				    "heat_share"), "%c\t%.17g\t%.17g\t%s\t%.17g\n", 'x' + a,
-				    b * c->bin, fmin(90, (b + 1) * c->bin), k ? "near" : "contact",
-				    tot > 0 ? w[k * nb + b] / tot : 0);
+				{
+					FILE *fp = row(c, T_HEAT, fr, ts, "axis\ttheta_lo\t"
+					    "theta_hi\tkind\theat_share");
+					fprintf(fp, "%c\t%.17g\t%.17g\t%s\t%.17g", 'x' + a,
+					    b * c->bin, fmin(90, (b + 1) * c->bin), k ? "near" :
+					    "contact", tot > 0 ? w[k * nb + b] / tot : 0);
+					endrow(c, fp);
+				}
 		free(w);
 	}
 	if (!any)
@@ -255,6 +278,8 @@ process(gh_frame *f, long fr, void *arg)
 	double box[6], n = 0;
 	gh_net N;
 
+	c->frame = frame_index(f, fr);
+	c->source = frame_source(f);
 	/* the edges only where a table needs them (and then checked) */
 	view(f, fr, edges ? NET_GEOM : 0, &N);
 	sample_box(&c->plates, N.np, N.xyz, N.r, box);

@@ -10,10 +10,11 @@
 #include "tool.h"
 
 /* ---- options ------------------------------------------------------------ */
-enum { OPT_HELP = 1000, OPT_VERSION };
+enum { OPT_HELP = 1000, OPT_VERSION, OPT_NOHEADER };
 static const gh_option common[] = {   /* every tool's; a new one is a line */
 	{ "-h|--help", OPT_HELP, NULL },
 	{ "-V|--version", OPT_VERSION, NULL },
+	{ "-H|--no-header", OPT_NOHEADER, NULL },
 	{ NULL, 0, NULL }
 };
 
@@ -69,16 +70,30 @@ find(const gh_args *a, const char *s, size_t n)
 	return o ? o : lookup(common, s, n);
 }
 
+int opt_noheader;
+
+/* -h and -V print and exit: 0 only when the text got out */
+static _Noreturn void
+print_exit(void)
+{
+	if (fflush(stdout) == EOF || ferror(stdout))
+		eprintf("write error on stdout:");
+	exit(0);
+}
+
 static int
 common_option(gh_args *a, int id)
 {
 	switch (id) {
 	case OPT_HELP:
 		printf("usage: %s %s\n", argv0, a->usage);
-		exit(0);
+		print_exit();
 	case OPT_VERSION:
 		printf("%s (granheat) %s\n", argv0, GH_VERSION);
-		exit(0);
+		print_exit();
+	case OPT_NOHEADER:      /* a flag of every tool that prints TSV */
+		opt_noheader = 1;
+		return opt_next(a);
 	}
 	return id;
 }
@@ -335,4 +350,29 @@ timestep(const gh_frame *f)
 	const char *ts = gh_meta_get(f, "timestep");
 
 	return ts ? ts : "0";
+}
+
+long
+frame_index(const gh_frame *f, long frameno)
+{
+	const char *s = gh_meta_get(f, "index");
+	long v;
+
+	return s && parse_long(s, &v) && v >= 0 ? v : frameno;
+}
+
+const char *
+frame_source(const gh_frame *f)
+{
+	static char buf[4096];
+	const char *s = gh_meta_get(f, "source");
+	size_t k;
+
+	if (!s || !*s)
+		return "-";
+	snprintf(buf, sizeof buf, "%s", s);
+	for (k = 0; buf[k]; k++)
+		if (buf[k] == '\t' || buf[k] == '\n' || buf[k] == '\r')
+			buf[k] = ' ';
+	return buf;
 }

@@ -26,6 +26,9 @@ typedef struct {
 } gh_args;
 
 enum { OPT_END = 0, OPT_OPERAND = -1 };
+/* -H (--no-header), a common option: a tool that prints TSV prints its
+ * header line only when this is 0, so that outputs join with cat */
+extern int opt_noheader;
 /* setprogname(argv[0]) and the table; the common options (-h, -V) are
  * everyone's and handled inside opt_next */
 void opt_init(gh_args *, int argc, char **argv, const gh_option *, const char *usage);
@@ -58,5 +61,11 @@ void *add_col(gh_table *, const char *name, int type);
  * options override the scene the stream carries */
 void frame_scene(gh_frame *, long frameno, const gh_scene_args *, gh_scene *);
 const char *timestep(const gh_frame *);     /* "0" when absent */
+/* what identifies a frame's rows: its number in gh-read's input (the
+ * "index" metadata gh-read writes when its selection skipped frames, else
+ * the stream's frameno), and its file ("source", "-" when absent; tabs and
+ * newlines in it printed as spaces) */
+long frame_index(const gh_frame *, long frameno);
+const char *frame_source(const gh_frame *);
 
 #endif
