@@ -26,14 +26,14 @@ CFLAGS = -std=c11 -Wall -Wextra -pedantic $(OPT) $(SAN_$(SANITIZE))
 LDLIBS = -lz -lm
 GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib -Itools
 
-TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk
-CHOLMOD_TOOLS = gh-solve
+TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk gh-transient
+CHOLMOD_TOOLS = gh-solve gh-transient
 LIBSRC = lib/util.c lib/stream.c lib/meta.c lib/dump.c lib/cells.c lib/physics.c \
 	lib/plates.c lib/network.c lib/conduct.c lib/directed.c lib/solver.c \
-	lib/linalg.c
+	lib/linalg.c lib/transient.c lib/vtk.c lib/csv.c
 TOOLSRC = tools/tool.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
-	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1
+	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1 man/gh-transient.1
 MAN5 = man/gh-format.5 man/gh-scene.5
 MAN7 = man/gh-physics.7
 

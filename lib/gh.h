@@ -164,6 +164,14 @@ size_t cells_of(const gh_cells *, double x, double y, double z);
 /* ---- physics.c ------------------------------------------------------- */
 enum { RC_GEOMETRIC, RC_HERTZ };
 enum { EFF_GAS = 1, EFF_RAREFACTION = 2, EFF_RADIATION = 4 };
+/* edge models (scene key network): the paper's (gh-physics(7)), or
+ * LIGGGHTS 3.8 fix heat/gran/conduction (contacts only, no R_p, no gas) */
+enum { NETWORK_PAPER = 0, NETWORK_LIGGGHTS = 1 };
+#define GH_MAX_TYPES 64         /* particle types a scene may name */
+typedef struct {          /* the values a scene gives one particle type */
+	int32_t type;
+	double k, rho, cp;      /* 0: not given (the scene's solid.k, ...) */
+} gh_material;
 
 typedef struct {
 	double ks;              /* solid conductivity W/(m K) */
@@ -179,6 +187,10 @@ typedef struct {
 	double accommodation;   /* thermal accommodation coefficient; <0 gas table */
 	double tol;             /* effects tolerance */
 	int force_on, force_off; /* EFF_* masks from the effects key */
+	int network;            /* NETWORK_*: the edge model */
+	double rho, cp;         /* solid density kg/m^3, heat capacity J/(kg K) */
+	int nmat;               /* per-type values (solid.k.TYPE ...), by type */
+	gh_material mat[GH_MAX_TYPES];
 } gh_scene;
 
 typedef struct {          /* a scene resolved for one frame */
@@ -189,6 +201,11 @@ typedef struct {          /* a scene resolved for one frame */
 	double chi, rc_scale;
 	int rc_model;
 	double rare_ratio, rad_ratio; /* the criteria that chose the effects */
+	int network;            /* NETWORK_* */
+	double kf_gas;          /* the scene's gas conductivity, used or not */
+	double rho, cp;         /* the scene's solid.rho, solid.cp */
+	int nmat;               /* per-type values, 0 where the scene's apply */
+	gh_material mat[GH_MAX_TYPES];
 } gh_physics;
 
 void scene_default(gh_scene *);
@@ -223,6 +240,33 @@ double contact_radius_geom(double d, double ri, double rj);
 double contact_radius(const gh_physics *, double d, double h, double ri, double rj);
 double resist_particle(const gh_physics *, double rn, double rij);
 double resist_middle(const gh_physics *, double h, double rc, double rij);
+/* several materials (gh-physics(7)): a particle's conductivity and heat
+ * capacity rho cp (4/3) pi r^3 (J/K) by its type (1 when the particles
+ * have no type column) */
+double particle_k(const gh_physics *, int type);
+double particle_rho(const gh_physics *, int type);
+double particle_cp(const gh_physics *, int type);
+double particle_capacity(const gh_physics *, int type, double r);
+/* the harmonic mean 2 k_i k_j / (k_i + k_j); k_i itself when equal */
+double pair_k(double ki, double kj);
+/* one edge under the scene's network model, particles of conductivities
+ * ki, kj.  Returns 1 with the resistances in *e (R = R_pi + R_m + R_pj,
+ * not yet checked), or 0 when the model excludes the edge: a near-contact
+ * across which nothing is carried (vacuum without radiation; network =
+ * liggghts, contacts only) */
+typedef struct { double rc, Rpi, Rm, Rpj, R; } gh_edge_r;
+int edge_resistance(const gh_physics *, double ki, double kj, double ri,
+    double rj, double d, double h, gh_edge_r *e);
+/* volume-weighted solid conductivity of np particles (type NULL: all of
+ * type 1): sum k_t r^3 / sum r^3, exactly k when every particle has the
+ * same k (the solid of the bounds, gh-stats(1)) */
+double scene_mean_ks(const gh_physics *, size_t np, const int32_t *type,
+    const double *r);
+const char *network_name(int network);
+/* the particles' type column as int32 (a new array, np entries; all 1
+ * when the table has none); NULL with gh_error() "particle K: type ..."
+ * when a value is not an integer */
+int32_t *particle_types(gh_table *particles);
 
 /* the network's answers */
 double k_from_heat(double q, double area, double dT, double L);
@@ -464,5 +508,30 @@ void gh_paths_free(gh_paths *);
 /* ---- linalg.c -------------------------------------------------------- */
 /* eigenvalues (descending) and eigenvectors (columns of v) of a symmetric 3x3 */
 void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
+
+/* ---- transient.c ----------------------------------------------------- */
+/* C dT/dt = -L T on the free particles (man/gh-transient.1) */
+enum { TR_BDF2, TR_CN, TR_BE };
+typedef struct {
+	int scheme;             /* TR_* */
+	double dt;              /* > 0: the fixed step (s); else adaptive bdf2 */
+	double tol;             /* adaptive: the largest error aimed at (K) */
+	double span;            /* the temperature span the tolerance scales with */
+	gh_solve_opts solve;    /* method SOLVE_CHOLMOD or SOLVE_CG, tol: CG's */
+} gh_transient_opts;
+typedef struct {
+	long steps, rejected, factorisations, iterations;  /* iterations: CG's */
+	double h0, hmax, hlast, seconds;
+} gh_transient_stats;
+/* called at each output time k (t = times[k]) with the whole field T (np);
+ * non-zero stops the run and is returned */
+typedef int gh_transient_emit(size_t k, double t, const double *T, void *ctx);
+/* Integrates from t = 0, T (np) the initial field, to times[nt-1]; fixed[i]
+ * particles keep T[i] (held, or without an edge); C (np) the capacities
+ * (J/K) of the others, > 0; times increasing, >= 0.  T is overwritten by
+ * the field at each output.  0, -1 (gh_error()), or emit's status. */
+int gh_transient(const gh_net *, const double *C, const unsigned char *fixed,
+    double *T, const double *times, size_t nt, const gh_transient_opts *,
+    gh_transient_emit *, void *ctx, gh_transient_stats *);
 
 #endif

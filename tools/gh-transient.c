@@ -1,0 +1,373 @@
+/* gh-transient: how a packing heats up, particle temperatures in time. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tool.h"
+
+
+static const char usage[] =
+    "--times LIST [--t0 T] --hold 'AXIS<VALUE:T'|'AXIS>VALUE:T' ...\n"
+    "       [--scheme bdf2|cn|be] [--dt STEP | --tol TOL] [--solver auto|cholmod|cg]\n"
+    "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-o FILE]\n"
+    "       --times LIST -x|-y|-z [--boundary touch:SKIN|layer:DEPTH] [--box ...]\n"
+    "       [--tin T] [--tout T | --gradient G] [--t0 T] [...]";
+
+enum { O_TIMES = 1, O_T0, O_HOLD, O_SCHEME, O_DT, O_TOL, O_SOLVER, O_CGTOL,
+	O_SCENE, O_AXIS, O_PLATES, O_TIN, O_TOUT, O_GRADIENT, O_VERBOSE, O_OUT };
+static const gh_option options[] = {
+	{ "--times", O_TIMES, "LIST" },
+	{ "--t0", O_T0, "T" },
+	{ "--hold", O_HOLD, "AXIS<VALUE:T" },
+	{ "--scheme", O_SCHEME, "bdf2|cn|be" },
+	{ "--dt", O_DT, "STEP" },
+	{ "--tol", O_TOL, "TOL" },
+	{ "--solver", O_SOLVER, "auto|cholmod|cg" },
+	{ "--cg-tol", O_CGTOL, "T" },
+	{ "-s|--set", O_SCENE, "ARG" },
+	{ "-x|-y|-z", O_AXIS, NULL },
+	{ "--boundary|--box", O_PLATES, "ARG" },
+	{ "--tin", O_TIN, "T" },
+	{ "--tout", O_TOUT, "T" },
+	{ "--gradient", O_GRADIENT, "G" },
+	{ "-v", O_VERBOSE, NULL },
+	{ "-o", O_OUT, "FILE" },
+	{ NULL, 0, NULL }
+};
+
+typedef struct { int axis; char op; double value, T; const char *text; } hold;
+
+typedef struct {
+	double *times;
+	size_t nt;
+	double t0;
+	int have_t0;
+	hold *holds;
+	int nholds, axis, verbose, header_done;
+	gh_plates plates;
+	double tin, tout, gradient;
+	int have_tout;
+	gh_scene_args sargs;
+	gh_transient_opts op;
+	int have_tol;
+	FILE *out;
+	/* the frame being integrated */
+	gh_frame *f;
+	long frameno;
+	const gh_net *N;
+	const double *C, *T0;
+	const unsigned char *held;
+	double *Tcol;
+	gh_transient_stats *st;
+	const char *desc;
+	double start;
+} ctx;
+
+static void
+parse_times(ctx *c, const char *s)
+{
+	char *buf = estrdup(s), *p, *save = NULL;
+	size_t i;
+
+	c->nt = 0;
+	for (p = strtok_r(buf, ",", &save); p; p = strtok_r(NULL, ",", &save)) {
+		char *a = p, *b = strchr(p, ':'), *m = b ? strchr(b + 1, ':') : NULL;
+		double lo, hi;
+		long n, k;
+		if (b && m) {
+			*b++ = 0;
+			*m++ = 0;
+			if (!parse_double(a, &lo) || !parse_double(b, &hi) || !parse_long(m, &n) || n < 1)
+				usage_error("--times: '%s:%s:%s' is not FIRST:LAST:N", a, b, m);
+			c->times = ereallocarray(c->times, c->nt + n, sizeof *c->times);
+			for (k = 0; k < n; k++)
+				c->times[c->nt++] = n > 1 ? lo + (hi - lo) * k / (n - 1) : lo;
+		} else {
+			if (!parse_double(p, &lo))
+				usage_error("--times: '%s' is not a number", p);
+			c->times = ereallocarray(c->times, c->nt + 1, sizeof *c->times);
+			c->times[c->nt++] = lo;
+		}
+	}
+	free(buf);
+	if (!c->nt)
+		usage_error("--times: no time given");
+	for (i = 0; i < c->nt; i++)
+		if (c->times[i] < 0 || (i && !(c->times[i] > c->times[i - 1])))
+			usage_error("--times: times must be >= 0 and increasing");
+}
+
+static void
+parse_hold(ctx *c, const char *s)
+{
+	hold h;
+	char *buf, *colon;
+
+	h.text = s;
+	h.axis = axis_parse(s[0]);
+	h.op = s[0] ? s[1] : 0;
+	if (h.axis < 0 || (h.op != '<' && h.op != '>') || !(colon = strchr(s, ':')))
+		usage_error("--hold '%s': expected AXIS<VALUE:T or AXIS>VALUE:T", s);
+	buf = estrdup(s + 2);
+	buf[colon - s - 2] = 0;
+	if (!parse_double(buf, &h.value) || !parse_double(colon + 1, &h.T))
+		usage_error("--hold '%s': expected AXIS<VALUE:T or AXIS>VALUE:T", s);
+	free(buf);
+	c->holds = ereallocarray(c->holds, c->nholds + 1, sizeof *c->holds);
+	c->holds[c->nholds++] = h;
+}
+
+/* the output frame of time k: the input frame, T and the metadata */
+static int
+emit(size_t k, double t, const double *T, void *arg)
+{
+	ctx *c = arg;
+	const gh_net *N = c->N;
+	double sc = 0, sT = 0, scf = 0, sTf = 0, heat = 0, q = 0;
+	size_t i;
+
+	memcpy(c->Tcol, T, N->np * sizeof *T);
+	for (i = 0; i < N->np; i++) {
+		sc += c->C[i];
+		sT += c->C[i] * T[i];
+		heat += c->C[i] * (T[i] - c->T0[i]);
+		if (!c->held[i]) {
+			scf += c->C[i];
+			sTf += c->C[i] * T[i];
+		}
+	}
+	for (i = 0; i < N->ne; i++) {
+		int32_t a = N->i[i], b = N->j[i];
+		if (c->held[a] && !c->held[b])
+			q += N->g[i] * (T[a] - T[b]);
+		else if (c->held[b] && !c->held[a])
+			q += N->g[i] * (T[b] - T[a]);
+	}
+	gh_meta_setf(c->f, "time", "%.17g", t);
+	gh_meta_setf(c->f, "transient", "%s steps=%ld factorisations=%ld", c->desc,
+	    c->st->steps, c->st->factorisations);
+	if (gh_frame_write(stdout, c->f))
+		eprintf("%s", gh_error());
+	if (!c->header_done++ && !opt_noheader)
+		fprintf(c->out, "frame\ttimestep\ttime\tmean_T\tmean_T_free\theat\tq_held\t"
+		    "steps\trejected\tfactorisations\tseconds\n");
+	fprintf(c->out, "%ld\t%s\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%ld\t%ld\t%ld\t%.6f\n",
+	    c->frameno, timestep(c->f), t, sc > 0 ? sT / sc : 0, scf > 0 ? sTf / scf : 0,
+	    heat, q, c->st->steps, c->st->rejected, c->st->factorisations,
+	    now_seconds() - c->start);
+	(void)k;
+	return 0;
+}
+
+static int
+process(gh_frame *f, long frameno, void *arg)
+{
+	ctx *c = arg;
+	gh_net N;
+	gh_scene sc;
+	gh_physics ph;
+	gh_table *pt;
+	gh_transient_opts op = c->op;
+	gh_transient_stats st;
+	size_t i, k, np;
+	double *C, *T, *T0, span = 0, box[6];
+	unsigned char *held, *fixed;
+	int32_t *type;
+	uint8_t *hc;
+	char desc[128];
+	int h;
+
+	view(f, frameno, NET_R, &N);
+	np = N.np;
+	frame_scene(f, frameno, &c->sargs, &sc);
+	if (scene_resolve(&sc, 1, &ph))
+		eprintf("frame %ld: %s", frameno, gh_error());
+	pt = need_table(f, frameno, GH_PARTICLES);
+	type = gh_i32(pt, "type");
+	C = emalloc((np ? np : 1) * sizeof *C);
+	for (i = 0; i < np; i++) {
+		int ty = type ? type[i] : 1;
+		C[i] = particle_capacity(&ph, ty, N.r[i]);
+		if (!(C[i] > 0) || !isfinite(C[i]))
+			eprintf("frame %ld: particle %zu (type %d): heat capacity %g: solid.rho "
+			    "and solid.cp must be positive", frameno, i, ty, C[i]);
+	}
+	T = emalloc((np ? np : 1) * sizeof *T);
+	T0 = emalloc((np ? np : 1) * sizeof *T0);
+	held = ecalloc(np ? np : 1, 1);
+	fixed = ecalloc(np ? np : 1, 1);
+	if (c->nholds) {
+		double t0 = c->have_t0 ? c->t0 : 293;
+		for (i = 0; i < np; i++)
+			T[i] = t0;
+		for (h = 0; h < c->nholds; h++) {
+			const hold *H = &c->holds[h];
+			size_t n = 0;
+			for (i = 0; i < np; i++) {
+				double x = N.xyz[H->axis][i];
+				if (H->op == '<' ? x - N.r[i] < H->value : x + N.r[i] > H->value) {
+					held[i] = 1;
+					T[i] = H->T;
+					n++;
+				}
+			}
+			if (!n)
+				eprintf("frame %ld: --hold %s selects no particle", frameno, H->text);
+			span = fmax(span, fabs(H->T - t0));
+		}
+	} else {
+		signed char *role = emalloc(np ? np : 1);
+		size_t nin, nout;
+		double L, tout;
+		sample_box(&c->plates, np, N.xyz, N.r, box);
+		plates_roles(&c->plates, c->axis, np, N.xyz, N.r, box, role, &nin, &nout);
+		if (!nin || !nout)
+			eprintf("frame %ld: axis %c: no inlet or no outlet particle (%zu, %zu)",
+			    frameno, 'x' + c->axis, nin, nout);
+		L = box[2 * c->axis + 1] - box[2 * c->axis];
+		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
+		for (i = 0; i < np; i++) {
+			held[i] = role[i] != 0;
+			T[i] = role[i] > 0 ? c->tin : role[i] < 0 ? tout :
+			    c->have_t0 ? c->t0 : tout;
+		}
+		span = fmax(fabs(c->tin - (c->have_t0 ? c->t0 : tout)),
+		    fabs(tout - (c->have_t0 ? c->t0 : tout)));
+		free(role);
+	}
+	/* a particle with no edge is not integrated: it keeps its temperature */
+	for (i = 0; i < np; i++)
+		fixed[i] = 1;
+	for (k = 0; k < N.ne; k++)
+		fixed[N.i[k]] = fixed[N.j[k]] = 0;
+	for (i = 0; i < np; i++)
+		fixed[i] |= held[i];
+	memcpy(T0, T, (np ? np : 1) * sizeof *T);
+	if (!(span > 0))
+		span = 1;
+	op.span = span;
+	if (op.dt <= 0 && !c->have_tol)
+		op.tol = 1e-3 * span;
+	spd_choose(&op.solve, np, 1);
+	if (op.dt > 0)
+		snprintf(desc, sizeof desc, "scheme=%s dt=%.17g solver=%s",
+		    op.scheme == TR_BE ? "be" : op.scheme == TR_CN ? "cn" : "bdf2", op.dt,
+		    spd_method_name(op.solve.method));
+	else
+		snprintf(desc, sizeof desc, "scheme=bdf2 tol=%.17g solver=%s", op.tol,
+		    spd_method_name(op.solve.method));
+	c->Tcol = add_col(pt, "T", GH_F64);
+	hc = add_col(pt, "held", GH_U8);
+	for (i = 0; i < np; i++)
+		hc[i] = held[i];
+	gh_history_add(f, "transient %s", desc);
+	c->f = f;
+	c->frameno = frameno;
+	c->N = &N;
+	c->C = C;
+	c->T0 = T0;
+	c->held = held;
+	c->st = &st;
+	c->desc = desc;
+	c->start = now_seconds();
+	if (gh_transient(&N, C, fixed, T, c->times, c->nt, &op, emit, c, &st))
+		eprintf("frame %ld: %s", frameno, gh_error());
+	if (c->verbose)
+		weprintf("frame %ld: %ld steps (%ld rejected), %ld factorisations, %ld CG "
+		    "iterations, h0 %.6g s, largest step %.6g s, last %.6g s, %.3f s", frameno,
+		    st.steps, st.rejected, st.factorisations, st.iterations, st.h0, st.hmax,
+		    st.hlast, st.seconds);
+	free(C); free(T); free(T0); free(held); free(fixed);
+	gh_net_free(&N);
+	return 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	ctx c;
+	const char *ofile = NULL;
+	int o, axes[3] = { 0, 0, 0 }, have_dt = 0, have_scheme = 0;
+	gh_args a;
+
+	memset(&c, 0, sizeof c);
+	c.axis = -1;
+	c.plates = (gh_plates)GH_PLATES_DEFAULT;
+	c.tin = 293;
+	c.gradient = 400;
+	c.op.scheme = TR_BDF2;
+	c.op.solve.method = SOLVE_AUTO;
+	c.op.solve.tol = 1e-10;
+	opt_init(&a, argc, argv, options, usage);
+	while ((o = opt_next(&a)) != OPT_END)
+		switch (o) {
+		case O_TIMES: parse_times(&c, a.arg); break;
+		case O_T0: c.t0 = opt_double(&a); c.have_t0 = 1; break;
+		case O_HOLD: parse_hold(&c, a.arg); break;
+		case O_SCHEME:
+			if (!strcmp(a.arg, "bdf2")) c.op.scheme = TR_BDF2;
+			else if (!strcmp(a.arg, "cn")) c.op.scheme = TR_CN;
+			else if (!strcmp(a.arg, "be")) c.op.scheme = TR_BE;
+			else usage_error("--scheme: bdf2, cn or be");
+			have_scheme = c.op.scheme != TR_BDF2;
+			break;
+		case O_DT:
+			if (!((c.op.dt = opt_double(&a)) > 0))
+				usage_error("--dt must be positive");
+			have_dt = 1;
+			break;
+		case O_TOL:
+			if (!((c.op.tol = opt_double(&a)) > 0))
+				usage_error("--tol must be positive");
+			c.have_tol = 1;
+			break;
+		case O_SOLVER:
+			if (!strcmp(a.arg, "auto")) c.op.solve.method = SOLVE_AUTO;
+			else if (!strcmp(a.arg, "cholmod")) c.op.solve.method = SOLVE_CHOLMOD;
+			else if (!strcmp(a.arg, "cg")) c.op.solve.method = SOLVE_CG;
+			else usage_error("--solver: auto, cholmod or cg");
+			break;
+		case O_CGTOL:
+			if (!((c.op.solve.tol = opt_double(&a)) > 0))
+				usage_error("--cg-tol must be positive");
+			break;
+		case O_SCENE: opt_scene(&a, &c.sargs); break;
+		case O_AXIS:
+			opt_axes(&a, axes);
+			if (axes[0] + axes[1] + axes[2] != 1)
+				usage_error("one axis: -x, -y or -z");
+			c.axis = axes[0] ? 0 : axes[1] ? 1 : 2;
+			break;
+		case O_PLATES: opt_plates(&a, &c.plates); break;
+		case O_TIN: c.tin = opt_double(&a); break;
+		case O_TOUT: c.tout = opt_double(&a); c.have_tout = 1; break;
+		case O_GRADIENT: c.gradient = opt_double(&a); break;
+		case O_VERBOSE: c.verbose = 1; break;
+		case O_OUT: ofile = a.arg; break;
+		default: usage_error("unexpected argument '%s'", a.arg);
+		}
+	if (!c.nt)
+		usage_error("--times LIST is required");
+	if (!c.nholds && c.axis < 0)
+		usage_error("hold some particles: --hold, or the plates of -x, -y or -z");
+	if (c.nholds && c.axis >= 0)
+		usage_error("--hold and the plates (-x, -y, -z) exclude each other");
+	if (have_dt && c.have_tol)
+		usage_error("--dt and --tol exclude each other");
+	if (c.have_tol && have_scheme)
+		usage_error("--tol: the adaptive step is --scheme bdf2 only");
+	if (have_scheme && !have_dt)
+		usage_error("--scheme %s needs --dt", c.op.scheme == TR_CN ? "cn" : "be");
+	if (c.axis >= 0 && (c.have_tout ? !(c.tout < c.tin) : !(c.gradient > 0)))
+		usage_error("need T_out < T_in (a positive gradient)");
+	refuse_tty_stdout();
+	c.out = report_open(ofile, 1);
+	filter(process, &c, 0, c.out);
+	report_close(c.out, ofile);
+	close_stdout();
+	scene_args_free(&c.sargs);
+	free(c.times);
+	free(c.holds);
+	return 0;
+}
