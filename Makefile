@@ -36,6 +36,11 @@ MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1 man/gh-transient.1
 MAN5 = man/gh-format.5 man/gh-scene.5
 MAN7 = man/gh-physics.7
+MAN3 = man/granheat.3
+# the Python module (lib/granheat.py): Debian's site directory for
+# /usr/local; elsewhere give PYDIR, e.g. PYDIR=`python3 -c 'import
+# sysconfig; print(sysconfig.get_path("purelib"))'`
+PYDIR = $(PREFIX)/lib/python3/dist-packages
 
 all: tools
 
@@ -112,15 +117,20 @@ fuzz:
 
 install: tools
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 \
-	  $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(MANDIR)/man7
+	  $(DESTDIR)$(MANDIR)/man3 $(DESTDIR)$(MANDIR)/man5 \
+	  $(DESTDIR)$(MANDIR)/man7 $(DESTDIR)$(PYDIR)
 	for t in $(TOOLS); do cp $(B)/$$t $(DESTDIR)$(PREFIX)/bin/; done
 	cp $(MAN1) $(DESTDIR)$(MANDIR)/man1/
+	cp $(MAN3) $(DESTDIR)$(MANDIR)/man3/
+	cp lib/granheat.py $(DESTDIR)$(PYDIR)/
 	cp $(MAN5) $(DESTDIR)$(MANDIR)/man5/
 	cp $(MAN7) $(DESTDIR)$(MANDIR)/man7/
 
 uninstall:
 	for t in $(TOOLS); do rm -f $(DESTDIR)$(PREFIX)/bin/$$t; done
 	for m in $(MAN1); do rm -f $(DESTDIR)$(MANDIR)/man1/`basename $$m`; done
+	for m in $(MAN3); do rm -f $(DESTDIR)$(MANDIR)/man3/`basename $$m`; done
+	rm -f $(DESTDIR)$(PYDIR)/granheat.py
 	for m in $(MAN5); do rm -f $(DESTDIR)$(MANDIR)/man5/`basename $$m`; done
 	for m in $(MAN7); do rm -f $(DESTDIR)$(MANDIR)/man7/`basename $$m`; done
 

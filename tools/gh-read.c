@@ -1,27 +1,39 @@
-/* gh-read: DEM dumps, xyzr columns or the tsv view into the granheat stream. */
+/* gh-read: DEM dumps, VTK and CSV particle files, xyzr columns or the tsv
+ * view into the granheat stream. */
+#define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 #include <string.h>
 
 #include "tool.h"
+#include "vtk.h"
+#include <zlib.h>
 
 static const char usage[] =
-    "[-f auto|dump|xyzr|tsv] [--radius R] [--first | --last] [--every N]\n"
-    "       [--from STEP] [--to STEP] [file ...]";
+    "[-f auto|dump|vtk|csv|xyzr|tsv] [--radius R] [--periodic AXES]\n"
+    "       [--first | --last] [--every N] [--from STEP] [--to STEP]\n"
+    "       [--shard K/N] [file ...]";
 
-enum { O_FORMAT = 1, O_RADIUS, O_FIRST, O_LAST, O_EVERY, O_FROM, O_TO };
+enum { O_FORMAT = 1, O_RADIUS, O_FIRST, O_LAST, O_EVERY, O_FROM, O_TO,
+    O_PERIODIC, O_SHARD };
 static const gh_option options[] = {
 	{ "-f", O_FORMAT, "FORMAT" },
 	{ "--radius", O_RADIUS, "R" },
+	{ "--periodic", O_PERIODIC, "AXES" },
 	{ "--first", O_FIRST, NULL },
 	{ "--last", O_LAST, NULL },
 	{ "--every", O_EVERY, "N" },
 	{ "--from", O_FROM, "STEP" },
 	{ "--to", O_TO, "STEP" },
+	{ "--shard", O_SHARD, "K/N" },
 	{ NULL, 0, NULL }
 };
 
-static int format = FMT_AUTO, first, last;
-static long every = 1, nseen;
+enum { F_VTK = 100, F_CSV };     /* beside dump.c's FMT_* */
+static int format = FMT_AUTO, first, last, periodic = -1;
+static long every = 1, shard_k, shard_n = 1;
+static long nread;           /* frames read, across files: the index */
+static long nselected;       /* frames that passed --every/--from/--to */
+static long nout;            /* frames written (or held by --last) */
 static double radius, tfrom = -1e300, tto = 1e300;
 static gh_frame held;        /* --last: the newest selected frame */
 static int have_held;
@@ -33,28 +45,113 @@ parse_format(const char *s)
 	if (!strcmp(s, "dump")) return FMT_DUMP;
 	if (!strcmp(s, "xyzr")) return FMT_XYZR;
 	if (!strcmp(s, "tsv")) return FMT_TSV;
+	if (!strcmp(s, "vtk")) return F_VTK;
+	if (!strcmp(s, "csv")) return F_CSV;
 	usage_error("-f: unknown format '%s'", s);
 	return 0;
 }
 
-/* 1: write this frame, 0: skip it, -1: stop reading */
-static int
-selected(gh_frame *f)
+static void
+parse_shard(const char *s)
 {
-	const char *ts = gh_meta_get(f, "timestep");
-	double step = ts ? atof(ts) : 0;
+	char *end;
 
-	if (step < tfrom || step > tto)
-		return 0;
-	if (nseen++ % every)
-		return 0;
-	return 1;
+	shard_k = strtol(s, &end, 10);
+	if (end == s || *end != '/' || shard_k < 0)
+		usage_error("--shard: K/N with 0 <= K < N, not '%s'", s);
+	s = end + 1;
+	shard_n = strtol(s, &end, 10);
+	if (end == s || *end || shard_n < 1 || shard_k >= shard_n)
+		usage_error("--shard: K/N with 0 <= K < N, not '%s'", s);
 }
 
 static int
-read_file(const char *path)
+ends_with(const char *s, const char *tail)
 {
-	gh_text *t = gh_text_open(path, format);
+	size_t n = strlen(s), m = strlen(tail);
+
+	return n >= m && !strcmp(s + n - m, tail);
+}
+
+/* the format of a file in -f auto: VTK and CSV by name, then VTK by its
+ * first bytes; the text formats are dump.c's to tell apart */
+static int
+file_format(const char *path)
+{
+	static const char *vtk[] = { ".vtk", ".vtp", ".vtu", ".vtr", ".vtk.gz",
+	    ".vtp.gz", ".vtu.gz", ".vtr.gz" };
+	unsigned char head[64];
+	size_t k;
+	gzFile gz;
+	int got;
+
+	if (format != FMT_AUTO)
+		return format;
+	if (ends_with(path, ".csv") || ends_with(path, ".csv.gz"))
+		return F_CSV;
+	for (k = 0; k < sizeof vtk / sizeof *vtk; k++)
+		if (ends_with(path, vtk[k]))
+			return F_VTK;
+	if (!strcmp(path, "-") || !(gz = gzopen(path, "rb")))
+		return FMT_AUTO;      /* dump.c says what is wrong */
+	got = gzread(gz, head, sizeof head);
+	gzclose(gz);
+	return got > 0 && gh_vtk_sniff(head, (size_t)got) ? F_VTK : FMT_AUTO;
+}
+
+/* --periodic AXES on a text frame: those axes periodic, the others walled */
+static void
+set_periodic(gh_frame *f, const char *path)
+{
+	const char *flags[3];
+	double d[6];
+	int a;
+
+	if (periodic < 0)
+		return;
+	if (periodic && gh_meta_domain(f, d) <= 0)
+		eprintf("%s: --periodic needs the domain, which this frame does not "
+		    "give (frame %ld)", strcmp(path, "-") ? path : "<stdin>", nread);
+	for (a = 0; a < 3; a++)
+		flags[a] = periodic >> a & 1 ? "pp" : "ff";
+	gh_meta_set_boundary(f, flags);
+}
+
+/* a frame read: selected, sharded, written (or held); 1: stop reading */
+static int
+frame_out(gh_frame *f, const char *path, int history)
+{
+	const char *ts = gh_meta_get(f, "timestep");
+	double step = ts ? atof(ts) : 0;
+	long index = nread++;
+
+	if (step < tfrom || step > tto || index % every || nselected++ % shard_n != shard_k) {
+		gh_frame_free(f);
+		return 0;
+	}
+	/* the frame's number in the input, when the output's count would not
+	 * say it: rows from shards then join into the serial run's */
+	if (index != (last ? 0 : nout))
+		gh_meta_setf(f, "index", "%ld", index);
+	nout++;
+	if (history && !gh_meta_get(f, "history"))
+		gh_history_add(f, "%s", path);
+	if (last) {
+		gh_frame_free(&held);
+		held = *f;
+		have_held = 1;
+		return 0;
+	}
+	if (gh_frame_write(stdout, f))
+		eprintf("%s", gh_error());
+	gh_frame_free(f);
+	return first;
+}
+
+static int
+read_text(const char *path, int fmt)
+{
+	gh_text *t = gh_text_open(path, fmt);
 	gh_frame f;
 	int rc;
 
@@ -62,22 +159,8 @@ read_file(const char *path)
 		eprintf("%s", gh_error());
 	gh_text_set_radius(t, radius);
 	while ((rc = gh_text_next(t, &f)) > 0) {
-		if (!selected(&f)) {
-			gh_frame_free(&f);
-			continue;
-		}
-		if (format != FMT_TSV && !gh_meta_get(&f, "history"))
-			gh_history_add(&f, "%s", path);
-		if (last) {
-			gh_frame_free(&held);
-			held = f;
-			have_held = 1;
-			continue;
-		}
-		if (gh_frame_write(stdout, &f))
-			eprintf("%s", gh_error());
-		gh_frame_free(&f);
-		if (first) {
+		set_periodic(&f, path);
+		if (frame_out(&f, path, format != FMT_TSV)) {
 			if (gh_text_close(t))
 				eprintf("%s", gh_error());
 			return 1;
@@ -88,6 +171,60 @@ read_file(const char *path)
 	if (gh_text_close(t))
 		eprintf("%s", gh_error());
 	return 0;
+}
+
+static unsigned char *
+slurp_stdin(size_t *n)
+{
+	unsigned char *b = NULL;
+	size_t cap = 0, got;
+
+	*n = 0;
+	for (;;) {
+		if (cap - *n < 65536)
+			b = ereallocarray(b, cap = cap ? 2 * cap : 1 << 20, 1);
+		got = fread(b + *n, 1, cap - *n, stdin);
+		*n += got;
+		if (got == 0)
+			break;
+	}
+	if (ferror(stdin))
+		eprintf("<stdin>: read error:");
+	return b;
+}
+
+/* one VTK or CSV file: one frame (none for a bounding box) */
+static int
+read_particles(const char *path, int fmt)
+{
+	gh_pread_opts po;
+	char msg[1024];
+	int flags = 0, rc;
+	gh_frame f;
+
+	memset(&po, 0, sizeof po);
+	po.periodic = periodic > 0 ? periodic : 0;
+	po.radius = radius;
+	gh_frame_init(&f);
+	if (fmt == F_CSV)
+		rc = gh_csv_read(strcmp(path, "-") ? path : "/dev/stdin", &po, &f, msg,
+		    sizeof msg);
+	else if (!strcmp(path, "-")) {
+		size_t n;
+		unsigned char *buf = slurp_stdin(&n);
+		rc = gh_vtk_parse("<stdin>", buf, n, &po, &f, &flags, msg, sizeof msg);
+		free(buf);
+	} else
+		rc = gh_vtk_read(path, &po, &f, &flags, msg, sizeof msg);
+	if (rc == GH_PREAD_ERR)
+		eprintf("%s", msg);
+	if (rc == GH_PREAD_SKIP)
+		return 0;
+	if (flags & GH_PREAD_SINGLE)
+		weprintf("%s: warning: points in single precision (about 7 digits): "
+		    "contacts and k_eff may differ from the DEM's (gh-read(1), "
+		    "PRECISION)", path);
+	return frame_out(&f, path, 1);
 }
 
 int
@@ -102,28 +239,43 @@ main(int argc, char **argv)
 		switch (o) {
 		case O_FORMAT: format = parse_format(a.arg); break;
 		case O_RADIUS: radius = opt_double(&a); break;
+		case O_PERIODIC:
+			if ((periodic = axes_parse(a.arg)) < 0)
+				usage_error("--periodic: axes from xyz (e.g. xy), or none, "
+				    "not '%s'", a.arg);
+			break;
 		case O_FIRST: first = 1; break;
 		case O_LAST: last = 1; break;
 		case O_EVERY: every = opt_long(&a, 1); break;
 		case O_FROM: tfrom = opt_double(&a); break;
 		case O_TO: tto = opt_double(&a); break;
+		case O_SHARD: parse_shard(a.arg); break;
 		default: files[nfiles++] = (char *)a.arg;
 		}
 	if (first && last)
 		usage_error("--first and --last exclude each other");
-	if (radius < 0)
+	if (!(radius >= 0))
 		usage_error("--radius must be positive");
 	refuse_tty_stdout();
 	if (!nfiles)
 		files[nfiles++] = "-";
-	for (i = 0; i < nfiles; i++)
-		if (read_file(files[i]))
+	for (i = 0; i < nfiles; i++) {
+		int fmt = file_format(files[i]);
+		if (fmt == F_VTK || fmt == F_CSV ? read_particles(files[i], fmt) :
+		    read_text(files[i], fmt))
 			break;
+	}
 	if (have_held) {
 		if (gh_frame_write(stdout, &held))
 			eprintf("%s", gh_error());
 		gh_frame_free(&held);
 	}
+	if (!nselected)
+		eprintf("no frame selected (%ld frame%s read; --from/--to/--every "
+		    "select none)", nread, nread == 1 ? "" : "s");
+	if (!nout)
+		weprintf("--shard %ld/%ld: no frame (%ld frame%s selected)", shard_k,
+		    shard_n, nselected, nselected == 1 ? "" : "s");
 	free(files);
 	close_stdout();
 	return 0;

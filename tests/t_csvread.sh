@@ -1,7 +1,6 @@
 # gh-read on CSV files (lib/csv.c): pandas, EDEM-like (semicolons, quoted
 # headers, decimal commas, CRLF) and Yade-like exports of the particles of
 # tests/data/vtk/hand/ref.dump, against that dump; -f csv; hostile files.
-# (pending: move to tests/ once gh-read calls gh_csv_read)
 . "$top/tests/lib.sh"
 C=$D/vtk/csv
 

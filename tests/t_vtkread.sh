@@ -2,7 +2,6 @@
 # mirrors, real LIGGGHTS 3.8 output against LIGGGHTS' text dump of the same
 # step, the bounding-box companion, timesteps from file names, --periodic,
 # the single-precision warning, and hostile files.
-# (pending: move to tests/ once gh-read calls gh_vtk_read)
 . "$top/tests/lib.sh"
 V=$D/vtk
 H=$V/hand
