@@ -70,7 +70,13 @@ class Sizer:
         self.hmin = hmin
         if self.items:
             self.mids = np.array([it[0] for it in self.items])
-            self.reach = np.array([it[4] + it[5] for it in self.items])
+            # beyond `reach` of its mid-point a pair cannot lower the size:
+            # in vacuum only the neck grading acts (hn + grad * distance to
+            # the neck circle >= hn + grad * (|p - mid| - r_c))
+            self.reach = np.array([
+                it[4] + it[5] if gas or it[8] is None else
+                min(it[4] + it[5], it[7] + (hmax - it[8]) / grad + 1e-9)
+                for it in self.items])
         self.calls = 0
 
     def __call__(self, dim, tag, x, y, z, *rest):
@@ -190,7 +196,7 @@ def check_mesh(order):
 
 def mesh_problem(spheres, lo, hi, gas, hmax, algo=1, order=2,
                  gapmax=0.5, sizer_kw=None, verbose=False, mshfile=None,
-                 size_spheres=None):
+                 size_spheres=None, hoopt=False):
     """Build and mesh; return (vols, cold, hot, info). gmsh stays
     initialised (the caller converts and finalises)."""
     gmsh.initialize()
@@ -222,6 +228,9 @@ def mesh_problem(spheres, lo, hi, gas, hmax, algo=1, order=2,
     gmsh.model.addPhysicalGroup(2, hot, 2)
     gmsh.model.mesh.generate(3)
     if order == 2:
+        if hoopt:
+            # untangle curved elements (elastic analogy, then optimisation)
+            gmsh.option.setNumber("Mesh.HighOrderOptimize", 2)
         gmsh.model.mesh.setOrder(2)
     tm = time.time() - t0
     nel, nnodes, jmin = check_mesh(order)
@@ -278,13 +287,25 @@ def solve(vols, ks, kf, degree=2, rtol=1e-12, means=None, verbose=False):
     info = dict(iterations=its, dofs=V.dofmap.index_map.size_global,
                 solve_s=time.time() - t0)
     if means is not None:
-        dx = ufl.Measure("dx", domain=msh, subdomain_data=ct)
+        # cell integrals of 1 and T by one DG0 form each (no form per tag)
+        w = ufl.TestFunction(Q0)
+        vc = fem.petsc.assemble_vector(fem.form(w * ufl.dx))
+        tc = fem.petsc.assemble_vector(fem.form(T * w * ufl.dx))
+        vc, tc = vc.array.copy(), tc.array.copy()
+        tags_of_cell = np.full(len(vc), -1)
+        tags_of_cell[ct.indices] = ct.values
+        # DG0 dof of a cell: the cell index (one dof per cell, serial)
+        cells = np.arange(len(vc))
+        dofs = Q0.dofmap.list.array.reshape(-1)[:len(vc)]
+        byv = np.zeros(len(vc))
+        byt = np.zeros(len(vc))
+        byv[cells] = vc[dofs]
+        byt[cells] = tc[dofs]
         res = []
         for tags in means:
-            tags = [100 + t for t in tags]
-            vol = sum(fem.assemble_scalar(fem.form(one * dx(tg))) for tg in tags)
-            it = sum(fem.assemble_scalar(fem.form(T * dx(tg))) for tg in tags)
-            res.append((it / vol, vol))
+            m = np.isin(tags_of_cell, [100 + t for t in tags])
+            vol = float(byv[m].sum())
+            res.append((float(byt[m].sum()) / vol, vol))
         info["means"] = res
     return float(E), info
 
@@ -297,10 +318,12 @@ def keff(spheres, lo, hi, ks, kf, gas, hmax, degree=2, algos=(1, 10),
     L = hi[0] - lo[0]
     A = (hi[1] - lo[1]) * (hi[2] - lo[2])
     errs = []
-    for algo in algos:
+    # attempts: each mesher as is; then HXT with high-order untangling
+    attempts = [(a, False) for a in algos] + [(10, True)]
+    for algo, hoopt in attempts:
         try:
             vols, cold, hot, info = mesh_problem(spheres, lo, hi, gas,
-                                                 hmax, algo=algo,
+                                                 hmax, algo=algo, hoopt=hoopt,
                                                  sizer_kw=sizer_kw,
                                                  verbose=verbose,
                                                  size_spheres=size_spheres)
@@ -309,7 +332,7 @@ def keff(spheres, lo, hi, ks, kf, gas, hmax, degree=2, algos=(1, 10),
             print("fem: mesh refused (algo %d): %s" % (algo, e), file=sys.stderr)
             gmsh.finalize()
             continue
-        info["algo"] = algo
+        info["algo"] = algo if not hoopt else "%d+hoopt" % algo
         means = None
         if means_of is not None:
             means = [[t for t, (m, own) in vols.items() if m == "solid" and k in own]

@@ -71,9 +71,10 @@ def main():
     ap.add_argument("ks", type=float)
     ap.add_argument("kf", type=float)
     ap.add_argument("--levels", type=int, default=3)
-    ap.add_argument("--first", type=int, default=0)
+    ap.add_argument("--first", type=int, default=None,
+                    help="coarsest level (default -1 for contacts, 0 for gaps)")
     ap.add_argument("--check", action="store_true",
-                    help="also the finest level with the other mesher (HXT)")
+                    help="also P3 on the middle level's mesh")
     ap.add_argument("--degree", type=int, default=2)
     a = ap.parse_args()
     gas = a.kf > 0
@@ -81,6 +82,8 @@ def main():
     b = A / 2
     rows = []
     t0 = time.time()
+    if a.first is None:
+        a.first = -1 if a.case == "contact" else 0
     for l in range(a.first, a.first + a.levels):
         par = level_params(a.case, gas, l)
         info = fc.keff(geo, [0, 0, 0], [b, b, b], a.ks, a.kf, gas,
@@ -97,15 +100,19 @@ def main():
                algos=[r["algo"] for r in rows],
                fem_s=time.time() - t0, A=A, d=d)
     if a.check:
-        l = a.first + a.levels - 1
+        # P3 on the middle level's mesh (the finest one needs > 8 GB with gas)
+        l = a.first + a.levels - 2
         par = level_params(a.case, gas, l)
         t1 = time.time()
         other = 10 if rows[-1]["algo"] == 1 else 1
         try:
             info = fc.keff(geo, [0, 0, 0], [b, b, b], a.ks, a.kf, gas,
-                           par["hmax"], degree=3, algos=(rows[-1]["algo"],),
+                           par["hmax"], degree=3,
+                           algos=(rows[-2]["algo"],) if isinstance(rows[-2]["algo"], int) else (1, 10),
                            sizer_kw=par["sizer_kw"], size_spheres=size)
             out["check_p3_k"] = info["k"]
+            out["check_level"] = l
+            out["check_elements"] = info["elements"]
         except fc.MeshRefused as e:
             out["check_p3_k"] = None
             out["check_p3_err"] = str(e)

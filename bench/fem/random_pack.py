@@ -189,7 +189,7 @@ def main():
     ap.add_argument("kf", type=float)
     ap.add_argument("--ks", type=float, default=3.0)
     ap.add_argument("--levels", type=int, default=3)
-    ap.add_argument("--first", type=int, default=0)
+    ap.add_argument("--first", type=int, default=-1)
     ap.add_argument("--network-only", action="store_true")
     ap.add_argument("--models", default="")
     a = ap.parse_args()
@@ -216,10 +216,23 @@ def main():
     spheres = [tuple(s) for s in S]
     rows = []
     t0 = time.time()
+    # levels done already (the mesh is deterministic: same parameters, same mesh)
+    done = {}
+    jl = os.path.join(os.environ.get("FEMTMP", "/work/femtmp"), "random.jsonl")
+    if os.path.exists(jl):
+        for line in open(jl):
+            if line.startswith("{"):
+                d = json.loads(line)
+                if d.get("kind") == "level" and d.get("name") == a.name:
+                    done[d["level"]] = d
     for l in range(a.first, a.first + a.levels):
         par = level_params(l, gas)
+        tl = time.time()
+        if l in done and done[l]["h"] == par["sizer_kw"]["hn_rel"]:
+            rows.append(done[l])
+            continue
         info = fc.keff(spheres, lo, hi, a.ks, a.kf, gas, par["hmax"], degree=2,
-                       algos=(10, 1), sizer_kw=par["sizer_kw"],
+                       algos=(10,), sizer_kw=par["sizer_kw"],
                        means_of=list(range(len(S))), size_spheres=mirrored(S, X0, X1))
         means = info.pop("means")
         Tm = np.array([m[0] for m in means])
@@ -227,7 +240,7 @@ def main():
         L = X1 - X0
         A = (hi[1] - lo[1]) * (hi[2] - lo[2])
         info["k_bulk"] = (info["Q"] / A) / abs(slope)
-        info.update(level=l, h=par["sizer_kw"]["hn_rel"])
+        info.update(level=l, h=par["sizer_kw"]["hn_rel"], wall_s=time.time() - tl)
         rows.append(info)
         print(json.dumps(dict(kind="level", name=a.name, **info)), flush=True)
     kext, err, p = fc.richardson([(r["h"], r["k"]) for r in rows])
@@ -238,7 +251,8 @@ def main():
                           kb_levels=[r["k_bulk"] for r in rows],
                           elements=[r["elements"] for r in rows],
                           algos=[r["algo"] for r in rows],
-                          fem_s=time.time() - t0)), flush=True)
+                          fem_s=sum(r.get("wall_s", r["mesh_s"] + r["solve_s"]) for r in rows))),
+          flush=True)
 
 
 if __name__ == "__main__":

@@ -37,17 +37,19 @@ grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 		[ "$a6" = check ] && opt="--check"
 		[ "$a6" = patch ] && opt="--levels 1"
 		echo "fem: lattice $id $opt" >&2
-		nice -n 10 $PY "$here/lattice.py" $a1 $a2 $a3 $a4 $a5 $opt \
-			2>"$FEMTMP/last.err" | tee -a lattice.jsonl | grep '"result"' | cut -c1-300 >&2 ||
-			echo "fem: lattice $id failed, see $FEMTMP/last.err" >&2
+		err="$FEMTMP/lattice_${a1}_${a2}_${a3}_${a4}_${a5}.err"
+		nice -n 10 $PY "$here/lattice.py" $a1 $a2 $a3 $a4 $a5 $opt 2>"$err" >>lattice.jsonl || true
+		grep -F "\"id\": \"$id\"" lattice.jsonl | cut -c1-300 >&2 ||
+			echo "fem: lattice $id failed, see $err" >&2
 	else
 		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != random ] && continue
 		grep -qF "\"id\": \"$a1\"" random.jsonl && continue
 		spec=$(awk -v n="$a1" '$1 == n { print $2, $3, $4, $5, $6, $7 }' "$here/cases_random.txt")
 		echo "fem: random $a1 $spec" >&2
-		nice -n 10 $PY "$here/random_pack.py" $a1 $spec \
-			2>"$FEMTMP/last.err" | tee -a random.jsonl | grep '"result"' | cut -c1-300 >&2 ||
-			echo "fem: random $a1 failed, see $FEMTMP/last.err" >&2
+		err="$FEMTMP/random_$a1.err"
+		nice -n 10 $PY "$here/random_pack.py" $a1 $spec 2>"$err" >>random.jsonl || true
+		grep -F "\"id\": \"$a1\"" random.jsonl | cut -c1-300 >&2 ||
+			echo "fem: random $a1 failed, see $err" >&2
 	fi
 done
 $PY "$here/make_tsv.py" "$here/../results/fem.tsv"
