@@ -19,7 +19,7 @@ w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT INT TERM
 S=tests/data/iso_N6000_s3_iso1500kPa.dump.gz
 gh-read $S | gh-neighbors | gh-resist | gh-solve -z --temps -o "$w/solve.tsv" | gh-cat > "$w/net.tsv"
-n=$(gh-read $S | gh-neighbors | gh-stats --sample | awk -F'\t' 'NR == 2 {print $NF}')
+n=$(gh-read $S | gh-neighbors | gh-stats --sample | awk -F"\t" 'NR == 1 {for (k = 1; k <= NF; k++) if ($k == "porosity") c = k} NR == 2 {print $c}')
 nice -n 10 $py bench/transient/diffusivity.py "$w/net.tsv" "$w/solve.tsv" "$n" > "$R/diffusivity.tsv"
 nice -n 10 $py bench/transient/cg.py "$w/net.tsv" > "$R/cg.tsv"
 # the C tool against the exact solutions, once it exists
