@@ -182,14 +182,38 @@ def check_mesh(order):
            .5, 0, 0, 0, .5, 0, 0, 0, .5, .5, .5, 0, .5, 0, .5, 0, .5, .5]
     gp, _ = gmsh.model.mesh.getIntegrationPoints(etype, "Gauss4")
     pts = list(pts) + list(gp)
+    npts = len(pts) // 3
     _, det, _ = gmsh.model.mesh.getJacobians(etype, pts)
     det = np.asarray(det)
     if det.size == 0:
         raise MeshRefused("no elements")
+    repaired = 0
+    badel = np.nonzero((det.reshape(-1, npts) <= 0).any(axis=1))[0]
+    if badel.size and order == 2 and badel.size <= 100:
+        # repair: straighten the curved edges of the few tangled elements
+        # (mid-edge node to the midpoint of its edge), then check again
+        etags2, enodes = gmsh.model.mesh.getElementsByType(11)
+        enodes = np.asarray(enodes).reshape(-1, 10)
+        order_ = np.argsort(tags)
+        stags = np.asarray(tags)[order_]
+
+        def xyz_of(t):
+            return xyz[order_[np.searchsorted(stags, t)]]
+        for e in badel:
+            nd = enodes[e]
+            X = np.array([xyz_of(t) for t in nd])
+            # gmsh's 10-node tetrahedron: nodes 4..9 on edges 01 12 20 30 32 31
+            for k, (ea, eb) in enumerate(((0, 1), (1, 2), (2, 0), (3, 0), (3, 2), (3, 1))):
+                m = 0.5 * (X[ea] + X[eb])
+                gmsh.model.mesh.setNode(int(nd[4 + k]), list(m), [])
+            repaired += 1
+        _, det, _ = gmsh.model.mesh.getJacobians(etype, pts)
+        det = np.asarray(det)
     bad = int(np.sum(det <= 0))
     if bad:
-        raise MeshRefused("%d non-positive Jacobian determinants (min %.3g)" %
-                          (bad, det.min()))
+        raise MeshRefused("%d non-positive Jacobian determinants (min %.3g)%s" %
+                          (bad, det.min(), " after repair" if repaired else ""))
+    check_mesh.repaired = repaired
     # every node used by an element (a stray node means a broken mesh)
     return nel, len(tags), float(det.min())
 
@@ -237,6 +261,7 @@ def mesh_problem(spheres, lo, hi, gas, hmax, algo=1, order=2,
     if mshfile:
         gmsh.write(mshfile)
     info = dict(elements=nel, nodes=nnodes, jmin=jmin, mesh_s=tm,
+                repaired=getattr(check_mesh, "repaired", 0),
                 size_calls=sz.calls, nsolid=len(solid), ngas=len(gasv))
     return vols, cold, hot, info
 

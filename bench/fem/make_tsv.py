@@ -88,6 +88,7 @@ def main():
     if len(train) >= 2:
         cp, c = fit_chi_p(train)
         models["pchi"] = dict(chi=0.5, chi_p=cp)
+        models["pchi_log"] = dict(chi=0.5, chi_p=cp, blend="log")
         fit = dict(chi_p=cp, cost=c, train=[t[:5] for t in train])
         print("pchi: chi_p = %.6g fitted on %d SC vacuum contact cells (rms ln ratio %.3g)"
               % (cp, len(train), math.sqrt(c / len(train))), file=sys.stderr)

@@ -11,7 +11,10 @@ Models (R_ij = R_p(i) + R_m + R_p(j), physics.md section 2):
   pchi      R_p(n) = r_n / (pi k_s (chi_p r_ij)^2) with its own chi_p, R_m as the
             paper's (chi = 0.5 in the near-contact formula): proposed
             scene key particle.chi; chi_p fitted on the SC vacuum contact
-            cells only (fit.py), tested on every other case.
+            cells only (make_tsv.py), tested on every other case.
+  pchi_log  pchi with the gas term dlambda_g of a contact blended linearly
+            in ln(beta) (proposed scene key contact.blend=log).
+  rp0       R_p = 0 (proposed particle.model=none).
 """
 import math
 import os
@@ -120,7 +123,11 @@ def edges_of(net):
 
 
 # ---- physics.md section 2, in Python (the model variants) ---------------
-def g_contact(kf, ks, rc, rij):
+def g_contact(kf, ks, rc, rij, blend="linear"):
+    """blend linear: the paper's asymptotes joined linearly in beta on
+    [1, 100] (the toolkit); blend log: dlambda_g joined linearly in ln beta
+    instead (it is -2 ln beta at large beta; the linear join overstates the
+    gas conductance of a neck at beta ~ 10 several times)."""
     alpha = ks / kf
     beta = alpha * rc / rij
     B = 100.0
@@ -131,6 +138,8 @@ def g_contact(kf, ks, rc, rij):
     else:
         f = (beta - 1) / (B - 1)
         lc = 0.22 + f * (2 * B / math.pi - 0.22)
+        if blend == "log":
+            f = math.log(beta) / math.log(B)
         dl = -0.05 + f * (-2 * math.log(B) + 0.05)
     return math.pi * kf * rij * (lc + dl + 2 * math.log(alpha))
 
@@ -144,12 +153,12 @@ def g_near(kf, ks, h, chi, rij):
     return math.pi * kf * rij * ((1 - kappa) * math.log(a2) + kappa * math.log1p(chi * chi * a2))
 
 
-def edge_R(ri, rj, h, rc, ks, kf, chi=0.5, chi_p=None):
+def edge_R(ri, rj, h, rc, ks, kf, chi=0.5, chi_p=None, blend="linear"):
     rij = 2 * ri * rj / (ri + rj)
     cp = chi if chi_p is None else chi_p
     Rp = lambda rn: rn / (math.pi * ks * (cp * rij) ** 2)  # noqa: E731
     if h < 0:
-        g = g_contact(kf, ks, rc, rij) if kf > 0 else 2 * ks * rc
+        g = g_contact(kf, ks, rc, rij, blend) if kf > 0 else 2 * ks * rc
     else:
         g = g_near(kf, ks, h, chi, rij) if kf > 0 else 0.0
     Rm = 1 / g if g > 0 else math.inf

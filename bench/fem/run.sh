@@ -39,8 +39,11 @@ grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 		echo "fem: lattice $id $opt" >&2
 		err="$FEMTMP/lattice_${a1}_${a2}_${a3}_${a4}_${a5}.err"
 		nice -n 10 $PY "$here/lattice.py" $a1 $a2 $a3 $a4 $a5 $opt 2>"$err" >>lattice.jsonl || true
-		grep -F "\"id\": \"$id\"" lattice.jsonl | cut -c1-300 >&2 ||
+		if grep -qF "\"id\": \"$id\"" lattice.jsonl; then
+			grep -F "\"id\": \"$id\"" lattice.jsonl | cut -c1-300 >&2
+		else
 			echo "fem: lattice $id failed, see $err" >&2
+		fi
 	else
 		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != random ] && continue
 		grep -qF "\"id\": \"$a1\"" random.jsonl && continue
@@ -48,8 +51,11 @@ grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 		echo "fem: random $a1 $spec" >&2
 		err="$FEMTMP/random_$a1.err"
 		nice -n 10 $PY "$here/random_pack.py" $a1 $spec 2>"$err" >>random.jsonl || true
-		grep -F "\"id\": \"$a1\"" random.jsonl | cut -c1-300 >&2 ||
+		if grep -qF "\"id\": \"$a1\"" random.jsonl; then
+			grep -F "\"id\": \"$a1\"" random.jsonl | cut -c1-300 >&2
+		else
 			echo "fem: random $a1 failed, see $err" >&2
+		fi
 	fi
 done
 $PY "$here/make_tsv.py" "$here/../results/fem.tsv"
