@@ -8,8 +8,6 @@ the scalar recurrences of backward Euler, Crank-Nicolson with Rannacher's
 start and BDF2 as man/gh-transient.1 defines them, a brute-force O(n^2)
 contact search with LIGGGHTS 3.8.0's conductance, and the LIGGGHTS runs
 themselves (forward Euler at dt, dt/2, dt/4).
-
-Pending: moved to tests/ when tools/gh-transient exists.
 """
 import gzip
 import math
@@ -330,6 +328,32 @@ def liggghts():
            "T %.17g exact %.17g liggghts %.17g" % (T[q], ex, pr[-1][1]["f_Temp"][q]))
 
 
+# ------------------------------------------------------------------ options
+
+def options():
+    # -H: the summary rows without their header line; FIRST:LAST:N and t = 0
+    text = net_frame([0.0, 1e-3, 5e-3], [5e-4] * 3, [(0, 1, 2000.0)])
+    out, _ = run("gh-read -f tsv | gh-transient %s --t0 293 --hold 'x<-0.0004:393' --times 0:1:3 "
+                 "-H -o %s/rows.tsv | gh-cat" % (MAT, common.TMP), text)
+    import ghtsv
+    fr = ghtsv.read(out.decode().splitlines(True))
+    with open(os.path.join(common.TMP, "rows.tsv")) as f:
+        lines = f.read().splitlines()
+    ok("-H: three rows and no header line", len(lines) == 3 and lines[0].split("\t")[:3] == ["0", "1", "0"],
+       lines[:1])
+    ok("--times 0:1:3 is 0, 0.5, 1", [float(f["meta"]["time"]) for f in fr] == [0.0, 0.5, 1.0])
+    ok("t = 0: the initial state", T_of(fr[0]) == [393.0, 293.0, 293.0], T_of(fr[0]))
+    # CG and CHOLMOD on the real sample heated from below (5400 free particles)
+    base = "gh-read %s | gh-neighbors | gh-resist" % REAL
+    args = "%s --t0 293 --hold 'z<0.00216:393' --times 2,5 -o /dev/null" % MAT
+    a = frames(base + " | gh-transient --solver cholmod " + args)
+    b = frames(base + " | gh-transient --solver cg " + args)
+    worst = max(abs(x - y) for fa, fb in zip(a, b) for x, y in zip(T_of(fa), T_of(fb)))
+    ok("--solver cg equals --solver cholmod on the real sample (1e-6 K)", len(a) == len(b) == 2
+       and worst < 1e-6, "max %.3g K" % worst)
+    ok("the metadata names the solver", "solver=cg" in b[0]["meta"]["transient"], b[0]["meta"].get("transient"))
+
+
 # ------------------------------------------------------------------ bad input
 
 def errors():
@@ -362,6 +386,6 @@ def errors():
 
 
 for name, fn in (("2 particles", two), ("3 particles", three), ("steady limit", steady),
-                 ("LIGGGHTS", liggghts), ("bad input", errors)):
+                 ("LIGGGHTS", liggghts), ("options", options), ("bad input", errors)):
     section(name, fn)
 finish()
