@@ -1,86 +1,136 @@
-/* Cell list: particles sorted into a uniform grid by counting sort.
- * O(N) time and memory; periodic axes wrap. */
+/* Hashed cell grid for the neighbour search: only the occupied cells are
+ * stored (open addressing on the integer cell key), so time and memory are
+ * O(N) whatever the extent of the sample and however far its outliers lie.
+ * Walled axes: key floor(x / size); periodic axes: the box [lo, lo + L)
+ * tiled by n cells of size L / n >= the asked size, the key wrapped mod n. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gh.h"
 
-static int
-cell_index(const gh_cells *g, int a, double v)
+static size_t
+hash3(const int64_t k[3])
 {
-	long k = (long)floor((v - g->lo[a]) / g->size[a]);
+	uint64_t h = (uint64_t)k[0] * 0x9e3779b97f4a7c15u;
 
-	if (g->periodic[a]) {
-		k %= g->n[a];
-		if (k < 0)
-			k += g->n[a];
-	} else if (k < 0) {
-		k = 0;
-	} else if (k >= g->n[a]) {
-		k = g->n[a] - 1;
-	}
-	return (int)k;
+	h ^= (uint64_t)k[1] * 0xc2b2ae3d27d4eb4fu + (h << 6) + (h >> 2);
+	h ^= (uint64_t)k[2] * 0x165667b19e3779f9u + (h << 6) + (h >> 2);
+	h ^= h >> 29;
+	h *= 0xbf58476d1ce4e5b9u;
+	return (size_t)(h ^ (h >> 32));
 }
 
-size_t
-cells_of(const gh_cells *g, double x, double y, double z)
+/* the slot of key k: the one holding it, or the empty one where it goes */
+static size_t
+slot_of(const gh_cells *g, const int64_t k[3])
 {
-	return ((size_t)cell_index(g, 2, z) * g->n[1] + cell_index(g, 1, y)) *
-	    g->n[0] + cell_index(g, 0, x);
+	size_t s = hash3(k) & (g->nslot - 1);
+
+	while (g->slot[s] && memcmp(g->key[g->slot[s] - 1], k, sizeof *g->key))
+		s = (s + 1) & (g->nslot - 1);
+	return s;
 }
 
 int
-cells_build(gh_cells *g, size_t np, const double *x, const double *y,
-    const double *z, const double lo[3], const double hi[3],
-    const int periodic[3], double cell)
+cells_key(const gh_cells *g, double x, double y, double z, int64_t k[3])
 {
-	size_t i, nc, *cnt;
-	double total = 1;
+	const double v[3] = { x, y, z };
+	int a;
+
+	for (a = 0; a < 3; a++) {
+		double t = g->periodic[a] ? (v[a] - g->lo[a]) / g->size[a] : v[a] / g->size[a];
+		if (!(fabs(t) < 0x1p62))
+			return gh_fail("cell list: coordinate %g out of range for cells "
+			    "of %g", v[a], g->size[a]);
+		k[a] = (int64_t)floor(t);
+		if (g->periodic[a]) {
+			k[a] %= g->n[a];
+			if (k[a] < 0)
+				k[a] += g->n[a];
+		}
+	}
+	return 0;
+}
+
+int
+cells_build(gh_cells *g, size_t n, const size_t *member, double *const p[3],
+    const double lo[3], const double len[3], const int periodic[3], double cell)
+{
+	size_t i, s, c, *pcell;
 	int a;
 
 	memset(g, 0, sizeof *g);
 	if (!(cell > 0) || !isfinite(cell))
 		return gh_fail("cell list: bad cell size %g", cell);
-	/* no more cells than about twice the particles: memory stays O(N) */
-	for (a = 0; a < 3; a++)
-		total *= fmax(1, floor(fmax(hi[a] - lo[a], cell) / cell));
-	if (total > 2.0 * np + 64)
-		cell *= cbrt(total / (2.0 * np + 64)) * 1.0001;
+	if (n > UINT32_MAX - 1)
+		return gh_fail("cell list: too many particles");
 	for (a = 0; a < 3; a++) {
-		double len = hi[a] - lo[a], k;
-		g->lo[a] = lo[a];
-		g->len[a] = len > 0 ? len : cell;
 		g->periodic[a] = periodic[a];
-		k = floor(g->len[a] / cell);
-		if (k < 1)
-			k = 1;
-		g->n[a] = (int)k;
-		/* periodic: cells tile the box exactly; else at least `cell` */
-		g->size[a] = periodic[a] ? g->len[a] / k : (g->len[a] / k > cell ?
-		    g->len[a] / k : cell);
+		g->lo[a] = lo[a];
+		g->size[a] = cell;
+		g->n[a] = 1;
+		if (periodic[a]) {
+			double k = floor(len[a] / cell);
+			if (!(len[a] > 0) || !isfinite(len[a]))
+				return gh_fail("cell list: bad period %g", len[a]);
+			if (k < 1)
+				k = 1;
+			if (k > 0x1p62)
+				return gh_fail("cell list: period %g too long for cells of %g",
+				    len[a], cell);
+			g->n[a] = (int64_t)k;
+			g->size[a] = len[a] / k;
+		}
 	}
-	nc = (size_t)g->n[0] * g->n[1] * g->n[2];
-	g->start = ecalloc(nc + 1, sizeof *g->start);
-	g->idx = ereallocarray(NULL, np, sizeof *g->idx);
-	cnt = g->start + 1;
-	for (i = 0; i < np; i++)
-		cnt[cells_of(g, x[i], y[i], z[i])]++;
-	for (i = 0; i < nc; i++)
-		g->start[i + 1] += g->start[i];
-	{
-		size_t *fill = ereallocarray(NULL, nc, sizeof *fill);
-		memcpy(fill, g->start, nc * sizeof *fill);
-		for (i = 0; i < np; i++)
-			g->idx[fill[cells_of(g, x[i], y[i], z[i])]++] = i;
-		free(fill);
+	for (g->nslot = 16; g->nslot < 2 * n; g->nslot *= 2)
+		;
+	g->slot = ecalloc(g->nslot, sizeof *g->slot);
+	g->key = ereallocarray(NULL, n ? n : 1, sizeof *g->key);
+	g->start = ecalloc(n + 2, sizeof *g->start);
+	g->idx = ereallocarray(NULL, n ? n : 1, sizeof *g->idx);
+	pcell = ereallocarray(NULL, n ? n : 1, sizeof *pcell);
+	for (i = 0; i < n; i++) {
+		size_t q = member ? member[i] : i;
+		int64_t k[3];
+		if (cells_key(g, p[0][q], p[1][q], p[2][q], k)) {
+			free(pcell);
+			cells_free(g);
+			return -1;
+		}
+		s = slot_of(g, k);
+		if (!g->slot[s]) {
+			memcpy(g->key[g->ncell], k, sizeof *g->key);
+			g->slot[s] = (uint32_t)++g->ncell;
+		}
+		pcell[i] = g->slot[s] - 1;
+		g->start[pcell[i] + 2]++;
 	}
+	for (c = 0; c < g->ncell; c++)        /* counting sort by cell */
+		g->start[c + 2] += g->start[c + 1];
+	for (i = 0; i < n; i++)
+		g->idx[g->start[pcell[i] + 1]++] = member ? member[i] : i;
+	free(pcell);
 	return 0;
+}
+
+size_t
+cells_find(const gh_cells *g, const int64_t k[3], const size_t **idx)
+{
+	size_t s = slot_of(g, k), c;
+
+	if (!g->slot[s])
+		return 0;
+	c = g->slot[s] - 1;
+	*idx = g->idx + g->start[c];
+	return g->start[c + 1] - g->start[c];
 }
 
 void
 cells_free(gh_cells *g)
 {
+	free(g->slot);
+	free(g->key);
 	free(g->start);
 	free(g->idx);
 	memset(g, 0, sizeof *g);

@@ -357,6 +357,20 @@ need_line(gh_text *t, const char *what)
 	return t->line;
 }
 
+/* every column of p to nrows = cap rows (the new rows zero) */
+static void
+grow_table(gh_table *p, size_t cap)
+{
+	int c;
+
+	for (c = 0; c < p->ncols; c++) {
+		size_t sz = gh_type_size(p->cols[c].type);
+		p->cols[c].data = ereallocarray(p->cols[c].data, cap, sz);
+		memset((char *)p->cols[c].data + p->nrows * sz, 0, (cap - p->nrows) * sz);
+	}
+	p->nrows = cap;
+}
+
 static int
 dump_frame(gh_text *t, gh_frame *f)
 {
@@ -437,8 +451,10 @@ dump_frame(gh_text *t, gh_frame *f)
 		terr(t, "ITEM: ATOMS has no radius or diameter column "
 		    "(give gh-read --radius R)");
 
+	/* columns grow as the rows arrive: NUMBER OF ATOMS far above the rows
+	 * is an error on the line where they end, not a huge allocation */
 	n = (size_t)natoms;
-	p = table_add(t, f, GH_PARTICLES, n);
+	p = table_add(t, f, GH_PARTICLES, n < 65536 ? n : 65536);
 	id = col_add(t, p, "id", GH_I64);
 	type = col_add(t, p, "type", GH_I32);
 	for (i = 0; i < 3; i++)
@@ -466,6 +482,18 @@ dump_frame(gh_text *t, gh_frame *f)
 		line0 = t->lineno + 1;
 		for (k = 0; k < n; k++) {
 			s = need_line(t, "atom rows");
+			if (k == p->nrows) {
+				size_t cap = k < n / 2 ? 2 * k : n;
+				grow_table(p, cap);
+				id = gh_col_get(p, "id")->data;
+				type = gh_col_get(p, "type")->data;
+				for (i = 0; i < 3; i++)
+					xyz[i] = gh_col_get(p, gh_xyz_col[i])->data;
+				r = gh_col_get(p, "r")->data;
+				for (i = 0; i < nf; i++)
+					if (role[i] == C_OTHER)
+						col[i] = gh_col_get(p, names[i])->data;
+			}
 			if (!strncmp(s, "ITEM:", 5))
 				terr(t, "fewer atom rows than NUMBER OF ATOMS (%lld)", natoms);
 			int got = split(s, fld, nf);

@@ -146,20 +146,28 @@ int gh_text_close(gh_text *);             /* 0, -1 gh_error() */
 void gh_text_set_radius(gh_text *, double r);
 
 /* ---- cells.c --------------------------------------------------------- */
+/* a hashed grid: only occupied cells are stored, O(n) whatever the extent */
 typedef struct {
-	double lo[3], len[3];   /* grid origin and extent */
-	int n[3];               /* cells per axis */
+	double lo[3];           /* periodic axes: the box's origin */
+	double size[3];         /* cell edge (periodic: the period / n) */
+	int64_t n[3];           /* periodic axes: cells per period; else 1 */
 	int periodic[3];
-	double size[3];         /* cell edge */
-	size_t *start;          /* n0*n1*n2 + 1 offsets into idx */
+	size_t nslot, ncell;    /* hash slots (a power of 2), occupied cells */
+	uint32_t *slot;         /* 0 empty, else cell + 1 */
+	int64_t (*key)[3];      /* integer key of each occupied cell */
+	size_t *start;          /* ncell + 1 offsets into idx */
 	size_t *idx;            /* particle indices sorted by cell */
 } gh_cells;
 
-int cells_build(gh_cells *, size_t np, const double *x, const double *y,
-    const double *z, const double lo[3], const double hi[3],
-    const int periodic[3], double cell);     /* 0, -1 bad cell size */
+/* the n particles member[0..n) (NULL: 0..n) of xyz into cells of edge
+ * cell (periodic axes: the period len[a] tiled exactly) */
+int cells_build(gh_cells *, size_t n, const size_t *member, double *const xyz[3],
+    const double lo[3], const double len[3], const int periodic[3],
+    double cell);                            /* 0, -1 */
+int cells_key(const gh_cells *, double x, double y, double z, int64_t k[3]);
+/* the particles of the cell of key k (wrapped on periodic axes) */
+size_t cells_find(const gh_cells *, const int64_t k[3], const size_t **idx);
 void cells_free(gh_cells *);
-size_t cells_of(const gh_cells *, double x, double y, double z);
 
 /* ---- physics.c ------------------------------------------------------- */
 enum { RC_GEOMETRIC, RC_HERTZ };
@@ -328,7 +336,12 @@ double sample_porosity(const gh_net *, const double box[6]);
 /* neighbour search: every pair with gap h < cutoff r_ij (contacts h < 0),
  * periodic axes by minimum image in [lo, hi); sorted by (i, j), i < j */
 typedef struct { int32_t i, j; double d, h, n[3]; } gh_pair;
-typedef struct { gh_pair *e; size_t n, cap, skipped; } gh_pairs;
+typedef struct {
+	gh_pair *e;
+	size_t n, cap, skipped;
+	int32_t *drop;          /* per skipped pair of coincident or nested */
+	size_t ndrop, dcap;     /* spheres: the inner one (equal: the later row) */
+} gh_pairs;
 int gh_neighbors(size_t np, double *const xyz[3], const double *r,
     const double lo[3], const double hi[3], const int periodic[3],
     double cutoff, gh_pairs *);              /* 0, -1 */
@@ -377,6 +390,17 @@ int gh_assemble_gradient(const gh_net *, int pmask, int g, const double c[3],
     const signed char *role, const unsigned char *keep, const int32_t *free_,
     double *b);                               /* 0, -1 mixed mask */
 
+/* plates.c, on the network's view: */
+/* the sample box of a frame (gh-physics(7)): along the periodic axes of
+ * pmask the frame's domain (the period), along the others the plates' box
+ * (tight, or --box).  0, or -1: a domain that is not a box, or missing */
+int gh_sample_cell(const gh_frame *, int pmask, const gh_plates *,
+    const gh_net *, double box[6]);
+/* refuses (-1) plates that take every particle with some particle within
+ * both plates (a skin or layer as deep as the sample) */
+int gh_plates_check(const gh_plates *, int ax, const gh_net *, const double box[6],
+    const signed char *role, size_t nin, size_t nout);
+
 /* ---- solver.c -------------------------------------------------------- */
 enum { SOLVE_AUTO, SOLVE_CHOLMOD, SOLVE_CG };
 /* SOLVE_AUTO: CHOLMOD below GH_AUTO_CG_FROM particles, CG at
@@ -411,6 +435,9 @@ typedef struct {
 	double tin, tout, gradient;
 	int have_tout;          /* tout given, else tin - gradient L */
 	gh_solve_opts solve;
+	const double *guess;    /* CG warm start: theta (np) per particle, NaN
+	                         * where unknown (linear profile); or NULL */
+	double *theta;          /* out (np, or NULL): theta = (T - T_out)/(T_in - T_out) */
 } gh_conduct_opts;
 enum { AXIS_OK = 0, AXIS_MAXIT = 1, AXIS_NO_PATH = 2 };
 typedef struct {
@@ -418,6 +445,8 @@ typedef struct {
 	size_t nin, nout, nremoved;
 	long iterations;
 	int status;             /* AXIS_* */
+	double kbulk;           /* (Q/A) / |dT/dx_a| over the middle half */
+	size_t nbulk;           /* solved particles in the middle half */
 } gh_axis_result;
 /* k_eff along axis ax between the plates; T (np) the temperatures, role
  * (np) the plates, q (ne, or NULL) each edge's heat; perm: an ordering of
@@ -437,6 +466,13 @@ typedef struct {
  * between affine walls (pmask 0); V the volume.  0, or -1 */
 int gh_conduct_tensor(const gh_net *, int pmask, const gh_plates *,
     const double box[6], double V, gh_solve_opts *, gh_tensor_result *);
+/* a sample periodic along pmask only (gh-physics(7), mixed samples): the
+ * columns g of pmask of K by the macroscopic gradient, the walled faces
+ * insulated, phi periodic along pmask; V the sample box volume (periods
+ * times walled extents); the other columns 0.  0, or -1 */
+int gh_conduct_mixed(const gh_net *, int pmask, double V, gh_solve_opts *,
+    gh_tensor_result *);
+
 
 /* ---- directed.c ------------------------------------------------------ */
 typedef struct {          /* the directed graph of one axis, CSR both ways */

@@ -1,6 +1,7 @@
 /* Frame metadata: for each key, the one function that writes it and the
  * one that reads it back (the scene's pair is in physics.c, beside the
  * scene).  Values are the text of man/gh-format.5. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,10 +26,20 @@ gh_meta_domain(const gh_frame *f, double d[6])
 		return 0;
 	for (k = 0; k < 6; k++) {
 		d[k] = strtod(s, &end);
-		if (end == s)
-			return gh_fail("malformed 'domain' metadata: '%s'", gh_meta_get(f, "domain"));
+		if (end == s || !isfinite(d[k]))
+			return gh_fail("domain '%s': not a box (6 finite numbers, "
+			    "xlo xhi ylo yhi zlo zhi)", gh_meta_get(f, "domain"));
 		s = end;
 	}
+	while (*s == ' ' || *s == '\t')
+		s++;
+	if (*s)
+		return gh_fail("domain '%s': not a box (6 finite numbers, "
+		    "xlo xhi ylo yhi zlo zhi)", gh_meta_get(f, "domain"));
+	for (k = 0; k < 3; k++)
+		if (!(d[2 * k + 1] > d[2 * k]))
+			return gh_fail("domain '%s': not a box (%c: hi must exceed lo)",
+			    gh_meta_get(f, "domain"), 'x' + k);
 	return 1;
 }
 

@@ -52,13 +52,33 @@ gh_net_view(gh_frame *f, int need, gh_net *N)
 		return gh_fail("no particles");
 	if (N->np > INT32_MAX)
 		return gh_fail("too many particles for 32-bit edge indices");
-	for (k = 0; k < N->np; k++)
-		if (!(N->r[k] > 0))
-			return gh_fail("particle %zu: radius must be positive", k);
+	for (k = 0; k < N->np; k++) {   /* every tool's particles check */
+		if (!(N->r[k] > 0) || !isfinite(N->r[k]))
+			return gh_fail("particle %zu: radius must be positive and finite, "
+			    "got %g", k, N->r[k]);
+		for (a = 0; a < 3; a++)
+			if (!isfinite(N->xyz[a][k]))
+				return gh_fail("particle %zu: %c = %g is not finite", k,
+				    'x' + a, N->xyz[a][k]);
+	}
 	for (k = 0; k < N->ne; k++)
 		if (N->i[k] < 0 || N->j[k] < 0 || (size_t)N->i[k] >= N->np ||
 		    (size_t)N->j[k] >= N->np || N->i[k] == N->j[k])
 			return gh_fail("edge %zu: particle index out of range", k);
+	for (k = 0; k < N->ne; k++) {   /* every edge reader's edges check */
+		if (need & NET_GEOM && (!(N->d[k] > 0) || !isfinite(N->d[k]) ||
+		    !isfinite(N->h[k])))
+			return gh_fail("edge %zu: d = %g, h = %g: need d > 0 and both "
+			    "finite", k, N->d[k], N->h[k]);
+		if (need & NET_NORMAL)
+			for (a = 0; a < 3; a++)
+				if (!(fabs(N->n[a][k]) <= 1.0000001))
+					return gh_fail("edge %zu: %s = %g is not a unit "
+					    "vector's component", k, gh_normal_col[a], N->n[a][k]);
+		if (need & NET_KIND && N->kind[k] != 1 && N->kind[k] != 2)
+			return gh_fail("edge %zu: kind %u (1 contact, 2 near)", k,
+			    (unsigned)N->kind[k]);
+	}
 	if (need & NET_R) {
 		for (k = 0; k < N->ne; k++)
 			if (!(N->R[k] > 0) || !isfinite(N->R[k]))
@@ -89,30 +109,6 @@ push(gh_pairs *E, const gh_pair *e)
 	E->e[E->n++] = *e;
 }
 
-/* cell range of [v - range, v + range] on axis a; all cells when it wraps */
-static void
-cell_range(const gh_cells *g, int a, double v, double range, long *k0, long *k1)
-{
-	*k0 = (long)floor((v - range - g->lo[a]) / g->size[a]);
-	*k1 = (long)floor((v + range - g->lo[a]) / g->size[a]);
-	if (g->periodic[a]) {
-		if (*k1 - *k0 + 1 >= g->n[a]) {
-			*k0 = 0;
-			*k1 = g->n[a] - 1;
-		}
-	} else {
-		if (*k0 < 0) *k0 = 0;
-		if (*k1 > g->n[a] - 1) *k1 = g->n[a] - 1;
-	}
-}
-
-static long
-wrap(long k, int n)
-{
-	k %= n;
-	return k < 0 ? k + n : k;
-}
-
 /* Test the pair (i, j) from the larger particle i; emit with i < j. */
 static void
 test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
@@ -135,6 +131,11 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 		return;
 	if (!(d > fabs(r[i] - r[j])) || d == 0) {
 		E->skipped++;     /* coincident or nested spheres: no edge */
+		if (E->ndrop == E->dcap) {
+			E->dcap = E->dcap ? 2 * E->dcap : 64;
+			E->drop = ereallocarray(E->drop, E->dcap, sizeof *E->drop);
+		}
+		E->drop[E->ndrop++] = (int32_t)j;
 		return;
 	}
 	if (i < j) {
@@ -179,49 +180,129 @@ sort_pairs(gh_pairs *E, size_t np)
 	E->e = out;
 }
 
+/* size classes of the radii: class K holds rmax 2^-(K+1) < r <= rmax 2^-K */
+enum { NCLASS = 64 };
+
+static int
+radius_class(double rmax, double r)
+{
+	int e;
+
+	frexp(rmax / r, &e);     /* rmax / r = m 2^e, m in [0.5, 1) */
+	return e - 1 < NCLASS - 1 ? e - 1 : NCLASS - 1;
+}
+
+/* Every pair is tested once, from its larger particle (the lower row when
+ * the radii are equal), as test_pair wants.  The particles of each radius
+ * class are in one hashed grid of cells (2 + c) times the class's largest
+ * radius: a particle q looks for its larger partners p in the 27 cells
+ * around it in the grid of every class of radius >= its own: O(N) cells and
+ * lookups per class whatever the extent, O(N log2(r_max / r_min)) in all. */
 int
 gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
     const double hi[3], const int per[3], double c, gh_pairs *E)
 {
-	gh_cells g;
-	double rmean = 0, rmax = 0, L[3];
-	size_t i, k;
-	int a;
+	gh_cells g[NCLASS];
+	double rmax = 0, L[3], rcl[NCLASS] = { 0 };
+	size_t i, ncl[NCLASS] = { 0 }, *member = NULL, off[NCLASS + 1];
+	unsigned char *cls = NULL;
+	int a, K, used[NCLASS], nused = 0, rc = -1;
 
 	memset(E, 0, sizeof *E);
 	for (i = 0; i < np; i++) {
-		rmean += r[i] / np;
+		if (!(r[i] > 0) || !isfinite(r[i]))
+			return gh_fail("particle %zu: radius %g: must be positive and "
+			    "finite", i, r[i]);
+		for (a = 0; a < 3; a++)
+			if (!isfinite(p[a][i]))
+				return gh_fail("particle %zu: %c = %g is not finite", i,
+				    'x' + a, p[a][i]);
 		rmax = fmax(rmax, r[i]);
 	}
 	for (a = 0; a < 3; a++) {   /* minimum image needs the range below L/2 */
 		L[a] = hi[a] - lo[a];
-		if (per[a] && 2 * (2 + c) * rmax >= L[a])
+		if (per[a] && !(2 * (2 + c) * rmax < L[a]))
 			return gh_fail("periodic box too small along %c", 'x' + a);
 	}
+	/* the contacts are decided on differences of coordinates: their unit
+	 * in the last place must be far below the particle's size */
+	for (i = 0; i < np; i++)
+		for (a = 0; a < 3; a++)
+			if (fabs(p[a][i]) * 0x1p-52 > 1e-3 * r[i])
+				return gh_fail("particle %zu: %c = %g too large for its radius "
+				    "%g: double precision cannot resolve its contacts", i,
+				    'x' + a, p[a][i], r[i]);
 	if (!np)
 		return 0;
-	if (cells_build(&g, np, p[0], p[1], p[2], lo, hi, per, rmean * (2 + c)))
-		return -1;
+	cls = emalloc(np);
 	for (i = 0; i < np; i++) {
-		double range = r[i] * (2 + c) * (1 + 1e-12);
-		long k0[3], k1[3], cx, cy, cz;
-		for (a = 0; a < 3; a++)
-			cell_range(&g, a, p[a][i], range, &k0[a], &k1[a]);
-		for (cz = k0[2]; cz <= k1[2]; cz++)
-		for (cy = k0[1]; cy <= k1[1]; cy++)
-		for (cx = k0[0]; cx <= k1[0]; cx++) {
-			size_t cell = ((size_t)wrap(cz, g.n[2]) * g.n[1] +
-			    wrap(cy, g.n[1])) * g.n[0] + wrap(cx, g.n[0]);
-			for (k = g.start[cell]; k < g.start[cell + 1]; k++) {
-				size_t j = g.idx[k];
-				if (r[j] < r[i] || (r[j] == r[i] && j > i))
-					test_pair(E, i, j, p, r, L, per, c);
+		K = cls[i] = (unsigned char)radius_class(rmax, r[i]);
+		ncl[K]++;
+		rcl[K] = fmax(rcl[K], r[i]);
+	}
+	member = ereallocarray(NULL, np, sizeof *member);
+	for (K = 0, off[0] = 0; K < NCLASS; K++)
+		off[K + 1] = off[K] + ncl[K];
+	{
+		size_t fill[NCLASS];
+		memcpy(fill, off, sizeof fill);
+		for (i = 0; i < np; i++)
+			member[fill[cls[i]]++] = i;
+	}
+	for (K = 0; K < NCLASS; K++) {
+		if (!ncl[K])
+			continue;
+		/* 1 % above the largest pair distance of the class: a rounding
+		 * of the cell key can never lose a neighbour */
+		if (cells_build(&g[nused], ncl[K], member + off[K], p, lo, L, per,
+		    (2 + c) * rcl[K] * 1.01)) {
+			while (nused--)
+				cells_free(&g[nused]);
+			goto done;
+		}
+		used[nused++] = K;
+	}
+	for (i = 0; i < np; i++) {
+		int u;
+		for (u = 0; u < nused && used[u] <= cls[i]; u++) {
+			const gh_cells *G = &g[u];
+			int64_t k0[3], k[3], lo3[3], hi3[3];
+			if (cells_key(G, p[0][i], p[1][i], p[2][i], k0))
+				goto fail;
+			for (a = 0; a < 3; a++) {   /* offsets; distinct cells only */
+				lo3[a] = G->periodic[a] && G->n[a] < 3 ? 0 : -1;
+				hi3[a] = G->periodic[a] && G->n[a] < 2 ? 0 : 1;
+			}
+			for (k[2] = k0[2] + lo3[2]; k[2] <= k0[2] + hi3[2]; k[2]++)
+			for (k[1] = k0[1] + lo3[1]; k[1] <= k0[1] + hi3[1]; k[1]++)
+			for (k[0] = k0[0] + lo3[0]; k[0] <= k0[0] + hi3[0]; k[0]++) {
+				int64_t kw[3];
+				const size_t *idx;
+				size_t m, n;
+				for (a = 0; a < 3; a++)
+					kw[a] = G->periodic[a] ? (k[a] % G->n[a] + G->n[a]) %
+					    G->n[a] : k[a];
+				n = cells_find(G, kw, &idx);
+				for (m = 0; m < n; m++) {
+					size_t j = idx[m];
+					if (r[i] < r[j] || (r[i] == r[j] && i > j))
+						test_pair(E, j, i, p, r, L, per, c);
+				}
 			}
 		}
 	}
-	cells_free(&g);
-	sort_pairs(E, np);
-	return 0;
+	rc = 0;
+fail:
+	while (nused--)
+		cells_free(&g[nused]);
+done:
+	free(member);
+	free(cls);
+	if (rc)
+		gh_pairs_free(E);
+	else
+		sort_pairs(E, np);
+	return rc;
 }
 
 int
@@ -257,6 +338,7 @@ void
 gh_pairs_free(gh_pairs *E)
 {
 	free(E->e);
+	free(E->drop);
 	memset(E, 0, sizeof *E);
 }
 
