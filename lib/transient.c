@@ -45,6 +45,7 @@ typedef struct {
 	long clock;
 	gh_transient_stats *st;
 	double *y;              /* scratch */
+	double tfac, tsolve;    /* seconds, for GH_DEBUG */
 } tr_sys;
 
 static char tr_msg[256];
@@ -149,7 +150,7 @@ get_factor(tr_sys *s, double beta)
 	F->used = ++s->clock;
 	s->st->factorisations++;
 	if (s->method == SOLVE_CHOLMOD) {
-		double b[2] = { beta, 0 };
+		double b[2] = { beta, 0 }, t0 = now_seconds();
 		F->L = cholmod_copy_factor(s->L0, &s->cm);
 		if (!F->L || tr_check(s, "cholmod_copy_factor"))
 			goto fail;
@@ -161,6 +162,7 @@ get_factor(tr_sys *s, double beta)
 			    (size_t)F->L->minor);
 			goto fail;
 		}
+		s->tfac += now_seconds() - t0;
 	} else {
 		F->M.n = n;
 		F->M.colp = emalloc((n + 1) * sizeof *F->M.colp);
@@ -193,6 +195,7 @@ sys_solve(tr_sys *s, double beta, const double *rhs, double *x)
 		return -1;
 	if (s->method == SOLVE_CHOLMOD) {
 		cholmod_dense B, *X;
+		double t0 = now_seconds();
 		for (i = 0; i < n; i++)
 			s->y[i] = rhs[i] * s->isq[i];
 		memset(&B, 0, sizeof B);
@@ -208,6 +211,7 @@ sys_solve(tr_sys *s, double beta, const double *rhs, double *x)
 		for (i = 0; i < n; i++)
 			x[i] = ((double *)X->x)[i] * s->isq[i];
 		cholmod_free_dense(&X, &s->cm);
+		s->tsolve += now_seconds() - t0;
 	} else {
 		gh_solve_opts o;
 		int rc;
@@ -533,6 +537,8 @@ gh_transient(const gh_net *N, const double *C, const unsigned char *fixed,
 	if (!rc)
 		rc = op->dt > 0 ? run_fixed(&s, op, u, &o) : run_adaptive(&s, op, u, &o);
 	st->seconds = now_seconds() - t0;
+	if (getenv("GH_DEBUG"))
+		weprintf("transient: factorisations %.3f s, solves %.3f s", s.tfac, s.tsolve);
 	sys_free(&s);
 	free(role); free(keep); free(fi); free(Ts); free(u);
 	return rc;

@@ -6,6 +6,10 @@
 
 #include "tool.h"
 
+/* --solver auto: CG from this many free particles (bench/transient/solver.sh:
+ * CG 2 to 7 times faster from 1000 particles, the same field to 1e-8 K) */
+#define GH_TRANSIENT_CG_FROM 1000
+
 
 static const char usage[] =
     "--times LIST [--t0 T] --hold 'AXIS<VALUE:T'|'AXIS>VALUE:T' ...\n"
@@ -249,7 +253,13 @@ process(gh_frame *f, long frameno, void *arg)
 	op.span = span;
 	if (op.dt <= 0 && !c->have_tol)
 		op.tol = 1e-3 * span;
-	spd_choose(&op.solve, np, 1);
+	/* auto: CG from GH_TRANSIENT_CG_FROM free particles (man page) */
+	if (op.solve.method == SOLVE_AUTO) {
+		size_t nf = 0;
+		for (i = 0; i < np; i++)
+			nf += !fixed[i];
+		op.solve.method = nf < GH_TRANSIENT_CG_FROM ? SOLVE_CHOLMOD : SOLVE_CG;
+	}
 	if (op.dt > 0)
 		snprintf(desc, sizeof desc, "scheme=%s dt=%.17g solver=%s",
 		    op.scheme == TR_BE ? "be" : op.scheme == TR_CN ? "cn" : "bdf2", op.dt,
@@ -261,7 +271,7 @@ process(gh_frame *f, long frameno, void *arg)
 	hc = add_col(pt, "held", GH_U8);
 	for (i = 0; i < np; i++)
 		hc[i] = held[i];
-	gh_history_add(f, "transient %s", desc);
+	gh_history_add(f, "%s", desc);
 	c->f = f;
 	c->frameno = frameno;
 	c->N = &N;
