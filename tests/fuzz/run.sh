@@ -80,7 +80,7 @@ run() {  # NAME SEEDS STDIN(0|1) CMD...
 	return 0
 }
 n=0
-targets=${FUZZ_TARGETS:-dump xyzr tsv stream neighbors resist solve directed stats}
+targets=${FUZZ_TARGETS:-dump xyzr tsv vtk csv stream neighbors resist solve directed stats}
 for name in $targets; do
 	case $name in
 	dump) t="dump dump 0 $F/gh-read -f dump" ;;
@@ -93,6 +93,8 @@ for name in $targets; do
 	directed) t="directed stream 1 $F/gh-directed -a" ;;
 	stats) t="stats stream 1 $F/gh-stats --all" ;;
 	tensor) t="tensor stream 1 $F/gh-solve --tensor" ;;
+	vtk) t="vtk vtk 0 $F/gh-read -f vtk" ;;
+	csv) t="csv csv 0 $F/gh-read -f csv" ;;
 	*) echo "fuzz: unknown target $name" >&2; exit 2 ;;
 	esac
 	set -- $t
