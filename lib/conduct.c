@@ -12,9 +12,9 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
     const int32_t *perm, double *T, signed char *role, double *q, gh_axis_result *res)
 {
 	double t0 = now_seconds(), lo = box[2 * ax], hi = box[2 * ax + 1],
-	    cin[2] = { 0, 0 }, Tout, dT;
-	unsigned char *keep = emalloc(N->np ? N->np : 1);
-	int32_t *fi = emalloc((N->np ? N->np : 1) * sizeof *fi);
+	    cin[2] = { 0, 0 }, Tout, dT, qin = 0, qout = 0;
+	unsigned char *keep;
+	int32_t *fi;
 	size_t i, k, nf = 0;
 	gh_solve_opts so = o->solve;
 	gh_spd A;
@@ -23,6 +23,8 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 
 	memset(res, 0, sizeof *res);
 	plates_roles(&o->plates, ax, N->np, N->xyz, N->r, box, role, &res->nin, &res->nout);
+	if (gh_plates_check(&o->plates, ax, N, box, role, res->nin, res->nout))
+		return -1;
 	for (i = 0; i < N->np; i++) {
 		if (role[i] > 0) cin[0] += N->xyz[ax][i] / res->nin;
 		if (role[i] < 0) cin[1] += N->xyz[ax][i] / res->nout;
@@ -30,15 +32,25 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 	res->L = o->length_centres ? cin[0] - cin[1] : hi - lo;
 	res->area = (box[2 * ((ax + 1) % 3) + 1] - box[2 * ((ax + 1) % 3)]) *
 	    (box[2 * ((ax + 2) % 3) + 1] - box[2 * ((ax + 2) % 3)]);
-	Tout = o->have_tout ? o->tout : o->tin - o->gradient * res->L;
-	dT = o->tin - Tout;
+	/* the difference asked for, not a difference of two rounded
+	 * temperatures (a gradient of 1e-15 K/m leaves T_in - T_out = 0) */
+	dT = o->have_tout ? o->tin - o->tout : o->gradient * res->L;
+	Tout = o->have_tout ? o->tout : o->tin - dT;
+	if (!(isfinite(dT) && dT > 0) || !isfinite(Tout))
+		return gh_fail("T_in - T_out = %g K (T_in %g, T_out %g): not a finite "
+		    "positive temperature difference", dT, o->tin, Tout);
+	if (!(isfinite(res->area) && res->area > 0 && isfinite(res->L)))
+		return gh_fail("sample box %g m long, cross-section %g m2: not a finite "
+		    "positive size", res->L, res->area);
+	keep = emalloc(N->np ? N->np : 1);
+	fi = emalloc((N->np ? N->np : 1) * sizeof *fi);
 	perc = res->nin && res->nout ? gh_dirichlet_connect(N, role, keep) : 0;
 	if (!res->nin || !res->nout)
 		memset(keep, 0, N->np);
 	/* solved for theta = (T - T_out) / (T_in - T_out) in [0, 1]: near the
 	 * plates its digits are those of 1 and 0, not of 293 K, so the heat
 	 * through strongly coupled plate particles keeps 1000 times more of
-	 * its digits */
+	 * its digits; k comes from the theta flows, whatever T_in - T_out */
 	for (i = 0; i < N->np; i++)
 		T[i] = role[i] > 0;
 	nf = gh_free_index(N->np, role, keep, fi, &res->nremoved);
@@ -46,8 +58,10 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 		res->status = AXIS_NO_PATH;
 		for (k = 0; k < N->ne; k++)
 			if (q) q[k] = 0;
-		for (i = 0; i < N->np; i++)
+		for (i = 0; i < N->np; i++) {
+			if (o->theta) o->theta[i] = T[i];
 			T[i] = Tout + dT * T[i];
+		}
 		res->seconds = now_seconds() - t0;
 		free(keep); free(fi);
 		return 0;
@@ -55,10 +69,13 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 	b = ecalloc(nf ? nf : 1, sizeof *b);
 	x = ecalloc(nf ? nf : 1, sizeof *x);
 	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);
-	/* CG starts from the linear profile between the plates' mean centres */
+	/* CG starts from the previous frame's theta where given (a warm
+	 * start), else from the linear profile between the plates' centres */
 	for (i = 0; i < N->np; i++)
 		if (fi[i] >= 0) {
 			double u = (N->xyz[ax][i] - cin[1]) / (cin[0] - cin[1]);
+			if (o->guess && isfinite(o->guess[i]))
+				u = o->guess[i];
 			x[fi[i]] = fmin(1, fmax(0, u));
 		}
 	so.guess = 1;
@@ -85,21 +102,55 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 	/* heat into the inlet particles' neighbours, out of the outlet's */
 	for (k = 0; k < N->ne; k++) {
 		int32_t a = N->i[k], c = N->j[k];
-		double flow = keep[a] && keep[c] ? N->g[k] * (T[a] - T[c]) * dT : 0;
-		if (q) q[k] = flow;
-		if (role[a] > 0 && role[c] <= 0) res->qin += flow;
-		if (role[c] > 0 && role[a] <= 0) res->qin -= flow;
-		if (role[c] < 0 && role[a] >= 0) res->qout += flow;
-		if (role[a] < 0 && role[c] >= 0) res->qout -= flow;
+		double flow = keep[a] && keep[c] ? N->g[k] * (T[a] - T[c]) : 0;
+		if (q) q[k] = flow * dT;
+		if (role[a] > 0 && role[c] <= 0) qin += flow;
+		if (role[c] > 0 && role[a] <= 0) qin -= flow;
+		if (role[c] < 0 && role[a] >= 0) qout += flow;
+		if (role[a] < 0 && role[c] >= 0) qout -= flow;
 	}
-	res->k = k_from_heat(res->qin, res->area, dT, res->L);
-	for (i = 0; i < N->np; i++)
+	res->k = k_from_heat(qin, res->area, 1, res->L);
+	res->qin = qin * dT;
+	res->qout = qout * dT;
+	/* k_bulk: the least-squares slope of theta against x_a over the solved
+	 * particles whose centres lie in the middle half of the box */
+	{
+		double c = 0.5 * (lo + hi), h = 0.25 * (hi - lo), sx = 0, st_ = 0, sxx = 0,
+		    sxt = 0, xm, tm, slope;
+		size_t n = 0;
+		for (i = 0; i < N->np; i++)
+			if (fi[i] >= 0 && fabs(N->xyz[ax][i] - c) <= h) {
+				n++;
+				sx += N->xyz[ax][i];
+				st_ += T[i];
+			}
+		if (n >= 2) {
+			xm = sx / n;
+			tm = st_ / n;
+			for (i = 0; i < N->np; i++)
+				if (fi[i] >= 0 && fabs(N->xyz[ax][i] - c) <= h) {
+					sxx += (N->xyz[ax][i] - xm) * (N->xyz[ax][i] - xm);
+					sxt += (N->xyz[ax][i] - xm) * (T[i] - tm);
+				}
+			slope = sxx > 0 ? sxt / sxx : 0;
+			if (slope != 0 && isfinite(qin / res->area / fabs(slope)))
+				res->kbulk = qin / res->area / fabs(slope);
+		}
+		res->nbulk = n;
+	}
+	for (i = 0; i < N->np; i++) {
+		if (o->theta) o->theta[i] = T[i];
 		T[i] = Tout + dT * T[i];
+	}
 	res->residual = so.residual;
 	res->iterations = so.iterations;
 	res->seconds = now_seconds() - t0;
 	gh_spd_free(&A);
 	free(b); free(x); free(keep); free(fi);
+	if (!isfinite(res->k) || !isfinite(res->qin) || !isfinite(res->qout))
+		return gh_fail("k_eff = %g, q_in = %g W, q_out = %g W: not finite "
+		    "(T_in - T_out = %g K, box %g m long, cross-section %g m2)", res->k,
+		    res->qin, res->qout, dT, res->L, res->area);
 	return 0;
 }
 
@@ -210,6 +261,85 @@ gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
 				dT = phi_p - phi_q;
 			}
 			qf = N->g[k] * dT;
+			for (a = 0; a < 3; a++)
+				res->K[a][g] += qf * l[a] / V;
+		}
+	}
+	res->residual = nf ? so.residual : 0;
+	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+	res->seconds = now_seconds() - t0;
+done:
+	gh_spd_free(&A);
+	free(T); free(b); free(x); free(keep); free(role); free(fi);
+	return st < 0 ? -1 : 0;
+}
+
+/* A sample periodic along some axes only, k along a periodic axis g:
+ * T = -x_g + phi, phi periodic along pmask, no Dirichlet particle (the
+ * walled faces insulated), one particle per connected component pinned at
+ * phi = 0; <q>_a = (1/V) sum q_ij l_ij,a with l_ij the branch vector
+ * (minimum image along pmask).  Columns of the walled axes stay 0. */
+int
+gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
+    gh_tensor_result *res)
+{
+	double t0 = now_seconds(), *T, *b, *x;
+	unsigned char *keep;
+	signed char *role;
+	int32_t *fi;
+	size_t i, k, nf = 0, np1 = N->np ? N->np : 1, *root;
+	gh_solve_opts so = *o;
+	gh_spd A;
+	int a, g, col[3], nc = 0, st = GH_CONVERGED;
+
+	memset(res, 0, sizeof *res);
+	res->method = "mixed";
+	for (g = 0; g < 3; g++)
+		col[g] = pmask >> g & 1 ? nc++ : -1;
+	if (!nc)
+		return gh_fail("no periodic axis: use the plates");
+	keep = emalloc(np1);
+	role = ecalloc(np1, 1);
+	fi = emalloc(np1 * sizeof *fi);
+	root = emalloc(np1 * sizeof *root);
+	gh_components(N->np, N->ne, N->i, N->j, root);
+	for (i = 0; i < N->np; i++)
+		role[i] = root[i] == i;                     /* fixed: phi = 0 */
+	free(root);
+	memset(keep, 1, N->np);
+	for (i = 0; i < N->np; i++)
+		fi[i] = role[i] ? -1 : (int32_t)nf++;
+	T = ecalloc(np1, sizeof *T);
+	b = ecalloc(nc * (nf ? nf : 1), sizeof *b);
+	x = ecalloc(nc * (nf ? nf : 1), sizeof *x);
+	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
+	memset(b, 0, nc * (nf ? nf : 1) * sizeof *b);
+	for (g = 0; g < 3; g++) {           /* b_i = -sum_j g_ij G.l_ij */
+		double *bg = b + col[g] * nf;
+		if (col[g] < 0)
+			continue;
+		for (k = 0; k < N->ne; k++) {
+			int32_t p = N->i[k], q = N->j[k];
+			double lg = N->d[k] * N->n[g][k];
+			if (fi[p] >= 0) bg[fi[p]] -= N->g[k] * lg;
+			if (fi[q] >= 0) bg[fi[q]] += N->g[k] * lg;
+		}
+	}
+	so.guess = 0;
+	so.perm = NULL;
+	if (nf && (st = spd_solve(&A, b, x, nc, &so)) < 0)
+		goto done;
+	for (g = 0; g < 3; g++) {
+		if (col[g] < 0)
+			continue;
+		for (k = 0; k < N->ne; k++) {
+			int32_t p = N->i[k], q = N->j[k];
+			double l[3], phi_p, phi_q, qf;
+			for (a = 0; a < 3; a++)
+				l[a] = N->d[k] * N->n[a][k];
+			phi_p = fi[p] >= 0 ? x[col[g] * nf + fi[p]] : 0;
+			phi_q = fi[q] >= 0 ? x[col[g] * nf + fi[q]] : 0;
+			qf = N->g[k] * (l[g] + phi_p - phi_q);
 			for (a = 0; a < 3; a++)
 				res->K[a][g] += qf * l[a] / V;
 		}

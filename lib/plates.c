@@ -90,3 +90,73 @@ plates_roles(const gh_plates *p, int a, size_t np, double *const xyz[3],
 		*nout += out;
 	}
 }
+
+/* particles within both plates (the rule of plates_roles without its
+ * tie-break): the plates meet inside the sample */
+static size_t
+plates_both(const gh_plates *p, int a, const gh_net *N, const double box[6])
+{
+	double lo = box[2 * a], hi = box[2 * a + 1], skin = 0, cmin = INFINITY,
+	    cmax = -INFINITY, rsum = 0;
+	size_t i, both = 0;
+
+	for (i = 0; i < N->np; i++) {
+		rsum += N->r[i];
+		cmin = fmin(cmin, N->xyz[a][i]);
+		cmax = fmax(cmax, N->xyz[a][i]);
+	}
+	if (p->kind == BND_TOUCH)
+		skin = p->value * rsum / N->np;
+	for (i = 0; i < N->np; i++) {
+		double x = N->xyz[a][i], r = N->r[i];
+		if (p->kind == BND_TOUCH)
+			both += x + r >= hi - skin && x - r <= lo + skin;
+		else
+			both += x >= cmax - p->value && x <= cmin + p->value;
+	}
+	return both;
+}
+
+int
+gh_plates_check(const gh_plates *p, int ax, const gh_net *N, const double box[6],
+    const signed char *role, size_t nin, size_t nout)
+{
+	size_t both;
+
+	(void)role;
+	if (!nin || !nout || nin + nout < N->np)
+		return 0;
+	if (!(both = plates_both(p, ax, N, box)))
+		return 0;
+	return gh_fail("--boundary %s:%g puts every particle on a plate (%zu inlet, %zu "
+	    "outlet, %zu within both): nothing is left to conduct; use a thinner "
+	    "%s", p->kind == BND_TOUCH ? "touch" : "layer", p->value, nin, nout, both,
+	    p->kind == BND_TOUCH ? "skin" : "layer");
+}
+
+int
+gh_sample_cell(const gh_frame *f, int pmask, const gh_plates *p, const gh_net *N,
+    double box[6])
+{
+	double d[6];
+	int a, st = gh_meta_domain(f, d);
+
+	if (st < 0)
+		return -1;
+	if (st > 0)
+		for (a = 0; a < 3; a++)
+			if (!(isfinite(d[2 * a]) && isfinite(d[2 * a + 1]) &&
+			    d[2 * a] < d[2 * a + 1]))
+				return gh_fail("domain '%s': not a box (six finite numbers, "
+				    "each low below its high)", gh_meta_get(f, "domain"));
+	sample_box(p, N->np, N->xyz, N->r, box);
+	for (a = 0; a < 3; a++)
+		if (pmask >> a & 1) {
+			if (st == 0)
+				return gh_fail("periodic axis %c needs the frame's domain "
+				    "(metadata 'domain')", 'x' + a);
+			box[2 * a] = d[2 * a];
+			box[2 * a + 1] = d[2 * a + 1];
+		}
+	return 0;
+}

@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "-x | -y | -z | -a [--mode paired|all] [--boundary touch:SKIN|layer:DEPTH]\n"
-    "       [--box xlo,...,zhi] [--paths] [-o FILE]";
+    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE]";
 
 enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
 static const gh_option options[] = {
@@ -60,17 +60,52 @@ write_paths(gh_frame *f, const gh_paths P[3])
 		}
 }
 
+/* unwrapped coordinates (dumps with xu yu zu) wrapped into the cell along
+ * the periodic axes: the plates and the direction of every edge are those
+ * of the wrapped sample.  Returns the arrays to free (NULL where the view's
+ * own coordinates serve). */
+static double *
+wrap_axis(const gh_net *N, int ax, const double dm[6])
+{
+	double lo = dm[2 * ax], L = dm[2 * ax + 1] - dm[2 * ax], *w = NULL;
+	const double *x = N->xyz[ax];
+	size_t i;
+
+	for (i = 0; i < N->np; i++)
+		if (x[i] < lo || x[i] >= lo + L)
+			break;
+	if (i == N->np)
+		return NULL;        /* inside the cell already: unchanged, bit for bit */
+	w = emalloc(N->np * sizeof *w);
+	for (i = 0; i < N->np; i++) {
+		w[i] = x[i] - L * floor((x[i] - lo) / L);
+		if (w[i] >= lo + L)     /* rounding at the high face */
+			w[i] -= L;
+		if (w[i] < lo)
+			w[i] = lo;
+	}
+	return w;
+}
+
 static int
 process(gh_frame *f, long frameno, void *arg)
 {
 	ctx *c = arg;
 	gh_net N;
-	double box[6], period;
+	double box[6], dm[6], period, *wrapped[3] = { NULL, NULL, NULL }, *own[3];
 	gh_paths P[3] = { { 0 } };
 	signed char *role;
+	const char *src = gh_meta_get(f, "source");
 	int ax, pmask = gh_frame_periodic(f);
 
 	view(f, frameno, NET_R | NET_GEOM | NET_NORMAL, &N);
+	if (gh_sample_cell(f, pmask, &c->plates, &N, dm))   /* the domain checked */
+		eprintf("frame %ld: %s", frameno, gh_error());
+	for (ax = 0; ax < 3; ax++) {
+		own[ax] = N.xyz[ax];
+		if (pmask >> ax & 1 && (wrapped[ax] = wrap_axis(&N, ax, dm)))
+			N.xyz[ax] = wrapped[ax];
+	}
 	role = emalloc(N.np);
 	sample_box(&c->plates, N.np, N.xyz, N.r, box);
 	for (ax = 0; ax < 3; ax++) {
@@ -78,28 +113,31 @@ process(gh_frame *f, long frameno, void *arg)
 		size_t nin, nout;
 		if (!c->axes[ax])
 			continue;
-		period = 0;
-		if (pmask >> ax & 1) {
-			double dm[6];
-			if (gh_meta_domain(f, dm) <= 0)
-				eprintf("frame %ld: periodic axis %c needs the frame's domain",
-				    frameno, 'x' + ax);
-			period = dm[2 * ax + 1] - dm[2 * ax];
-		}
+		period = pmask >> ax & 1 ? dm[2 * ax + 1] - dm[2 * ax] : 0;
 		plates_roles(&c->plates, ax, N.np, N.xyz, N.r, box, role, &nin, &nout);
+		if (gh_plates_check(&c->plates, ax, &N, box, role, nin, nout))
+			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		gh_directed_axis(&N, ax, role, nin, nout, period, c->mode, &res, &P[ax]);
 		if (!res.nres)
 			weprintf("frame %ld: axis %c: no directed path from inlet to outlet: "
 			    "R = inf", frameno, 'x' + ax);
-		if (!c->header_done++)
+		/* the last guard: only R may be inf (no path), nothing is nan */
+		if (isnan(res.R) || (isinf(res.R) && res.nres) || !isfinite(res.mean_hops))
+			eprintf("frame %ld: axis %c: R = %g, mean_hops = %g: not a number",
+			    frameno, 'x' + ax, res.R, res.mean_hops);
+		if (!c->header_done++ && !opt_noheader)
 			fprintf(c->out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
-			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\n");
-		fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%zu\t%zu\t%zu\t%zu\t%.17g\t%.6f\t%s\n",
+			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\tsource\n");
+		fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%zu\t%zu\t%zu\t%zu\t%.17g\t%.6f\t%s\t%s\n",
 		    frameno, timestep(f), 'x' + ax, res.R, res.nres, res.nin, res.nout,
 		    res.nunreached, res.mean_hops, res.seconds,
-		    c->mode == R_ALL ? "all" : "paired");
+		    c->mode == R_ALL ? "all" : "paired", src && *src ? src : "-");
 	}
 	free(role);
+	for (ax = 0; ax < 3; ax++) {
+		N.xyz[ax] = own[ax];
+		free(wrapped[ax]);
+	}
 	gh_net_free(&N);
 	if (c->paths) {
 		gh_table_remove(f, "paths");

@@ -9,12 +9,13 @@ static const char usage[] =
     "-x | -y | -z | -a [--boundary touch:SKIN|layer:DEPTH] [--box xlo,...,zhi]\n"
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
     "       [--solver auto|cholmod|cg] [--tol T] [--maxit N]\n"
-    "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--temps] [-o FILE]\n"
+    "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--warm] [--temps]\n"
+    "       [-H] [-o FILE]\n"
     "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE]";
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
-	O_WALLS, O_OUT };
+	O_WALLS, O_OUT, O_WARM };
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--boundary|--box", O_PLATES, "ARG" },
@@ -32,8 +33,13 @@ static const gh_option options[] = {
 	{ "--periodic", O_PERIODIC, "AXES" },
 	{ "--walls", O_WALLS, NULL },
 	{ "-o", O_OUT, "FILE" },
+	{ "--warm", O_WARM, NULL },
 	{ NULL, 0, NULL }
 };
+
+typedef struct {          /* a frame's theta by particle id, for warm starts */
+	double id, theta;
+} idtheta;
 
 typedef struct {
 	int axes[3], temps, tensor, periodic;  /* periodic: -1 from the frame */
@@ -41,7 +47,23 @@ typedef struct {
 	gh_conduct_opts co;
 	FILE *out;
 	int header_done;
+	int warm;               /* --warm */
+	idtheta *prev[3];       /* the previous frame's theta, sorted by id */
+	size_t nprev[3];
+	double *pid;            /* the previous frame's ids, edges, ordering */
+	int32_t *pi, *pj, *pperm;
+	size_t pnp, pne;
+	long reused, ordered;   /* orderings reused and computed (GH_DEBUG) */
 } ctx;
+
+/* the file a frame came from, for rows that identify themselves */
+static const char *
+source(const gh_frame *f)
+{
+	const char *s = gh_meta_get(f, "source");
+
+	return s && *s ? s : "-";
+}
 
 static const char *
 status_name(int st)
@@ -50,7 +72,8 @@ status_name(int st)
 }
 
 static void
-print_tensor(ctx *c, long frame, const char *ts, const gh_tensor_result *r, int method)
+print_tensor(ctx *c, long frame, const char *ts, const char *source,
+    const gh_tensor_result *r, int method)
 {
 	double S[3][3], w[3], v[3][3], asym = 0, kmax = 0;
 	int i, j;
@@ -62,34 +85,57 @@ print_tensor(ctx *c, long frame, const char *ts, const gh_tensor_result *r, int 
 			kmax = fmax(kmax, fabs(r->K[i][j]));
 		}
 	sym3_eigen(S, w, v);
-	if (!c->header_done++)
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++)
+			if (!isfinite(r->K[i][j]))
+				eprintf("frame %ld: tensor: k_%c%c = %g is not finite", frame,
+				    'x' + i, 'x' + j, r->K[i][j]);
+	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\tmethod\tk_xx\tk_xy\tk_xz\tk_yy\tk_yz\tk_zz\t"
 		    "k_1\tk_2\tk_3\tv1_x\tv1_y\tv1_z\tv2_x\tv2_y\tv2_z\tv3_x\tv3_y\tv3_z\t"
-		    "anisotropy\tasymmetry\tn_removed\tsolver\tresidual\tseconds\tstatus\n");
+		    "anisotropy\tasymmetry\tn_removed\tsolver\tresidual\tseconds\tstatus\t"
+		    "source\n");
 	fprintf(c->out, "%ld\t%s\t%s", frame, ts, r->method);
 	fprintf(c->out, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", S[0][0], S[0][1],
 	    S[0][2], S[1][1], S[1][2], S[2][2]);
 	fprintf(c->out, "\t%.17g\t%.17g\t%.17g", w[0], w[1], w[2]);
 	for (j = 0; j < 3; j++)
 		fprintf(c->out, "\t%.17g\t%.17g\t%.17g", v[0][j], v[1][j], v[2][j]);
-	fprintf(c->out, "\t%.17g\t%.3g\t%zu\t%s\t%.3g\t%.6f\t%s\n",
+	fprintf(c->out, "\t%.17g\t%.3g\t%zu\t%s\t%.3g\t%.6f\t%s\t%s\n",
 	    w[2] > 0 ? w[0] / w[2] : 0, kmax > 0 ? asym / kmax : 0, r->nremoved,
-	    spd_method_name(method), r->residual, r->seconds, status_name(r->status));
+	    spd_method_name(method), r->residual, r->seconds, status_name(r->status),
+	    source);
+}
+
+/* the last guard: no row goes out with a value that is not a number */
+static void
+finite(long frame, int ax, const char *name, double v)
+{
+	if (!isfinite(v))
+		eprintf("frame %ld: axis %c: %s = %g is not finite", frame, 'x' + ax, name, v);
 }
 
 static void
-print_row(ctx *c, long frame, const char *ts, int ax, const gh_axis_result *r,
-    int method)
+print_row(ctx *c, long frame, const char *ts, const char *source, int ax,
+    const gh_axis_result *r, int method)
 {
-	if (!c->header_done++)
+	finite(frame, ax, "k_eff", r->k);
+	finite(frame, ax, "q_in", r->qin);
+	finite(frame, ax, "q_out", r->qout);
+	finite(frame, ax, "length", r->L);
+	finite(frame, ax, "area", r->area);
+	finite(frame, ax, "residual", r->residual);
+	finite(frame, ax, "k_bulk", r->kbulk);
+	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\taxis\tk_eff\tq_in\tq_out\tn_inlet\t"
 		    "n_outlet\tn_removed\tlength\tarea\tsolver\tresidual\tseconds\t"
-		    "iterations\tstatus\n");
+		    "iterations\tstatus\tk_bulk\n");
 	fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%.17g\t%.17g\t%zu\t%zu\t%zu\t%.17g\t%.17g\t"
-	    "%s\t%.3g\t%.6f\t%ld\t%s\n", frame, ts, 'x' + ax, r->k, r->qin,
+	    "%s\t%.3g\t%.6f\t%ld\t%s\t%.17g\n", frame, ts, 'x' + ax, r->k, r->qin,
 	    r->qout, r->nin, r->nout, r->nremoved, r->L, r->area,
 	    spd_method_name(method), r->residual, r->seconds, r->iterations,
-	    status_name(r->status));
+	    status_name(r->status), r->kbulk);
+	(void)source;
 }
 
 static void
@@ -104,31 +150,165 @@ warn_status(long frame, int ax, const gh_axis_result *r, const gh_solve_opts *so
 		    r->iterations, r->residual, so->tol);
 }
 
-/* A periodic cell has no plates: k_eff along an axis is K_aa of the
- * periodic tensor, and q_in = q_out the heat through the cell's face for
- * the gradient asked for. */
+/* A periodic axis has no plates: k_eff along it is K_aa of the gradient
+ * solve (the periodic tensor, or the mixed sample's with its walled faces
+ * insulated), and q_in = q_out the heat through the box's face normal to
+ * it for the gradient asked for.  k_bulk = k_eff: no plate, no edge layer. */
 static void
-periodic_rows(ctx *c, gh_frame *f, long frameno, const gh_tensor_result *tr,
-    const double d[6], int method)
+gradient_row(ctx *c, gh_frame *f, long frameno, int ax, const gh_tensor_result *tr,
+    const double box[6], int method)
 {
-	int ax;
+	gh_axis_result r;
 
-	for (ax = 0; ax < 3; ax++) {
-		gh_axis_result r;
-		if (!c->axes[ax])
-			continue;
-		memset(&r, 0, sizeof r);
-		r.k = tr->K[ax][ax];
-		r.L = d[2 * ax + 1] - d[2 * ax];
-		r.area = (d[2 * ((ax + 1) % 3) + 1] - d[2 * ((ax + 1) % 3)]) *
-		    (d[2 * ((ax + 2) % 3) + 1] - d[2 * ((ax + 2) % 3)]);
-		r.qin = r.qout = heat_from_k(r.k, c->co.gradient, r.area);
-		r.nremoved = tr->nremoved;
-		r.residual = tr->residual;
-		r.seconds = tr->seconds;
-		r.status = tr->status;
-		print_row(c, frameno, timestep(f), ax, &r, method);
+	memset(&r, 0, sizeof r);
+	r.k = r.kbulk = tr->K[ax][ax];
+	r.L = box[2 * ax + 1] - box[2 * ax];
+	r.area = (box[2 * ((ax + 1) % 3) + 1] - box[2 * ((ax + 1) % 3)]) *
+	    (box[2 * ((ax + 2) % 3) + 1] - box[2 * ((ax + 2) % 3)]);
+	r.qin = r.qout = heat_from_k(r.k, c->co.gradient, r.area);
+	r.nremoved = tr->nremoved;
+	r.residual = tr->residual;
+	r.seconds = tr->seconds;
+	r.status = tr->status;
+	if (!isfinite(r.qin))
+		eprintf("frame %ld: axis %c: q_in = k %g x gradient %g x area %g is not "
+		    "finite", frameno, 'x' + ax, r.k, c->co.gradient, r.area);
+	print_row(c, frameno, timestep(f), source(f), ax, &r, method);
+}
+
+static const char *
+axes_name(int mask, char buf[4])
+{
+	int a, n = 0;
+
+	for (a = 0; a < 3; a++)
+		if (mask >> a & 1)
+			buf[n++] = 'x' + a;
+	buf[n] = 0;
+	return n ? buf : "none";
+}
+
+/* a method that does not fit the frame's edges is refused */
+static int
+frame_mask(const ctx *c, const gh_frame *f, long frameno)
+{
+	int pm = gh_frame_periodic(f);
+	char b1[4], b2[4];
+
+	if (c->periodic < 0 || c->periodic == pm)
+		return pm;
+	if (c->periodic == 0)
+		eprintf("frame %ld: the edges wrap across the periodic faces (periodic "
+		    "axes %s): --walls and --periodic none need a walled frame (search "
+		    "the edges with gh-neighbors --periodic none)", frameno, axes_name(pm, b1));
+	eprintf("frame %ld: --periodic %s needs edges searched periodic along exactly "
+	    "those axes (this frame: %s)", frameno, axes_name(c->periodic, b1),
+	    axes_name(pm, b2));
+}
+
+/* ---- warm starts (--warm) ------------------------------------------------ */
+static int
+cmp_idtheta(const void *a, const void *b)
+{
+	double x = ((const idtheta *)a)->id, y = ((const idtheta *)b)->id;
+
+	return (x > y) - (x < y);
+}
+
+/* the previous frame's theta mapped onto this frame's particles by id,
+ * NaN for a particle it did not have; NULL when there is nothing to map */
+static double *
+warm_guess(const ctx *c, int ax, const double *id, size_t np)
+{
+	double *g;
+	size_t i;
+
+	if (!c->warm || !id || !c->prev[ax])
+		return NULL;
+	g = emalloc(np * sizeof *g);
+	for (i = 0; i < np; i++) {
+		idtheta key = { id[i], 0 }, *hit = bsearch(&key, c->prev[ax], c->nprev[ax],
+		    sizeof key, cmp_idtheta);
+		g[i] = hit ? hit->theta : NAN;
 	}
+	return g;
+}
+
+static void
+warm_keep(ctx *c, int ax, const double *id, const double *theta, size_t np)
+{
+	size_t i;
+
+	free(c->prev[ax]);
+	c->prev[ax] = NULL;
+	if (!c->warm || !id)
+		return;
+	c->prev[ax] = emalloc(np * sizeof *c->prev[ax]);
+	for (i = 0; i < np; i++) {
+		c->prev[ax][i].id = id[i];
+		c->prev[ax][i].theta = theta[i];
+	}
+	qsort(c->prev[ax], np, sizeof *c->prev[ax], cmp_idtheta);
+	c->nprev[ax] = np;
+}
+
+/* the ordering of the previous frame serves this one while the particles
+ * are the same, in the same order, and at most a tenth of the edges
+ * changed (edges sorted by (i, j), as gh-neighbors writes them) */
+static int
+same_pattern(const ctx *c, const gh_net *N, const double *id)
+{
+	size_t a = 0, b = 0, diff = 0;
+
+	if (!c->pperm || !id || N->np != c->pnp || memcmp(id, c->pid, N->np * sizeof *id))
+		return 0;
+	while (a < N->ne && b < c->pne) {
+		long ka = (long)N->i[a] * (long)N->np + N->j[a],
+		    kb = (long)c->pi[b] * (long)N->np + c->pj[b];
+		if (a && ka < (long)N->i[a - 1] * (long)N->np + N->j[a - 1])
+			return 0;           /* not sorted */
+		if (ka == kb) a++, b++;
+		else if (ka < kb) a++, diff++;
+		else b++, diff++;
+	}
+	diff += (N->ne - a) + (c->pne - b);
+	return diff * 10 <= N->ne;
+}
+
+static void
+order_keep(ctx *c, const gh_net *N, const double *id, int32_t *perm)
+{
+	if (c->pperm == perm)
+		return;
+	free(c->pid); free(c->pi); free(c->pj); free(c->pperm);
+	c->pid = NULL; c->pi = c->pj = c->pperm = NULL;
+	if (!c->warm || !id || !perm)
+		return;
+	c->pnp = N->np;
+	c->pne = N->ne;
+	c->pid = emalloc(N->np * sizeof *c->pid);
+	memcpy(c->pid, id, N->np * sizeof *c->pid);
+	c->pi = emalloc((N->ne ? N->ne : 1) * sizeof *c->pi);
+	c->pj = emalloc((N->ne ? N->ne : 1) * sizeof *c->pj);
+	memcpy(c->pi, N->i, N->ne * sizeof *c->pi);
+	memcpy(c->pj, N->j, N->ne * sizeof *c->pj);
+	c->pperm = perm;
+}
+
+/* the particles' ids as doubles, or NULL without an id column */
+static double *
+frame_ids(gh_table *pt)
+{
+	gh_col *col = gh_col_get(pt, "id");
+	double *id;
+	size_t i;
+
+	if (!col)
+		return NULL;
+	id = emalloc((pt->nrows ? pt->nrows : 1) * sizeof *id);
+	for (i = 0; i < pt->nrows; i++)
+		id[i] = gh_col_value(col, i);
+	return id;
 }
 
 static int
@@ -138,52 +318,82 @@ process(gh_frame *f, long frameno, void *arg)
 	gh_conduct_opts co = c->co;     /* this frame's: the solver chosen for it */
 	gh_table *pt, *et;
 	gh_net N;
-	double box[6];
+	double box[6], V, *id = NULL;
 	size_t k;
-	int ax, pmask;
+	int ax, pmask, nwall = 0;
 	signed char *role;
 	int32_t *perm = NULL;
+	gh_tensor_result tr;
+	char b1[4], b2[4];
 
-	view(f, frameno, NET_R, &N);
+	pmask = frame_mask(c, f, frameno);
+	view(f, frameno, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N);
 	spd_choose(&co.solve, N.np, c->tol_given);
-	sample_box(&co.plates, N.np, N.xyz, N.r, box);
-	pmask = c->periodic >= 0 ? c->periodic : gh_frame_periodic(f);
-	if (c->tensor || pmask) {
-		gh_tensor_result tr;
-		double cell[6];     /* a periodic cell is the domain, else the box */
-		if (pmask && pmask != 7)
-			eprintf("frame %ld: partially periodic samples are not supported "
-			    "(periodic axes %s%s%s)", frameno, pmask & 1 ? "x" : "",
-			    pmask & 2 ? "y" : "", pmask & 4 ? "z" : "");
-		gh_net_free(&N);
-		view(f, frameno, NET_R | NET_GEOM | NET_NORMAL, &N);
-		if (pmask != 7 || gh_meta_domain(f, cell) <= 0)
-			memcpy(cell, box, sizeof cell);
-		if (gh_conduct_tensor(&N, pmask, &co.plates, box, (cell[1] - cell[0]) *
-		    (cell[3] - cell[2]) * (cell[5] - cell[4]), &co.solve, &tr))
-			eprintf("frame %ld: %s", frameno, gh_error());
+	if (gh_sample_cell(f, pmask, &co.plates, &N, box))
+		eprintf("frame %ld: %s", frameno, gh_error());
+	V = (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4]);
+	if (!(isfinite(V) && V > 0))
+		eprintf("frame %ld: the sample box has volume %g m3: not a finite positive "
+		    "size", frameno, V);
+	if (c->tensor) {
+		if (pmask == 0 || pmask == 7) {
+			if (gh_conduct_tensor(&N, pmask, &co.plates, box, V, &co.solve, &tr))
+				eprintf("frame %ld: %s", frameno, gh_error());
+		} else {
+			if (gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+				eprintf("frame %ld: %s", frameno, gh_error());
+			weprintf("frame %ld: --tensor on a sample periodic along %s only: the "
+			    "block k_ab, a and b in %s, by the macroscopic gradient with the walled "
+			    "faces insulated; the entries with a walled axis (%s) are not defined "
+			    "by it and are printed as 0 (k along a walled axis: gh-solve -%c, "
+			    "between plates)", frameno, axes_name(pmask, b1), b1,
+			    axes_name(7 & ~pmask, b2), b2[0]);
+		}
 		if (tr.status == AXIS_MAXIT)
 			weprintf("frame %ld: tensor: CG stopped at --maxit, residual %.3g "
-			    "above --tol %.3g", frameno, tr.residual, co.solve.tol);
-		if (c->tensor)
-			print_tensor(c, frameno, timestep(f), &tr, co.solve.method);
-		else
-			periodic_rows(c, f, frameno, &tr, cell, co.solve.method);
+			    "above --tol %.3g: K not converged", frameno, tr.residual,
+			    co.solve.tol);
+		print_tensor(c, frameno, timestep(f), source(f), &tr, co.solve.method);
 		gh_net_free(&N);
 		return 0;
 	}
+	/* the periodic axes asked for: one gradient solve for them all */
+	if (pmask & (c->axes[0] | c->axes[1] << 1 | c->axes[2] << 2)) {
+		if (pmask == 7 ? gh_conduct_tensor(&N, 7, &co.plates, box, V, &co.solve, &tr) :
+		    gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+			eprintf("frame %ld: %s", frameno, gh_error());
+		if (tr.status == AXIS_MAXIT)
+			weprintf("frame %ld: periodic axes: CG stopped at --maxit, residual "
+			    "%.3g above --tol %.3g: k_eff not converged", frameno, tr.residual,
+			    co.solve.tol);
+	}
+	for (ax = 0; ax < 3; ax++)
+		nwall += c->axes[ax] && !(pmask >> ax & 1);
 	role = emalloc(N.np);
-	if (co.solve.method == SOLVE_CHOLMOD && c->axes[0] + c->axes[1] + c->axes[2] > 1 &&
-	    !(perm = gh_network_order(&N, &co.solve)))
-		eprintf("frame %ld: %s", frameno, gh_error());
 	pt = need_table(f, frameno, GH_PARTICLES);
 	et = need_table(f, frameno, GH_EDGES);
+	if (c->warm)
+		id = frame_ids(pt);
+	if (co.solve.method == SOLVE_CHOLMOD && (nwall > 1 || (c->warm && nwall))) {
+		if (c->warm && same_pattern(c, &N, id)) {
+			perm = c->pperm;
+			c->reused++;
+		} else {
+			if (!(perm = gh_network_order(&N, &co.solve)))
+				eprintf("frame %ld: %s", frameno, gh_error());
+			c->ordered++;
+		}
+	}
 	for (ax = 0; ax < 3; ax++) {
 		gh_axis_result res;
-		double *T = NULL, *q = NULL;
+		double *T = NULL, *q = NULL, *guess = NULL, *theta = NULL;
 		char name[16];
 		if (!c->axes[ax])
 			continue;
+		if (pmask >> ax & 1) {
+			gradient_row(c, f, frameno, ax, &tr, box, co.solve.method);
+			continue;
+		}
 		if (c->temps) {
 			snprintf(name, sizeof name, "T_%c", 'x' + ax);
 			T = add_col(pt, name, GH_F64);
@@ -192,9 +402,20 @@ process(gh_frame *f, long frameno, void *arg)
 		} else {
 			T = emalloc(N.np * sizeof *T);
 		}
+		if (c->warm && id) {
+			if (co.solve.method == SOLVE_CG)
+				guess = warm_guess(c, ax, id, N.np);
+			theta = emalloc(N.np * sizeof *theta);
+		}
+		co.guess = guess;
+		co.theta = theta;
 		if (gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		warn_status(frameno, ax, &res, &co.solve);
+		if (theta)
+			warm_keep(c, ax, id, theta, N.np);
+		free(guess);
+		free(theta);
 		if (c->temps) {
 			int32_t *rc;
 			snprintf(name, sizeof name, "role_%c", 'x' + ax);
@@ -206,10 +427,14 @@ process(gh_frame *f, long frameno, void *arg)
 		} else {
 			free(T);
 		}
-		print_row(c, frameno, timestep(f), ax, &res, co.solve.method);
+		print_row(c, frameno, timestep(f), source(f), ax, &res, co.solve.method);
 	}
+	if (c->warm)
+		order_keep(c, &N, id, perm);
+	else
+		free(perm);
+	free(id);
 	free(role);
-	free(perm);
 	gh_net_free(&N);
 	if (c->temps)
 		gh_history_add(f, "temps");
@@ -260,7 +485,11 @@ main(int argc, char **argv)
 			else if (!strcmp(a.arg, "auto")) c.co.solve.ordering = 2;
 			else usage_error("--ordering: amd, metis or auto");
 			break;
-		case O_MEM: c.co.solve.mem_limit = opt_double(&a); break;
+		case O_MEM:
+			if (!((c.co.solve.mem_limit = opt_double(&a)) > 0))
+				usage_error("--mem-limit: a positive number of bytes, not '%s'", a.arg);
+			break;
+		case O_WARM: c.warm = 1; break;
 		case O_TEMPS: c.temps = 1; break;
 		case O_TENSOR: c.tensor = 1; break;
 		case O_PERIODIC:
@@ -275,14 +504,19 @@ main(int argc, char **argv)
 		usage_error("give an axis (-x, -y, -z or -a) or --tensor");
 	if (c.tensor && (any || c.temps))
 		usage_error("--tensor goes without axes and --temps");
-	if (!(c.co.solve.tol > 0))
-		usage_error("--tol must be positive");
+	if (!(c.co.solve.tol > 0 && c.co.solve.tol < 1))
+		usage_error("--tol: a relative residual in (0, 1)");
 	if (c.co.have_tout ? !(c.co.tout < c.co.tin) : !(c.co.gradient > 0))
 		usage_error("need T_out < T_in (a positive gradient)");
 	if (c.temps)
 		refuse_tty_stdout();
 	c.out = report_open(ofile, c.temps);
 	filter(process, &c, c.temps, c.out);
+	if (getenv("GH_DEBUG") && c.warm)
+		weprintf("--warm: %ld orderings computed, %ld reused", c.ordered, c.reused);
+	for (o = 0; o < 3; o++)
+		free(c.prev[o]);
+	order_keep(&c, NULL, NULL, NULL);
 	report_close(c.out, ofile);
 	close_stdout();
 	return 0;
