@@ -25,5 +25,7 @@ nice -n 10 $py bench/transient/cg.py "$w/net.tsv" > "$R/cg.tsv"
 # the C tool against the exact solutions, once it exists
 if [ -x "$B/gh-transient" ]; then
 	nice -n 10 $py bench/transient/tool_bench.py 5 > "$R/tool.tsv"
+	nice -n 10 sh bench/transient/solver.sh "$B" 3 > "$R/solver.tsv"
+	if command -v gnuplot > /dev/null 2>&1; then gnuplot -c bench/transient/tool_plot.gp; fi
 fi
 echo "bench/transient: results in $R"
