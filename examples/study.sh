@@ -19,6 +19,7 @@ D50=0.00065 RHO=2600
 printf 'experiment\tstage\ttimestep\tporosity\te_xx\te_yy\te_zz\tsx\tsy\tsz\tp_mean\tk_x\tk_y\tk_z\tR_x\tR_y\tR_z\tR_all_x\tR_all_y\tR_all_z\tz_mech\tanisotropy\tRn_x\tRn_y\tRn_z\tRn_all_x\tRn_all_y\tRn_all_z\ttime\tn_particles\n' > "$S"
 : > "$O/bounds.tsv"
 : > "$O/orient.tsv"
+printf 'experiment\tstage\taxis\tR\tn_paths\tmean_hops\tr_per_resistor\n' > "$O/paths.tsv"
 
 # awk prologue: columns by header name, per file.  col("name") is the value
 # of that column on the current line; a missing column is an error.
@@ -75,6 +76,9 @@ for walls in "$O"/walls/*_walls.tsv; do
 			(sx+sy+sz)/3, k["x"], k["y"], k["z"], R["x"], R["y"], R["z"], Ra["x"], Ra["y"], Ra["z"], zm, an,
 			R["x"]*ly*lz/lx, R["y"]*lx*lz/ly, R["z"]*lx*ly/lz, Ra["x"]*ly*lz/lx, Ra["y"]*lx*lz/ly, Ra["z"]*lx*ly/lz, time, np }' \
 			"$O/k.tsv" "$O/R.tsv" "$O/Ra.tsv" "$O/st.sample.tsv" "$O/st.coord.tsv" "$O/st.fabric.tsv" >> "$S"
+		# the directed paths: R = (mean hops x mean resistor resistance) / paths
+		awk -F'\t' -v e="$exp" -v st="$stage" "$HDR"'{ h = col("mean_hops"); np = col("n_resistors")
+			printf "%s\t%s\t%s\t%.6g\t%d\t%.4f\t%.6g\n", e, st, col("axis"), col("R"), np, h, (h > 0) ? col("R") * np / h : 0 }' "$O/R.tsv" >> "$O/paths.tsv"
 		awk -F'\t' -v e="$exp" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$O/st.bounds.tsv" >> "$O/bounds.tsv"
 		awk -F'\t' -v e="$exp" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$O/st.orient.tsv" >> "$O/orient.tsv"
 	done < "$O/rows.txt"
