@@ -95,7 +95,6 @@ process(gh_frame *f, long frameno, void *arg)
 	double box[6], dm[6], period, *wrapped[3] = { NULL, NULL, NULL }, *own[3];
 	gh_paths P[3] = { { 0 } };
 	signed char *role;
-	const char *src = gh_meta_get(f, "source");
 	int ax, pmask = gh_frame_periodic(f);
 
 	view(f, frameno, NET_R | NET_GEOM | NET_NORMAL, &N);
@@ -129,9 +128,9 @@ process(gh_frame *f, long frameno, void *arg)
 			fprintf(c->out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
 			    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\tsource\n");
 		fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%zu\t%zu\t%zu\t%zu\t%.17g\t%.6f\t%s\t%s\n",
-		    frameno, timestep(f), 'x' + ax, res.R, res.nres, res.nin, res.nout,
+		    frame_index(f, frameno), timestep(f), 'x' + ax, res.R, res.nres, res.nin, res.nout,
 		    res.nunreached, res.mean_hops, res.seconds,
-		    c->mode == R_ALL ? "all" : "paired", src && *src ? src : "-");
+		    c->mode == R_ALL ? "all" : "paired", frame_source(f));
 	}
 	free(role);
 	for (ax = 0; ax < 3; ax++) {

@@ -56,15 +56,6 @@ typedef struct {
 	long reused, ordered;   /* orderings reused and computed (GH_DEBUG) */
 } ctx;
 
-/* the file a frame came from, for rows that identify themselves */
-static const char *
-source(const gh_frame *f)
-{
-	const char *s = gh_meta_get(f, "source");
-
-	return s && *s ? s : "-";
-}
-
 static const char *
 status_name(int st)
 {
@@ -173,7 +164,7 @@ gradient_row(ctx *c, gh_frame *f, long frameno, int ax, const gh_tensor_result *
 	if (!isfinite(r.qin))
 		eprintf("frame %ld: axis %c: q_in = k %g x gradient %g x area %g is not "
 		    "finite", frameno, 'x' + ax, r.k, c->co.gradient, r.area);
-	print_row(c, frameno, timestep(f), source(f), ax, &r, method);
+	print_row(c, frame_index(f, frameno), timestep(f), frame_source(f), ax, &r, method);
 }
 
 static const char *
@@ -353,7 +344,8 @@ process(gh_frame *f, long frameno, void *arg)
 			weprintf("frame %ld: tensor: CG stopped at --maxit, residual %.3g "
 			    "above --tol %.3g: K not converged", frameno, tr.residual,
 			    co.solve.tol);
-		print_tensor(c, frameno, timestep(f), source(f), &tr, co.solve.method);
+		print_tensor(c, frame_index(f, frameno), timestep(f), frame_source(f), &tr,
+		    co.solve.method);
 		gh_net_free(&N);
 		return 0;
 	}
@@ -427,7 +419,7 @@ process(gh_frame *f, long frameno, void *arg)
 		} else {
 			free(T);
 		}
-		print_row(c, frameno, timestep(f), source(f), ax, &res, co.solve.method);
+		print_row(c, frame_index(f, frameno), timestep(f), frame_source(f), ax, &res, co.solve.method);
 	}
 	if (c->warm)
 		order_keep(c, &N, id, perm);
