@@ -13,7 +13,6 @@
  * particle's initial temperature, so that their digits are the change's.
  */
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 

@@ -14,7 +14,7 @@
 static const char usage[] =
     "--times LIST [--t0 T] --hold 'AXIS<VALUE:T'|'AXIS>VALUE:T' ...\n"
     "       [--scheme bdf2|cn|be] [--dt STEP | --tol TOL] [--solver auto|cholmod|cg]\n"
-    "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-o FILE]\n"
+    "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-H] [-o FILE]\n"
     "       --times LIST -x|-y|-z [--boundary touch:SKIN|layer:DEPTH] [--box ...]\n"
     "       [--tin T] [--tout T | --gradient G] [--t0 T] [...]";
 
