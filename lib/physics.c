@@ -5,6 +5,7 @@
  * Every formula the tools print is here, and only here. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,6 +61,17 @@ scene_default(gh_scene *s)
 	s->rc_model = RC_GEOMETRIC;
 	s->accommodation = -1;
 	s->tol = 0.01;
+	s->network = NETWORK_PAPER;
+	s->rho = 2500;
+	s->cp = 800;
+}
+
+static const char *const network_names[] = { "paper", "liggghts" };
+
+const char *
+network_name(int network)
+{
+	return network == NETWORK_LIGGGHTS ? network_names[1] : network_names[0];
 }
 
 static const char *effect_names[] = { "gas", "rarefaction", "radiation" };
@@ -102,12 +114,115 @@ num(const char *val, double *out, double min, char *err, size_t errlen, const ch
 	return 1;
 }
 
+/* a number in (lo, hi] (open_lo) or [lo, hi] */
+static int
+num_in(const char *val, double *out, double lo, int open_lo, double hi, char *err,
+    size_t errlen, const char *key)
+{
+	double v;
+
+	if (!parse_double(val, &v) || (open_lo ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
+		snprintf(err, errlen, "%s: expected a number in %c%g, %g], got '%s'", key,
+		    open_lo ? '(' : '[', lo, hi, val);
+		return 0;
+	}
+	*out = v;
+	return 1;
+}
+
+/* a number > 0 */
+static int
+positive(const char *val, double *out, char *err, size_t errlen, const char *key)
+{
+	double v;
+
+	if (!parse_double(val, &v) || !(v > 0)) {
+		snprintf(err, errlen, "%s: expected a number > 0, got '%s'", key, val);
+		return 0;
+	}
+	*out = v;
+	return 1;
+}
+
+/* the material entry of a type, created (kept sorted by type) when asked */
+static gh_material *
+material(gh_material *mat, int *nmat, int32_t type, int create)
+{
+	int k, m;
+
+	for (k = 0; k < *nmat && mat[k].type < type; k++)
+		;
+	if (k < *nmat && mat[k].type == type)
+		return &mat[k];
+	if (!create || *nmat >= GH_MAX_TYPES)
+		return NULL;
+	for (m = *nmat; m > k; m--)
+		mat[m] = mat[m - 1];
+	memset(&mat[k], 0, sizeof mat[k]);
+	mat[k].type = type;
+	(*nmat)++;
+	return &mat[k];
+}
+
+/* "solid.k.TYPE", "solid.rho.TYPE", "solid.cp.TYPE": 1 set, 0 error, -1
+ * not such a key */
+static int
+scene_set_type(gh_scene *s, const char *key, const char *val, char *err, size_t n)
+{
+	static const char *const base[] = { "solid.k.", "solid.rho.", "solid.cp." };
+	const char *t = NULL;
+	gh_material *m;
+	long type;
+	double v;
+	int q;
+
+	for (q = 0; q < 3; q++)
+		if (!strncmp(key, base[q], strlen(base[q]))) {
+			t = key + strlen(base[q]);
+			break;
+		}
+	if (!t)
+		return -1;
+	if (!parse_long(t, &type) || type < INT32_MIN || type > INT32_MAX) {
+		snprintf(err, n, "%s: the type after '%s' must be an integer (the dump's "
+		    "type column), got '%s'", key, base[q], t);
+		return 0;
+	}
+	if (!positive(val, &v, err, n, key))
+		return 0;
+	if (!(m = material(s->mat, &s->nmat, (int32_t)type, 1))) {
+		snprintf(err, n, "%s: at most %d particle types in a scene", key, GH_MAX_TYPES);
+		return 0;
+	}
+	if (q == 0) m->k = v;
+	else if (q == 1) m->rho = v;
+	else m->cp = v;
+	return 1;
+}
+
 /* Set one key; 1 ok, 0 with a message in err. */
 int
 scene_set(gh_scene *s, const char *key, const char *val, char *err, size_t n)
 {
+	int t;
+
 	if (!strcmp(key, "solid.k"))
 		return num(val, &s->ks, 1e-300, err, n, key);
+	if (!strcmp(key, "solid.rho"))
+		return positive(val, &s->rho, err, n, key);
+	if (!strcmp(key, "solid.cp"))
+		return positive(val, &s->cp, err, n, key);
+	if ((t = scene_set_type(s, key, val, err, n)) >= 0)
+		return t;
+	if (!strcmp(key, "network")) {
+		if (!strcmp(val, "paper")) s->network = NETWORK_PAPER;
+		else if (!strcmp(val, "liggghts")) s->network = NETWORK_LIGGGHTS;
+		else {
+			snprintf(err, n, "network: paper or liggghts, not '%s'", val);
+			return 0;
+		}
+		return 1;
+	}
 	if (!strcmp(key, "gas")) {
 		if (!gas_find(val)) {
 			snprintf(err, n, "gas: unknown gas '%s' (air, helium, nitrogen, "
@@ -128,10 +243,9 @@ scene_set(gh_scene *s, const char *key, const char *val, char *err, size_t n)
 	if (!strcmp(key, "temperature"))
 		return num(val, &s->temperature, 1e-300, err, n, key);
 	if (!strcmp(key, "emissivity"))
-		return num(val, &s->emissivity, 0, err, n, key) &&
-		    (s->emissivity <= 1 || (snprintf(err, n, "%s: at most 1", key), 0));
+		return num_in(val, &s->emissivity, 0, 0, 1, err, n, key);
 	if (!strcmp(key, "chi"))
-		return num(val, &s->chi, 1e-300, err, n, key);
+		return num_in(val, &s->chi, 0, 1, 1, err, n, key);
 	if (!strcmp(key, "cutoff"))
 		return num(val, &s->cutoff, 0, err, n, key);
 	if (!strcmp(key, "young.sim"))
@@ -175,33 +289,45 @@ scene_file(const char *path, int (*fn)(void *, const char *, const char *, char 
     size_t), void *arg)
 {
 	FILE *fp = fopen(path, "r");
-	char line[1024], err[256], *eq, *h;
+	char *line = NULL, err[256], *eq, *h, *l;
+	size_t cap = 0;
+	ssize_t len;
 	long ln = 0;
+	int rc = 0;
 
 	if (!fp)
 		return gh_fail("%s: cannot open: %s", path, strerror(errno));
-	while (fgets(line, sizeof line, fp)) {
+	for (;;) {                 /* lines of any length */
+		errno = 0;
+		if ((len = getline(&line, &cap, fp)) == -1) {
+			if (errno == ENOMEM)
+				rc = gh_fail("%s:%ld: out of memory for the line", path, ln + 1);
+			break;
+		}
 		ln++;
+		if (strlen(line) != (size_t)len) {
+			rc = gh_fail("%s:%ld: a NUL byte in the line", path, ln);
+			break;
+		}
 		if ((h = strchr(line, '#')))
 			*h = 0;
-		if (!*trim(line))
+		if (!*(l = trim(line)))
 			continue;
-		if (!(eq = strchr(line, '='))) {
-			fclose(fp);
-			return gh_fail("%s:%ld: expected 'key = value'", path, ln);
+		if (!(eq = strchr(l, '='))) {
+			rc = gh_fail("%s:%ld: expected 'key = value'", path, ln);
+			break;
 		}
 		*eq = 0;
-		if (!fn(arg, trim(line), trim(eq + 1), err, sizeof err)) {
-			fclose(fp);
-			return gh_fail("%s:%ld: %s", path, ln, err);
+		if (!fn(arg, trim(l), trim(eq + 1), err, sizeof err)) {
+			rc = gh_fail("%s:%ld: %s", path, ln, err);
+			break;
 		}
 	}
-	if (ferror(fp)) {
-		fclose(fp);
-		return gh_fail("%s: read error", path);
-	}
+	if (!rc && ferror(fp))
+		rc = gh_fail("%s: read error", path);
+	free(line);
 	fclose(fp);
-	return 0;
+	return rc;
 }
 
 static int
@@ -236,6 +362,43 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 	eff = (eff | (s->force_on & EFF_GAS)) & ~(s->force_off & EFF_GAS);
 	if ((eff & EFF_GAS) && !(kf > 0))
 		return gh_fail("scene: effect gas forced on, but the gas conductivity is 0");
+	p->network = s->network;
+	p->kf_gas = kf;
+	p->rho = s->rho;
+	p->cp = s->cp;
+	p->nmat = s->nmat;
+	memcpy(p->mat, s->mat, sizeof p->mat);
+	if (s->network == NETWORK_LIGGGHTS) {
+		/* LIGGGHTS' conductance: its own contact area, no gas, nothing
+		 * across a gap (gh-physics(7), the LIGGGHTS model) */
+		if (s->force_on)
+			return gh_fail("scene: network=liggghts has contact conduction only: "
+			    "effects=+%s does not apply", effect_names[s->force_on & EFF_GAS ? 0 :
+			    s->force_on & EFF_RAREFACTION ? 1 : 2]);
+		if (s->rc_model != RC_GEOMETRIC || s->young_sim > 0 || s->young_real > 0)
+			return gh_fail("scene: network=liggghts takes LIGGGHTS' contact area "
+			    "(contact_area overlap): contact.radius=hertz, young.sim and "
+			    "young.real do not apply");
+		p->ks = s->ks;
+		p->chi = s->chi;
+		p->rc_model = RC_GEOMETRIC;
+		p->rc_scale = 1;
+		return 0;
+	}
+	if (eff & EFF_GAS) {       /* the models' range: k_s > k_f */
+		int k;
+		if (!(s->ks > kf))
+			return gh_fail("scene: solid.k = %g is not above the gas conductivity "
+			    "k_f = %g W/(m K): the contact and gap models need k_s > k_f "
+			    "(gh-physics(7)); use gas=vacuum or effects=-gas to leave the gas out",
+			    s->ks, kf);
+		for (k = 0; k < s->nmat; k++)
+			if (s->mat[k].k > 0 && !(s->mat[k].k > kf))
+				return gh_fail("scene: solid.k.%ld = %g is not above the gas "
+				    "conductivity k_f = %g W/(m K): the contact and gap models "
+				    "need k_s > k_f (gh-physics(7))", (long)s->mat[k].type,
+				    s->mat[k].k, kf);
+	}
 	p->ks = s->ks;
 	p->kf = eff & EFF_GAS ? kf : 0;
 	p->chi = s->chi;
@@ -328,6 +491,23 @@ scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
 		else snprintf(v, n, "(gas table)");
 	}
 	else if (!strcmp(key, "effects.tol")) snprintf(v, n, "%.17g", s->tol);
+	else if (!strcmp(key, "network")) snprintf(v, n, "%s", network_name(s->network));
+	else if (!strcmp(key, "solid.rho")) snprintf(v, n, "%.17g", s->rho);
+	else if (!strcmp(key, "solid.cp")) snprintf(v, n, "%.17g", s->cp);
+	else if (!strncmp(key, "solid.", 6) && strchr(key + 6, '.')) {
+		/* solid.k.TYPE and the like: "(solid.k)" when not given */
+		const char *t = strchr(key + 6, '.');
+		gh_material *m = NULL;
+		gh_scene c = *s;
+		long type;
+		double x = 0;
+		if (parse_long(t + 1, &type) && type >= INT32_MIN && type <= INT32_MAX)
+			m = material(c.mat, &c.nmat, (int32_t)type, 0);
+		if (m)
+			x = key[6] == 'k' ? m->k : key[6] == 'r' ? m->rho : m->cp;
+		if (x > 0) snprintf(v, n, "%.17g", x);
+		else snprintf(v, n, "(%.*s)", (int)(t - key), key);
+	}
 	else if (!strcmp(key, "effects")) {
 		size_t k, m = 0;
 		v[0] = 0;
@@ -345,13 +525,14 @@ scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
 void
 gh_meta_set_scene(gh_frame *f, const gh_scene *s, const gh_physics *p)
 {
-	char buf[2048], v[256];
+	char buf[2048 + GH_MAX_TYPES * 3 * 48], v[256];
 	size_t k, m = 0;
 	gh_scene d;
 
 	scene_default(&d);
 	for (k = 0; k < sizeof base_keys / sizeof *base_keys; k++) {
-		scene_value(s, p->kf, base_keys[k], v, sizeof v);
+		scene_value(s, p->network == NETWORK_LIGGGHTS ? p->kf_gas : p->kf,
+		    base_keys[k], v, sizeof v);
 		m += snprintf(buf + m, sizeof buf - m, "%s%s=%s", k ? " " : "",
 		    base_keys[k], v);
 	}
@@ -365,7 +546,24 @@ gh_meta_set_scene(gh_frame *f, const gh_scene *s, const gh_physics *p)
 	}
 	if (s->tol != d.tol) {
 		scene_value(s, -1, "effects.tol", v, sizeof v);
-		snprintf(buf + m, sizeof buf - m, " effects.tol=%s", v);
+		m += snprintf(buf + m, sizeof buf - m, " effects.tol=%s", v);
+	}
+	/* the keys of several materials and of the transient, only when
+	 * given: a scene without them is recorded as it always was */
+	if (s->network != NETWORK_PAPER)
+		m += snprintf(buf + m, sizeof buf - m, " network=%s", network_name(s->network));
+	if (s->rho != d.rho)
+		m += snprintf(buf + m, sizeof buf - m, " solid.rho=%.17g", s->rho);
+	if (s->cp != d.cp)
+		m += snprintf(buf + m, sizeof buf - m, " solid.cp=%.17g", s->cp);
+	for (k = 0; k < (size_t)s->nmat; k++) {
+		const gh_material *t = &s->mat[k];
+		if (t->k > 0)
+			m += snprintf(buf + m, sizeof buf - m, " solid.k.%ld=%.17g", (long)t->type, t->k);
+		if (t->rho > 0)
+			m += snprintf(buf + m, sizeof buf - m, " solid.rho.%ld=%.17g", (long)t->type, t->rho);
+		if (t->cp > 0)
+			m += snprintf(buf + m, sizeof buf - m, " solid.cp.%ld=%.17g", (long)t->type, t->cp);
 	}
 	gh_meta_set(f, "scene", buf);
 }
@@ -599,8 +797,8 @@ g_near(double kf, double ks, double h, double chi, double rij)
 /* R_m of an edge: h the gap (< 0 contact), rc the contact radius.  Gas
  * (reduced by rarefaction) and radiation are conductances in parallel;
  * INFINITY when nothing crosses a gap. */
-double
-resist_middle(const gh_physics *p, double h, double rc, double rij)
+static double
+resist_middle_k(const gh_physics *p, double ks, double h, double rc, double rij)
 {
 	double g = 0, kf = p->kf;
 
@@ -609,12 +807,150 @@ resist_middle(const gh_physics *p, double h, double rc, double rij)
 		kf /= 1 + 2 * p->M * p->mfp / delta;
 	}
 	if (h < 0)
-		g = kf > 0 ? g_contact(kf, p->ks, rc, rij) : 2 * p->ks * rc;
+		g = kf > 0 ? g_contact(kf, ks, rc, rij) : 2 * ks * rc;
 	else if (kf > 0)
-		g = g_near(kf, p->ks, h, p->chi, rij);
+		g = g_near(kf, ks, h, p->chi, rij);
 	if (p->hrad > 0)
 		g += p->hrad * M_PI * p->chi * p->chi * rij * rij;
 	return g > 0 ? 1 / g : INFINITY;
+}
+
+double
+resist_middle(const gh_physics *p, double h, double rc, double rij)
+{
+	return resist_middle_k(p, p->ks, h, rc, rij);
+}
+
+/* ---- several materials (gh-physics(7)) -------------------------------- */
+static const gh_material *
+material_of(const gh_physics *p, int type)
+{
+	int lo = 0, hi = p->nmat - 1;
+
+	while (lo <= hi) {         /* sorted by type */
+		int mid = (lo + hi) / 2;
+		if (p->mat[mid].type == type)
+			return &p->mat[mid];
+		if (p->mat[mid].type < type) lo = mid + 1;
+		else hi = mid - 1;
+	}
+	return NULL;
+}
+
+double
+particle_k(const gh_physics *p, int type)
+{
+	const gh_material *m = material_of(p, type);
+
+	return m && m->k > 0 ? m->k : p->ks;
+}
+
+double
+particle_rho(const gh_physics *p, int type)
+{
+	const gh_material *m = material_of(p, type);
+
+	return m && m->rho > 0 ? m->rho : p->rho;
+}
+
+double
+particle_cp(const gh_physics *p, int type)
+{
+	const gh_material *m = material_of(p, type);
+
+	return m && m->cp > 0 ? m->cp : p->cp;
+}
+
+double
+particle_capacity(const gh_physics *p, int type, double r)
+{
+	return particle_rho(p, type) * particle_cp(p, type) * 4.0 / 3.0 * M_PI * (r * r * r);
+}
+
+double
+pair_k(double ki, double kj)
+{
+	return ki == kj ? ki : 2 * ki * kj / (ki + kj);
+}
+
+double
+scene_mean_ks(const gh_physics *p, size_t np, const int32_t *type, const double *r)
+{
+	double num = 0, den = 0, k0 = particle_k(p, type && np ? type[0] : 1);
+	int same = 1;
+	size_t i;
+
+	for (i = 0; i < np; i++) {
+		double k = type ? particle_k(p, type[i]) : k0, v = r[i] * r[i] * r[i];
+		same &= k == k0;
+		num += k * v;
+		den += v;
+	}
+	return same || !(den > 0) ? k0 : num / den;
+}
+
+int32_t *
+particle_types(gh_table *t)
+{
+	gh_col *c = gh_col_get(t, "type");
+	int32_t *type = emalloc((t->nrows ? t->nrows : 1) * sizeof *type);
+	size_t i;
+
+	for (i = 0; i < t->nrows; i++) {
+		double v = c ? gh_col_value(c, i) : 1;
+		if (!(v == floor(v) && v >= INT32_MIN && v <= INT32_MAX)) {
+			free(type);
+			gh_fail("particle %zu: type %g is not an integer", i, v);
+			return NULL;
+		}
+		type[i] = (int32_t)v;
+	}
+	return type;
+}
+
+/* LIGGGHTS 3.8.0 fix heat/gran/conduction, contact_area overlap
+ * (src/fix_heat_gran_conduction.cpp lines 442-488, gh-physics(7)): the
+ * contact area A = pi min(r_i, r_j)^2 when the centre distance is below
+ * the larger radius, else the intersection circle's, in LIGGGHTS' own
+ * expression; h = 4 k_i k_j / (k_i + k_j) sqrt(A) */
+static double
+liggghts_area(double d, double ri, double rj)
+{
+	double rmin = ri < rj ? ri : rj;
+
+	if (d < fmax(ri, rj))
+		return M_PI * rmin * rmin;
+	return -M_PI / 4.0 * ((d - ri - rj) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj)) /
+	    (d * d);
+}
+
+int
+edge_resistance(const gh_physics *p, double ki, double kj, double ri, double rj,
+    double d, double h, gh_edge_r *e)
+{
+	double rij = pair_rij(ri, rj), a, kij;
+
+	if (p->network == NETWORK_LIGGGHTS) {
+		double A, hc;
+		if (!(h < 0))      /* contacts only: d < r_i + r_j */
+			return 0;
+		A = liggghts_area(d, ri, rj);
+		hc = 4 * ki * kj / (ki + kj) * sqrt(A);
+		e->rc = sqrt(A / M_PI);
+		e->Rpi = e->Rpj = 0;
+		e->Rm = e->R = 1 / hc;
+		return 1;
+	}
+	if (h >= 0 && !scene_wants_near(p))
+		return 0;          /* nothing crosses the gap */
+	e->rc = contact_radius(p, d, h, ri, rj);
+	a = p->chi * rij;
+	e->Rpi = ri / (M_PI * ki * a * a);
+	e->Rpj = rj / (M_PI * kj * a * a);
+	kij = pair_k(ki, kj);
+	e->Rm = resist_middle_k(p, kij, h, e->rc, rij);
+	e->R = e->Rpi + e->Rm + e->Rpj;
+	return 1;
 }
 
 /* ---- bounds (gh-physics(7), bounds) ------------------------------------ */

@@ -14,6 +14,7 @@ gases = ["air", "helium", "nitrogen", "argon", "vacuum"]
 bad = []
 worst_balance = 0.0
 n_ok = 0
+n_refused = 0
 for case in range(100):
     n = rnd.randint(30, 250)
     rmin = 10 ** rnd.uniform(-5, -2)
@@ -33,6 +34,9 @@ for case in range(100):
     out, err = run(cmd, text, check=False)
     frames = ghtsv.read(out.decode().splitlines(True))
     rows = [l.rstrip("\n").split("\t") for l in open(kfile)][1:] if os.path.exists(kfile) else []
+    if not frames and "need k_s > k_f" in err and len(err.strip().splitlines()) == 1:
+        n_refused += 1     # solid.k below the gas: outside the models' range, refused
+        continue
     if len(rows) != 3 or not frames:
         bad.append((case, "no output", err[:200]))
         continue
@@ -64,4 +68,6 @@ for case in range(100):
         bad.append((case, "balance or maximum principle", rows))
 ok("100 random packings and scenes: finite, balanced to 1e-9, maximum principle "
    "(worst balance %.2g)" % worst_balance, not bad, bad[:3])
+ok("the scenes with solid.k below the gas (%d) refused, naming k_s > k_f" % n_refused,
+   n_ok + n_refused == 100 and n_refused < 20, (n_ok, n_refused))
 finish()

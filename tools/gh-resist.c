@@ -28,6 +28,7 @@ process(gh_frame *f, long frameno, void *arg)
 	double *rpi, *rm, *rpj, *R, *rce, rmean = 0;
 	size_t k, dropped = 0;
 	unsigned char *keep;
+	int32_t *type;
 	gh_scene s;
 	gh_physics p;
 	char eff[128];
@@ -38,6 +39,8 @@ process(gh_frame *f, long frameno, void *arg)
 		rmean += N.r[k] / N.np;
 	if (scene_resolve(&s, rmean, &p))
 		eprintf("frame %ld: %s", frameno, gh_error());
+	if (!(type = particle_types(need_table(f, frameno, GH_PARTICLES))))
+		eprintf("frame %ld: %s", frameno, gh_error());
 	et = need_table(f, frameno, GH_EDGES);
 	rce = add_col(et, "rc_eff", GH_F64);
 	rpi = add_col(et, "R_pi", GH_F64);
@@ -46,30 +49,55 @@ process(gh_frame *f, long frameno, void *arg)
 	R = add_col(et, "R", GH_F64);
 	keep = emalloc(N.ne ? N.ne : 1);
 	for (k = 0; k < N.ne; k++) {
-		double ri = N.r[N.i[k]], rj = N.r[N.j[k]], rij = pair_rij(ri, rj);
-		rce[k] = contact_radius(&p, N.d[k], N.h[k], ri, rj);
-		rpi[k] = resist_particle(&p, ri, rij);
-		rpj[k] = resist_particle(&p, rj, rij);
-		rm[k] = resist_middle(&p, N.h[k], rce[k], rij);
-		R[k] = rpi[k] + rm[k] + rpj[k];
-		keep[k] = isfinite(R[k]) && R[k] > 0;
-		dropped += !keep[k];
+		int32_t i = N.i[k], j = N.j[k];
+		gh_edge_r e;
+		keep[k] = (unsigned char)edge_resistance(&p, particle_k(&p, type[i]),
+		    particle_k(&p, type[j]), N.r[i], N.r[j], N.d[k], N.h[k], &e);
+		if (!keep[k]) {
+			/* a near-contact the scene carries nothing across
+			 * (vacuum, no radiation; network=liggghts): not an
+			 * edge of the network */
+			dropped++;
+			rce[k] = rpi[k] = rm[k] = rpj[k] = R[k] = 0;
+			continue;
+		}
+		if (!(isfinite(e.R) && e.R > 0))
+			eprintf("frame %ld: edge %zu (particles %ld and %ld, gap %.17g m): "
+			    "R = %g K/W (R_p %g + R_m %g + R_p %g) is not a finite positive "
+			    "resistance", frameno, k, (long)i, (long)j, N.h[k], e.R, e.Rpi,
+			    e.Rm, e.Rpj);
+		rce[k] = e.rc;
+		rpi[k] = e.Rpi;
+		rm[k] = e.Rm;
+		rpj[k] = e.Rpj;
+		R[k] = e.R;
 	}
-	/* near-contacts across which the scene carries no heat (vacuum, no
-	 * radiation) are not edges of the network */
 	if (dropped)
 		gh_table_keep_rows(et, keep);
 	free(keep);
+	free(type);
+	gh_net_free(&N);
 	gh_meta_set_scene(f, &s, &p);
 	gh_meta_set_effects(f, &s, &p);
 	effects_string(p.effects, eff, sizeof eff);
-	gh_meta_setf(f, "resist", "edges=%zu dropped=%zu", et->nrows, dropped);
+	if (p.network == NETWORK_PAPER)
+		gh_meta_setf(f, "resist", "edges=%zu dropped=%zu", et->nrows, dropped);
+	else
+		gh_meta_setf(f, "resist", "edges=%zu dropped=%zu network=%s (contacts only: "
+		    "near-contacts dropped)", et->nrows, dropped, network_name(p.network));
 	gh_history_add(f, "effects=%s", eff);
-	if (c->verbose)
-		fprintf(stderr, "%s: frame %ld: effects %s (k_f %.6g W/(m K); "
-		    "rarefaction criterion %.3g, radiation criterion %.3g, tol %.3g); "
-		    "%zu edges, %zu dropped\n", argv0, frameno, eff, p.kf,
-		    p.rare_ratio, p.rad_ratio, s.tol, et->nrows, dropped);
+	if (c->verbose) {
+		if (p.network == NETWORK_PAPER)
+			fprintf(stderr, "%s: frame %ld: effects %s (k_f %.6g W/(m K); "
+			    "rarefaction criterion %.3g, radiation criterion %.3g, tol %.3g); "
+			    "%zu edges, %zu dropped\n", argv0, frameno, eff, p.kf,
+			    p.rare_ratio, p.rad_ratio, s.tol, et->nrows, dropped);
+		else
+			fprintf(stderr, "%s: frame %ld: network %s: contacts only, h = 4 k_i "
+			    "k_j / (k_i + k_j) sqrt(A), no R_p, no gas; %zu edges, %zu "
+			    "near-contacts dropped\n", argv0, frameno, network_name(p.network),
+			    et->nrows, dropped);
+	}
 	return 0;
 }
 
