@@ -21,12 +21,22 @@ hash3(const int64_t k[3])
 	return (size_t)(h ^ (h >> 32));
 }
 
-/* the slot of key k: the one holding it, or the empty one where it goes */
+/* the slot of key k: the one holding it, or the empty one where it goes;
+ * SIZE_MAX for a key outside a dense grid */
 static size_t
 slot_of(const gh_cells *g, const int64_t k[3])
 {
-	size_t s = hash3(k) & (g->nslot - 1);
+	size_t s;
 
+	if (g->dense) {
+		int64_t d[3];
+		int a;
+		for (a = 0; a < 3; a++)
+			if ((d[a] = k[a] - g->kmin[a]) < 0 || d[a] >= g->ext[a])
+				return SIZE_MAX;
+		return (size_t)((d[2] * g->ext[1] + d[1]) * g->ext[0] + d[0]);
+	}
+	s = hash3(k) & (g->nslot - 1);
 	while (g->slot[s] && memcmp(g->key[g->slot[s] - 1], k, sizeof *g->key))
 		s = (s + 1) & (g->nslot - 1);
 	return s;
@@ -58,6 +68,7 @@ cells_build(gh_cells *g, size_t n, const size_t *member, double *const p[3],
     const double lo[3], const double len[3], const int periodic[3], double cell)
 {
 	size_t i, s, c, *pcell;
+	int64_t (*keys)[3], kmax[3] = { 0, 0, 0 };
 	int a;
 
 	memset(g, 0, sizeof *g);
@@ -83,29 +94,47 @@ cells_build(gh_cells *g, size_t n, const size_t *member, double *const p[3],
 			g->size[a] = len[a] / k;
 		}
 	}
-	for (g->nslot = 16; g->nslot < 2 * n; g->nslot *= 2)
-		;
+	/* the keys first: a compact sample gets a dense grid over its keys'
+	 * box (a lookup is an index), any other a hash of the occupied cells */
+	keys = ereallocarray(NULL, n ? n : 1, sizeof *keys);
+	for (i = 0; i < n; i++) {
+		size_t q = member ? member[i] : i;
+		if (cells_key(g, p[0][q], p[1][q], p[2][q], keys[i])) {
+			free(keys);
+			cells_free(g);
+			return -1;
+		}
+		for (a = 0; a < 3; a++) {
+			if (!i || keys[i][a] < g->kmin[a]) g->kmin[a] = keys[i][a];
+			if (!i || keys[i][a] > kmax[a]) kmax[a] = keys[i][a];
+		}
+	}
+	{
+		double total = 1;
+		for (a = 0; a < 3; a++)
+			total *= (double)(g->ext[a] = n ? kmax[a] - g->kmin[a] + 1 : 1);
+		g->dense = total <= 4.0 * n + 64;
+		if (g->dense)
+			g->nslot = (size_t)total;
+		else
+			for (g->nslot = 16; g->nslot < 2 * n; g->nslot *= 2)
+				;
+	}
 	g->slot = ecalloc(g->nslot, sizeof *g->slot);
 	g->key = ereallocarray(NULL, n ? n : 1, sizeof *g->key);
 	g->start = ecalloc(n + 2, sizeof *g->start);
 	g->idx = ereallocarray(NULL, n ? n : 1, sizeof *g->idx);
 	pcell = ereallocarray(NULL, n ? n : 1, sizeof *pcell);
 	for (i = 0; i < n; i++) {
-		size_t q = member ? member[i] : i;
-		int64_t k[3];
-		if (cells_key(g, p[0][q], p[1][q], p[2][q], k)) {
-			free(pcell);
-			cells_free(g);
-			return -1;
-		}
-		s = slot_of(g, k);
+		s = slot_of(g, keys[i]);
 		if (!g->slot[s]) {
-			memcpy(g->key[g->ncell], k, sizeof *g->key);
+			memcpy(g->key[g->ncell], keys[i], sizeof *g->key);
 			g->slot[s] = (uint32_t)++g->ncell;
 		}
 		pcell[i] = g->slot[s] - 1;
 		g->start[pcell[i] + 2]++;
 	}
+	free(keys);
 	for (c = 0; c < g->ncell; c++)        /* counting sort by cell */
 		g->start[c + 2] += g->start[c + 1];
 	for (i = 0; i < n; i++)
@@ -119,7 +148,7 @@ cells_find(const gh_cells *g, const int64_t k[3], const size_t **idx)
 {
 	size_t s = slot_of(g, k), c;
 
-	if (!g->slot[s])
+	if (s == SIZE_MAX || !g->slot[s])
 		return 0;
 	c = g->slot[s] - 1;
 	*idx = g->idx + g->start[c];

@@ -152,7 +152,9 @@ typedef struct {
 	double size[3];         /* cell edge (periodic: the period / n) */
 	int64_t n[3];           /* periodic axes: cells per period; else 1 */
 	int periodic[3];
-	size_t nslot, ncell;    /* hash slots (a power of 2), occupied cells */
+	int dense;              /* slots: the keys' box (compact samples) */
+	int64_t kmin[3], ext[3];/* that box */
+	size_t nslot, ncell;    /* slots (hash: a power of 2), occupied cells */
 	uint32_t *slot;         /* 0 empty, else cell + 1 */
 	int64_t (*key)[3];      /* integer key of each occupied cell */
 	size_t *start;          /* ncell + 1 offsets into idx */

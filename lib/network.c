@@ -180,6 +180,14 @@ sort_pairs(gh_pairs *E, size_t np)
 	E->e = out;
 }
 
+/* the non-empty neighbour cells of the last key looked up in a grid */
+typedef struct {
+	int64_t k[3];
+	int valid, nc;
+	const size_t *idx[27];
+	size_t n[27];
+} nbcache;
+
 /* size classes of the radii: class K holds rmax 2^-(K+1) < r <= rmax 2^-K */
 enum { NCLASS = 64 };
 
@@ -200,13 +208,14 @@ radius_class(double rmax, double r)
  * lookups per class whatever the extent, O(N log2(r_max / r_min)) in all. */
 int
 gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
-    const double hi[3], const int per[3], double c, gh_pairs *E)
+    const double hi[3], const int per[3], double c_cut, gh_pairs *E)
 {
 	gh_cells g[NCLASS];
 	double rmax = 0, L[3], rcl[NCLASS] = { 0 };
 	size_t i, ncl[NCLASS] = { 0 }, *member = NULL, off[NCLASS + 1];
 	unsigned char *cls = NULL;
-	int a, K, used[NCLASS], nused = 0, rc = -1;
+	int a, K, nused = 0, rc = -1, u0;
+	nbcache *cache = NULL;
 
 	memset(E, 0, sizeof *E);
 	for (i = 0; i < np; i++) {
@@ -221,7 +230,7 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 	}
 	for (a = 0; a < 3; a++) {   /* minimum image needs the range below L/2 */
 		L[a] = hi[a] - lo[a];
-		if (per[a] && !(2 * (2 + c) * rmax < L[a]))
+		if (per[a] && !(2 * (2 + c_cut) * rmax < L[a]))
 			return gh_fail("periodic box too small along %c", 'x' + a);
 	}
 	/* the contacts are decided on differences of coordinates: their unit
@@ -255,44 +264,64 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 		/* 1 % above the largest pair distance of the class: a rounding
 		 * of the cell key can never lose a neighbour */
 		if (cells_build(&g[nused], ncl[K], member + off[K], p, lo, L, per,
-		    (2 + c) * rcl[K] * 1.01)) {
+		    (2 + c_cut) * rcl[K] * 1.01)) {
 			while (nused--)
 				cells_free(&g[nused]);
 			goto done;
 		}
-		used[nused++] = K;
+		nused++;
 	}
-	for (i = 0; i < np; i++) {
-		int u;
-		for (u = 0; u < nused && used[u] <= cls[i]; u++) {
-			const gh_cells *G = &g[u];
-			int64_t k0[3], k[3], lo3[3], hi3[3];
-			if (cells_key(G, p[0][i], p[1][i], p[2][i], k0))
-				goto fail;
-			for (a = 0; a < 3; a++) {   /* offsets; distinct cells only */
-				lo3[a] = G->periodic[a] && G->n[a] < 3 ? 0 : -1;
-				hi3[a] = G->periodic[a] && G->n[a] < 2 ? 0 : 1;
-			}
-			for (k[2] = k0[2] + lo3[2]; k[2] <= k0[2] + hi3[2]; k[2]++)
-			for (k[1] = k0[1] + lo3[1]; k[1] <= k0[1] + hi3[1]; k[1]++)
-			for (k[0] = k0[0] + lo3[0]; k[0] <= k0[0] + hi3[0]; k[0]++) {
-				int64_t kw[3];
-				const size_t *idx;
-				size_t m, n;
-				for (a = 0; a < 3; a++)
-					kw[a] = G->periodic[a] ? (k[a] % G->n[a] + G->n[a]) %
-					    G->n[a] : k[a];
-				n = cells_find(G, kw, &idx);
-				for (m = 0; m < n; m++) {
-					size_t j = idx[m];
-					if (r[i] < r[j] || (r[i] == r[j] && i > j))
-						test_pair(E, j, i, p, r, L, per, c);
+	/* particle by particle in the order of their own grid's cells, so that
+	 * consecutive ones mostly share their neighbour cells: those are
+	 * looked up once per cell, not once per particle */
+	cache = ecalloc(nused, sizeof *cache);
+	for (u0 = 0; u0 < nused; u0++) {
+		size_t m0, nm = g[u0].start[g[u0].ncell];
+		for (m0 = 0; m0 < nm; m0++) {
+			size_t i = g[u0].idx[m0];
+			int u;
+			for (u = 0; u <= u0; u++) {
+				const gh_cells *G = &g[u];
+				nbcache *C = &cache[u];
+				int64_t k0[3], k[3], lo3[3], hi3[3];
+				int c;
+				if (cells_key(G, p[0][i], p[1][i], p[2][i], k0))
+					goto fail;
+				if (!C->valid || memcmp(C->k, k0, sizeof k0)) {
+					for (a = 0; a < 3; a++) {   /* distinct cells only */
+						lo3[a] = G->periodic[a] && G->n[a] < 3 ? 0 : -1;
+						hi3[a] = G->periodic[a] && G->n[a] < 2 ? 0 : 1;
+					}
+					C->nc = 0;
+					for (k[2] = k0[2] + lo3[2]; k[2] <= k0[2] + hi3[2]; k[2]++)
+					for (k[1] = k0[1] + lo3[1]; k[1] <= k0[1] + hi3[1]; k[1]++)
+					for (k[0] = k0[0] + lo3[0]; k[0] <= k0[0] + hi3[0]; k[0]++) {
+						int64_t kw[3];
+						size_t n;
+						for (a = 0; a < 3; a++)
+							kw[a] = G->periodic[a] ? (k[a] % G->n[a] + G->n[a]) %
+							    G->n[a] : k[a];
+						if ((n = cells_find(G, kw, &C->idx[C->nc])))
+							C->n[C->nc++] = n;
+					}
+					memcpy(C->k, k0, sizeof k0);
+					C->valid = 1;
+				}
+				for (c = 0; c < C->nc; c++) {
+					const size_t *idx = C->idx[c];
+					size_t m, n = C->n[c];
+					for (m = 0; m < n; m++) {
+						size_t j = idx[m];
+						if (r[i] < r[j] || (r[i] == r[j] && i > j))
+							test_pair(E, j, i, p, r, L, per, c_cut);
+					}
 				}
 			}
 		}
 	}
 	rc = 0;
 fail:
+	free(cache);
 	while (nused--)
 		cells_free(&g[nused]);
 done:
