@@ -331,8 +331,6 @@ read_table(rctx *c, gh_table *t)
 	ncols = ruint(c, 4);
 	if (ncols > MAX_COLS)
 		rfail(c, "too many columns");
-	if (!ncols && t->nrows)
-		rfail(c, "rows without columns");
 	t->cols = ecalloc(ncols, sizeof *t->cols);
 	t->ncols = (int)ncols;   /* after cols: a failure frees what is there */
 	for (i = 0; i < t->ncols; i++) {

@@ -36,6 +36,8 @@ print_rows(const gh_table *t, long frame)
 	size_t i;
 	int c;
 
+	if (!t->ncols)          /* rows without values: nothing to print (the */
+		return;             /* row count of a table can be 2^64 - 1) */
 	for (i = 0; i < t->nrows; i++) {
 		if (frame >= 0)
 			printf("%ld\t", frame);
