@@ -62,21 +62,23 @@ awk -F'\t' -v f="$(echo $FILES | cut -d' ' -f2)" -v n="$nframes" 'END{exit !($1 
 	&& ok "the last row: frame $((nframes - 1)) (counted across files), source the second file" \
 	|| fail "frame and source columns" "$(tail -1 "$T/ser.fabric.tsv" | cut -f1,2)"
 
-# gh-solve -H (its seconds column, a timing, left out)
-gh-read $FILES | gh-neighbors | gh-resist | gh-solve -x > "$T/solve.head" 2>/dev/null
-sc=$(head -1 "$T/solve.head" | tr '\t' '\n' | grep -n '^seconds$' | cut -d: -f1)
-nosec() { if [ -n "$sc" ]; then cut -f "1-$((sc - 1)),$((sc + 1))-"; else cat; fi; }
-tail -n +2 "$T/solve.head" | nosec > "$T/serial"
-gh-read --shard 1/$N $FILES | gh-neighbors | gh-resist | gh-solve -x -H 2>/dev/null | head -1 | cut -f1 > "$T/f1"
-if [ "$(cat "$T/f1")" = 1 ]; then
-	for r in $runners; do
-		run_shards $r "" "gh-neighbors | gh-resist | gh-solve -x -H 2>/dev/null"
-		joined | nosec | cmp -s - "$T/serial" && ok "$r: $N shards, gh-solve -x -H: sort -n = serial (without seconds)" \
-			|| fail "$r: $N shards, gh-solve -x -H = serial" "$(joined | nosec | diff - "$T/serial" | head -3)"
-	done
-else
-	echo "# skip gh-solve: its frame column is the stream's position, not gh-read's index (tools/tool.h frame_index)"
-fi
+# gh-solve -H and gh-directed -H (their seconds column, a timing, left out)
+for tool in "gh-solve -x" "gh-directed -x"; do
+	gh-read $FILES | gh-neighbors | gh-resist | $tool > "$T/solve.head" 2>/dev/null
+	sc=$(head -1 "$T/solve.head" | tr '\t' '\n' | grep -n '^seconds$' | cut -d: -f1)
+	nosec() { if [ -n "$sc" ]; then cut -f "1-$((sc - 1)),$((sc + 1))-"; else cat; fi; }
+	tail -n +2 "$T/solve.head" | nosec > "$T/serial"
+	gh-read --shard 1/$N $FILES | gh-neighbors | gh-resist | $tool -H 2>/dev/null | head -1 | cut -f1 > "$T/f1"
+	if [ "$(cat "$T/f1")" = 1 ]; then
+		for r in $runners; do
+			run_shards $r "" "gh-neighbors | gh-resist | $tool -H 2>/dev/null"
+			joined | nosec | cmp -s - "$T/serial" && ok "$r: $N shards, $tool -H: sort -n = serial (without seconds)" \
+				|| fail "$r: $N shards, $tool -H = serial" "$(joined | nosec | diff - "$T/serial" | head -3)"
+		done
+	else
+		echo "# skip $tool: its frame column is the stream's position, not gh-read's index (tools/tool.h frame_index)"
+	fi
+done
 
 # a shard with no frame: exit 0, a line on stderr, an empty stream
 gh-read --shard 5/6 "$D/iso_N6000_s3_iso1500kPa.dump.gz" > "$T/o" 2> "$T/err"; rc=$?
