@@ -244,8 +244,10 @@ warm_keep(ctx *c, int ax, const double *id, const double *theta, size_t np)
 }
 
 /* the ordering of the previous frame serves this one while the particles
- * are the same, in the same order, and at most a tenth of the edges
- * changed (edges sorted by (i, j), as gh-neighbors writes them) */
+ * are the same, in the same order, and the pattern is the same edges
+ * (sorted by (i, j), as gh-neighbors writes them).  Measured
+ * (bench/warmstart.sh): reusing it across a tenth of changed edges made
+ * the factor up to 2.5 times slower, so only an unchanged pattern allows. */
 static int
 same_pattern(const ctx *c, const gh_net *N, const double *id)
 {
@@ -263,7 +265,7 @@ same_pattern(const ctx *c, const gh_net *N, const double *id)
 		else b++, diff++;
 	}
 	diff += (N->ne - a) + (c->pne - b);
-	return diff * 10 <= N->ne;
+	return diff == 0;
 }
 
 static void
