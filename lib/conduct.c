@@ -218,6 +218,10 @@ gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
 		signed char *r1 = emalloc(np1);
 		for (a = 0; a < 3; a++) {
 			plates_roles(plates, a, N->np, N->xyz, N->r, box, r1, &nin, &nout);
+			if (gh_plates_check(plates, a, N, box, r1, nin, nout)) {
+				free(r1); free(keep); free(role); free(fi);
+				return -1;
+			}
 			for (i = 0; i < N->np; i++)
 				role[i] |= r1[i] != 0;
 		}

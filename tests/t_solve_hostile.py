@@ -116,6 +116,8 @@ for b in ("layer:1", "touch:1e6", "layer:0.01"):
     for tool in ("gh-solve -z", "gh-directed -z"):
         refused("%s --boundary %s: every particle on a plate, refused" % (tool.split()[0], b),
                 "gh-read -f tsv | %s --boundary %s" % (tool, b), walled, "puts every particle on a plate")
+refused("gh-solve --tensor --boundary layer:1 (walls): every particle on a plate, refused",
+        "gh-read -f tsv | gh-solve --tensor --boundary layer:1", walled, "puts every particle on a plate")
 rows, _ = tsv("gh-read -f tsv | gh-solve -z --boundary layer:1e-4", walled)
 ok("--boundary layer:1e-4 (one layer each side) accepted, k = n/(n-1)/(R a)",
    abs(rows[0]["k_eff"] - k_plates) <= 1e-12 * k_plates, rows)
