@@ -207,21 +207,30 @@ t_fabric(ctx *c, gh_net *N, long fr, const char *ts)
 	endrow(c, fp);
 }
 
+/* the k_s, k_f of the frame's scene with -s/--set; refused before any
+ * table of the frame is printed (a refusal is one line, no half frame) */
 static void
-t_bounds(ctx *c, gh_frame *f, long fr, const char *ts, double n)
+bounds_k(ctx *c, gh_frame *f, long fr, double *ks, double *kf)
 {
 	gh_scene s;
 	gh_physics p;
-	double ks, kf;
+	char changed[1024];
+
+	if (scene_for_frame(f, &c->scene, &s, changed, sizeof changed) < 0 ||
+	    scene_resolve(&s, 1e-3, &p))
+		eprintf("frame %ld: %s", fr, gh_error());
+	if (!(p.kf > 0))
+		eprintf("frame %ld: bounds need a gas (k_f > 0)", fr);
+	frame_scene(f, fr, &c->scene, &s);    /* says an override once */
+	*ks = p.ks;
+	*kf = p.kf;
+}
+
+static void
+t_bounds(ctx *c, long fr, const char *ts, double n, double ks, double kf)
+{
 	FILE *fp;
 
-	frame_scene(f, fr, &c->scene, &s);
-	if (scene_resolve(&s, 1e-3, &p))
-		eprintf("frame %ld: %s", fr, gh_error());
-	ks = p.ks;
-	kf = p.kf;
-	if (!(kf > 0))
-		eprintf("frame %ld: bounds need a gas (k_f > 0)", fr);
 	fp = row(c, T_BOUNDS, fr, ts, "porosity\tk_s\tk_f\tseries\tparallel\t"
 	    "geometric\ths_upper\ths_lower\tself_consistent");
 	fprintf(fp, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", n, ks, kf,
@@ -347,7 +356,7 @@ process(gh_frame *f, long fr, void *arg)
 	ctx *c = arg;
 	const char *ts = timestep(f);
 	int edges = gh_table_get(f, GH_EDGES) != NULL, *want = c->want;
-	double box[6], n = 0;
+	double box[6], n = 0, ks = 0, kf = 0;
 	gh_net N;
 
 	c->frame = frame_index(f, fr);
@@ -374,11 +383,18 @@ process(gh_frame *f, long fr, void *arg)
 		n = porosity(f, fr, &N, box);
 	if (want[T_COORD] || want[T_ORIENT] || want[T_FABRIC] || want[T_HEAT])
 		view(f, fr, NET_GEOM | NET_NORMAL | NET_KIND, &N);
+	if (want[T_BOUNDS])
+		bounds_k(c, f, fr, &ks, &kf);
+	if (want[T_HEAT]) {
+		gh_table *et = need_table(f, fr, GH_EDGES);
+		if (!gh_col_get(et, "q_x") && !gh_col_get(et, "q_y") && !gh_col_get(et, "q_z"))
+			eprintf("frame %ld: --heat needs gh-solve --temps upstream", fr);
+	}
 	if (want[T_SAMPLE]) t_sample(c, &N, fr, ts, box, n);
 	if (want[T_COORD]) t_coord(c, &N, fr, ts);
 	if (want[T_ORIENT]) t_orient(c, f, &N, fr, ts);
 	if (want[T_FABRIC]) t_fabric(c, &N, fr, ts);
-	if (want[T_BOUNDS]) t_bounds(c, f, fr, ts, n);
+	if (want[T_BOUNDS]) t_bounds(c, fr, ts, n, ks, kf);
 	if (want[T_HEAT]) t_heat(c, f, &N, fr, ts);
 	return 0;
 }
