@@ -5,7 +5,7 @@
 
 #include "tool.h"
 
-static const char usage[] = "[-m | -t TABLE] [file ...]";
+static const char usage[] = "[-m | -t TABLE [-H]] [file ...]";
 
 enum { O_TABLE = 1, O_META };
 static const gh_option options[] = {

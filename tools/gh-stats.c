@@ -7,7 +7,8 @@
 
 static const char usage[] =
     "[--sample] [--coord] [--orient] [--fabric] [--bounds] [--heat] [--all]\n"
-    "       [--bin DEG] [--box xlo,...,zhi] [-s scene] [--set key=value] [-o PREFIX]";
+    "       [--bin DEG] [--box xlo,...,zhi] [-s scene] [--set key=value] [-o PREFIX]\n"
+    "       [-H]";
 
 enum { T_SAMPLE, T_COORD, T_ORIENT, T_FABRIC, T_BOUNDS, T_HEAT, NTAB };
 static const char *tname[NTAB] = { "sample", "coord", "orient", "fabric", "bounds", "heat" };
