@@ -345,7 +345,8 @@ gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
 			phi_q = fi[q] >= 0 ? x[col[g] * nf + fi[q]] : 0;
 			qf = N->g[k] * (l[g] + phi_p - phi_q);
 			for (a = 0; a < 3; a++)
-				res->K[a][g] += qf * l[a] / V;
+				if (col[a] >= 0)    /* a walled row: insulated, not defined */
+					res->K[a][g] += qf * l[a] / V;
 		}
 	}
 	res->residual = nf ? so.residual : 0;

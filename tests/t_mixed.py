@@ -56,7 +56,8 @@ for n, R in ((4, 2.5), (5, 1.0)):
        abs(t["k_xx"] - 1 / (R * a)) <= 1e-12 / (R * a) and abs(t["k_yy"] - 1 / (R * a)) <= 1e-12 / (R * a)
        and abs(t["k_xy"]) <= 1e-12 / (R * a), t)
     ok("n=%d: --tensor: the walled entries 0 and a message naming them" % n,
-       t["k_zz"] == 0 and t["k_xz"] == 0 and "not defined" in err and "(z)" in err, (t, err))
+       t["k_zz"] == 0 and t["k_xz"] == 0 and t["k_yz"] == 0 and "not defined" in err and "(z)" in err
+       and "gh-solve -z," in err, (t, err))
     rows, _ = tsv("gh-read -f tsv | gh-directed -a", text)
     for r in rows:
         # n^2 chains of n-1 bonds, the wrap bond cut along a periodic axis

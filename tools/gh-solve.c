@@ -335,12 +335,13 @@ process(gh_frame *f, long frameno, void *arg)
 		} else {
 			if (gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
 				eprintf("frame %ld: %s", frameno, gh_error());
+			axes_name(pmask, b1);
+			axes_name(7 & ~pmask, b2);
 			weprintf("frame %ld: --tensor on a sample periodic along %s only: the "
 			    "block k_ab, a and b in %s, by the macroscopic gradient with the walled "
 			    "faces insulated; the entries with a walled axis (%s) are not defined "
 			    "by it and are printed as 0 (k along a walled axis: gh-solve -%c, "
-			    "between plates)", frameno, axes_name(pmask, b1), b1,
-			    axes_name(7 & ~pmask, b2), b2[0]);
+			    "between plates)", frameno, b1, b1, b2, b2[0]);
 		}
 		if (tr.status == AXIS_MAXIT)
 			weprintf("frame %ld: tensor: CG stopped at --maxit, residual %.3g "
