@@ -17,7 +17,9 @@
 #   radii1000  N - 4 spheres in the cube, and 4 spheres of radius 500 resting on it
 #              (radius ratio 1:1000)
 # Writes bench/results/adversarial.tsv: N layout seconds peak_rss_mb
-# time_ratio rss_ratio edges status.
+# time_ratio rss_ratio edges status cpu_seconds cpu_ratio (user + system;
+# the wall time of a loaded machine measures its load).  The table of the
+# tools before the issue-14 fix (hashed grid) is adversarial_prefix.tsv.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 B=${1:-$top/build}
@@ -31,7 +33,7 @@ export LC_ALL=C
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT INT TERM
 mkdir -p "$(dirname "$out")"
-printf 'N\tlayout\tseconds\tpeak_rss_mb\ttime_ratio\trss_ratio\tedges\tstatus\n' > "$out.tmp"
+printf 'N\tlayout\tseconds\tpeak_rss_mb\ttime_ratio\trss_ratio\tedges\tstatus\tcpu_seconds\tcpu_ratio\n' > "$out.tmp"
 gen() {  # LAYOUT N -> xyzr on stdout
 	/usr/bin/python3 - "$1" "$2" <<'EOF'
 import random, sys
@@ -62,7 +64,7 @@ elif lay == "radii1000":
 EOF
 }
 for n in $sizes; do
-	ut= ur=
+	ut= ur= uc=
 	for lay in $layouts; do
 		gen "$lay" "$n" | "$B/gh-read" -f xyzr > "$W/in.gh" || { echo "adversarial: gh-read failed" >&2; exit 1; }
 		# time outside timeout: the peak RSS of a case killed at the limit is kept
@@ -70,6 +72,8 @@ for n in $sizes; do
 		rc=$?
 		s=$(awk -F': ' '/Elapsed \(wall clock\)/{n = split($2, t, ":"); v = 0; for (i = 1; i <= n; i++) v = v * 60 + t[i]; print v}' "$W/time" 2>/dev/null)
 		m=$(awk -F': ' '/Maximum resident set size/{printf "%.1f", $2 / 1024}' "$W/time" 2>/dev/null)
+		# user + system CPU: on a loaded machine the wall time measures the load
+		cs=$(awk -F': ' '/User time/{u = $2} /System time/{y = $2} END{printf "%.2f", u + y}' "$W/time" 2>/dev/null)
 		edges=NA
 		if [ $rc -eq 0 ]; then
 			status=ok
@@ -78,11 +82,12 @@ for n in $sizes; do
 		else status="exit$rc"; fi
 		[ -n "$s" ] || s=NA
 		[ -n "$m" ] || m=NA
-		if [ "$lay" = uniform ]; then ut=$s ur=$m; fi
+		if [ "$lay" = uniform ]; then ut=$s ur=$m uc=$cs; fi
+		cr=$(awk -v a="$cs" -v b="$uc" 'BEGIN{ if (a == "" || b == "") print "NA"; else printf "%.3g", a / (b < 0.01 ? 0.01 : b) }')
 		tr=$(awk -v a="$s" -v b="$ut" 'BEGIN{ if (a == "NA" || b == "" || b == "NA" || b + 0 == 0) print "NA"; else printf "%.3g", a / (b < 0.01 ? 0.01 : b) }')
 		rr=$(awk -v a="$m" -v b="$ur" 'BEGIN{ if (a == "NA" || b == "" || b == "NA" || b + 0 == 0) print "NA"; else printf "%.3g", a / b }')
 		[ "$status" = timeout ] && tr=">$tr"
-		printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "$lay" "$s" "$m" "$tr" "$rr" "$edges" "$status" | tee -a "$out.tmp"
+		printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "$lay" "$s" "$m" "$tr" "$rr" "$edges" "$status" "$cs" "$cr" | tee -a "$out.tmp"
 	done
 done
 mv "$out.tmp" "$out"
