@@ -1,6 +1,6 @@
 #!/bin/sh
 # findings.sh [OUT]: the paper's claims beside what the paper-scale samples
-# (paper_*) give, from OUT/summary.tsv and OUT/fit.tsv (made by study.sh);
+# (paper_*) give, from OUT/summary.tsv, fit.tsv and paths.tsv (made by study.sh);
 # writes OUT/findings.tsv (claim, paper, measured, agrees, note).  A claim
 # whose experiment has not been run (or not bundled) says so: no value is
 # filled from anything but the study's output.
@@ -12,11 +12,12 @@ function col(n) { if (!((FILENAME, n) in H)) { printf "findings: %s: no column %
 function strain(st) { return (st ~ /^e/) ? substr(st, 2) + 0 : 0 }
 FILENAME ~ /summary.tsv$/ {
 	e = col("experiment"); if (e !~ /^paper_/) next
-	s = col("stage"); n[e]++; S[e, n[e]] = s
+	s = col("stage"); n[e]++; S[e, n[e]] = s; zm[e, s] = col("z_mech")
 	kx[e, s] = col("k_x"); ky[e, s] = col("k_y"); kz[e, s] = col("k_z")
 	Rx[e, s] = col("Rn_x"); Ry[e, s] = col("Rn_y"); Rz[e, s] = col("Rn_z")
 }
 FILENAME ~ /fit.tsv$/ { fit[col("fit"), col("quantity")] = col("pearson_r") }
+FILENAME ~ /paths.tsv$/ { rp[col("experiment"), col("stage"), col("axis")] = col("r_per_resistor") }
 function have(e) { return n[e] > 0 }
 function none(claim, paper, e) { print claim, paper, "not run yet (" e ")", "", "the experiment has not finished; rerun make -C examples after make -C examples dem" }
 END {
@@ -75,8 +76,11 @@ END {
 	if (!(("all paper_*", "R A/L paired against 1/k") in fit)) none(c, p, "paper_*"); else {
 		r = fit["all paper_*", "R A/L paired against 1/k"]
 		txt = ""; for (e in n) if (("" e, "R A/L paired against 1/k") in fit) txt = txt sprintf(" %s %.2f;", substr(e, 7), fit[e, "R A/L paired against 1/k"])
+		e = "paper_triax_dense"; note = ""
+		if ((e, "e30", "z") in rp) note = sprintf("under shear the directed paths get weaker links: in %s, R x paths / hops (the mean resistance per resistor if the paths were parallel chains) goes from %.0f to %.0f K/W along z and %.0f to %.0f along x (s0 to e30) while k_z changes by %+.0f %% and k_x by %+.0f %%, z_mech %.2f to %.2f: the directed paths lose their strong links faster than the network loses conductance (a guess: they cross more near-contact gaps as the sample dilates; not measured)", e,
+			rp[e, "s0", "z"], rp[e, "e30", "z"], rp[e, "s0", "x"], rp[e, "e30", "x"], 100 * (kz[e, "e30"] / kz[e, "s0"] - 1), 100 * (kx[e, "e30"] / kx[e, "s0"] - 1), zm[e, "s0"], zm[e, "e30"])
 		print c, p, sprintf("Pearson r of R A/L (paired) with 1/k over all paper_* frames: %.3f (R alone: %.3f); per experiment:%s", r,
-			fit["all paper_*", "R paired against 1/k"], txt), (r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", "" }
+			fit["all paper_*", "R paired against 1/k"], txt), (r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", note }
 	# 9. R_z/R_x tracks k_z/k_x in the triaxial tests (R a resistance: the
 	# inverse relation asks R_z/R_x to follow k_x/k_z)
 	c = "R_z/R_x tracks k_z/k_x in TAC, TLE, TLC"; p = "the anisotropy of R follows the anisotropy of k (R_z/R_x up where k_z/k_x is down)"
@@ -99,4 +103,4 @@ END {
 			u = kx[d2, s] / kx[a, s] - 1; if (u < 0) u = -u; if (u > md) md = u }
 		print c, p, sprintf("largest relative change of k_x, k_z over %d strains: slower loading %.3f, other seed %.3f", cnt, ms, md),
 			(ms < md) ? "yes" : "no", "" }
-}' "$O/summary.tsv" "$O/fit.tsv" > "$O/findings.tsv"
+}' "$O/summary.tsv" "$O/fit.tsv" "$O/paths.tsv" > "$O/findings.tsv"
