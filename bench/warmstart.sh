@@ -35,8 +35,15 @@ for d in paper_triax_dense paper_iso quick_triax_dense quick_iso; do
 		w=$(sums)
 		dk=$(paste "$T/cold" "$T/warm" | awk -F'\t' -v n=$(head -1 "$T/cold" | awk -F'\t' '{print NF}') \
 		    'NR>1{d=$4-$(n+4); if(d<0)d=-d; d/=$4; if(d>m)m=d} END{printf "%.2g", m}')
-		cw=$(wall nice -n 10 "$B/gh-solve" -a --solver cholmod < "$T/s.gh"); cp "$T/rows" "$T/cold"
-		ww=$(wall nice -n 10 "$B/gh-solve" -a --solver cholmod --warm < "$T/s.gh"); cp "$T/rows" "$T/warm"
+		# wall times, cold and warm alternated twice, the lesser of each (the
+		# machine is shared: a single pair is noisy)
+		cw=1e9; ww=1e9
+		for rep in 1 2; do
+			t=$(wall nice -n 10 "$B/gh-solve" -a --solver cholmod < "$T/s.gh"); cp "$T/rows" "$T/cold"
+			cw=$(echo "$t $cw" | awk '{print ($1 < $2) ? $1 : $2}')
+			t=$(wall nice -n 10 "$B/gh-solve" -a --solver cholmod --warm < "$T/s.gh"); cp "$T/rows" "$T/warm"
+			ww=$(echo "$t $ww" | awk '{print ($1 < $2) ? $1 : $2}')
+		done
 		dkc=$(paste "$T/cold" "$T/warm" | awk -F'\t' -v n=$(head -1 "$T/cold" | awk -F'\t' '{print NF}') \
 		    'NR>1{d=$4-$(n+4); if(d<0)d=-d; d/=$4; if(d>m)m=d} END{printf "%.2g", m}')
 		echo "$c $w $cw $ww" | awk -v d=$d -v np=$np -v e=$every -v nf=$nfr -v dk=$dk -v dkc=$dkc \
