@@ -53,7 +53,7 @@ for d in paper_triax_dense paper_iso quick_triax_dense quick_iso; do
 	done
 done
 command -v gnuplot >/dev/null && gnuplot <<GP
-set terminal pngcairo size 800,500
+set terminal pngcairo size 800,500 noenhanced
 set output "$top/bench/results/warmstart.png"
 set title "gh-solve --warm: CG iterations, warm / cold (frames after the first)"
 set xlabel "frame spacing (every N-th dump frame)"
@@ -63,6 +63,6 @@ set key bottom right
 set yrange [0:1.2]
 plot for [d in "paper_triax_dense paper_iso quick_triax_dense quick_iso"] \
   "< awk -F'\t' '\$1==\"".d."\"' $out" using 3:7 with linespoints title d." (iterations)", \
-  "< awk -F'\t' '\$1==\"paper_triax_dense\"' $out" using 3:14 with linespoints dt 2 title "paper\_triax\_dense CHOLMOD wall"
+  "< awk -F'\t' '\$1==\"paper_triax_dense\"' $out" using 3:14 with linespoints dt 2 title "paper_triax_dense CHOLMOD wall (noisy: shared machine)"
 GP
 echo "wrote $out"
