@@ -177,6 +177,10 @@ enum { EFF_GAS = 1, EFF_RAREFACTION = 2, EFF_RADIATION = 4 };
 /* edge models (scene key network): the paper's (gh-physics(7)), or
  * LIGGGHTS 3.8 fix heat/gran/conduction (contacts only, no R_p, no gas) */
 enum { NETWORK_PAPER = 0, NETWORK_LIGGGHTS = 1 };
+/* particle resistance of the paper's network (scene key particle.model):
+ * Batchelor and O'Brien's r / (pi k (chi r_ij)^2), or none (R_p = 0, the
+ * FEM study's rp0 variant, bench/fem) */
+enum { PARTICLE_BATCHELOR = 0, PARTICLE_NONE = 1 };
 #define GH_MAX_TYPES 64         /* particle types a scene may name */
 typedef struct {          /* the values a scene gives one particle type */
 	int32_t type;
@@ -201,6 +205,8 @@ typedef struct {
 	double rho, cp;         /* solid density kg/m^3, heat capacity J/(kg K) */
 	int nmat;               /* per-type values (solid.k.TYPE ...), by type */
 	gh_material mat[GH_MAX_TYPES];
+	int particle_model;     /* PARTICLE_*: the R_p of the paper's network */
+	double particle_chi;    /* chi of R_p; 0: the scene's chi */
 } gh_scene;
 
 typedef struct {          /* a scene resolved for one frame */
@@ -216,6 +222,8 @@ typedef struct {          /* a scene resolved for one frame */
 	double rho, cp;         /* the scene's solid.rho, solid.cp */
 	int nmat;               /* per-type values, 0 where the scene's apply */
 	gh_material mat[GH_MAX_TYPES];
+	int particle_model;     /* PARTICLE_* */
+	double particle_chi;    /* chi of R_p (the scene's chi when not given) */
 } gh_physics;
 
 void scene_default(gh_scene *);

@@ -214,6 +214,17 @@ scene_set(gh_scene *s, const char *key, const char *val, char *err, size_t n)
 		return positive(val, &s->cp, err, n, key);
 	if ((t = scene_set_type(s, key, val, err, n)) >= 0)
 		return t;
+	if (!strcmp(key, "particle.model")) {
+		if (!strcmp(val, "batchelor")) s->particle_model = PARTICLE_BATCHELOR;
+		else if (!strcmp(val, "none")) s->particle_model = PARTICLE_NONE;
+		else {
+			snprintf(err, n, "particle.model: batchelor or none, not '%s'", val);
+			return 0;
+		}
+		return 1;
+	}
+	if (!strcmp(key, "particle.chi"))
+		return num_in(val, &s->particle_chi, 0, 1, 100, err, n, key);
 	if (!strcmp(key, "network")) {
 		if (!strcmp(val, "paper")) s->network = NETWORK_PAPER;
 		else if (!strcmp(val, "liggghts")) s->network = NETWORK_LIGGGHTS;
@@ -368,6 +379,8 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 	p->cp = s->cp;
 	p->nmat = s->nmat;
 	memcpy(p->mat, s->mat, sizeof p->mat);
+	p->particle_model = s->particle_model;
+	p->particle_chi = s->particle_chi > 0 ? s->particle_chi : s->chi;
 	if (s->network == NETWORK_LIGGGHTS) {
 		/* LIGGGHTS' conductance: its own contact area, no gas, nothing
 		 * across a gap (gh-physics(7), the LIGGGHTS model) */
@@ -375,6 +388,9 @@ scene_resolve(const gh_scene *s, double rmean, gh_physics *p)
 			return gh_fail("scene: network=liggghts has contact conduction only: "
 			    "effects=+%s does not apply", effect_names[s->force_on & EFF_GAS ? 0 :
 			    s->force_on & EFF_RAREFACTION ? 1 : 2]);
+		if (s->particle_model != PARTICLE_BATCHELOR || s->particle_chi > 0)
+			return gh_fail("scene: network=liggghts has no particle resistance: "
+			    "particle.model and particle.chi do not apply");
 		if (s->rc_model != RC_GEOMETRIC || s->young_sim > 0 || s->young_real > 0)
 			return gh_fail("scene: network=liggghts takes LIGGGHTS' contact area "
 			    "(contact_area overlap): contact.radius=hertz, young.sim and "
@@ -492,6 +508,12 @@ scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
 	}
 	else if (!strcmp(key, "effects.tol")) snprintf(v, n, "%.17g", s->tol);
 	else if (!strcmp(key, "network")) snprintf(v, n, "%s", network_name(s->network));
+	else if (!strcmp(key, "particle.model"))
+		snprintf(v, n, "%s", s->particle_model == PARTICLE_NONE ? "none" : "batchelor");
+	else if (!strcmp(key, "particle.chi")) {
+		if (s->particle_chi > 0) snprintf(v, n, "%.17g", s->particle_chi);
+		else snprintf(v, n, "(chi)");
+	}
 	else if (!strcmp(key, "solid.rho")) snprintf(v, n, "%.17g", s->rho);
 	else if (!strcmp(key, "solid.cp")) snprintf(v, n, "%.17g", s->cp);
 	else if (!strncmp(key, "solid.", 6) && strchr(key + 6, '.')) {
@@ -552,6 +574,10 @@ gh_meta_set_scene(gh_frame *f, const gh_scene *s, const gh_physics *p)
 	 * given: a scene without them is recorded as it always was */
 	if (s->network != NETWORK_PAPER)
 		m += snprintf(buf + m, sizeof buf - m, " network=%s", network_name(s->network));
+	if (s->particle_model != PARTICLE_BATCHELOR)
+		m += snprintf(buf + m, sizeof buf - m, " particle.model=none");
+	if (s->particle_chi > 0)
+		m += snprintf(buf + m, sizeof buf - m, " particle.chi=%.17g", s->particle_chi);
 	if (s->rho != d.rho)
 		m += snprintf(buf + m, sizeof buf - m, " solid.rho=%.17g", s->rho);
 	if (s->cp != d.cp)
@@ -944,9 +970,13 @@ edge_resistance(const gh_physics *p, double ki, double kj, double ri, double rj,
 	if (h >= 0 && !scene_wants_near(p))
 		return 0;          /* nothing crosses the gap */
 	e->rc = contact_radius(p, d, h, ri, rj);
-	a = p->chi * rij;
-	e->Rpi = ri / (M_PI * ki * a * a);
-	e->Rpj = rj / (M_PI * kj * a * a);
+	if (p->particle_model == PARTICLE_NONE) {
+		e->Rpi = e->Rpj = 0;
+	} else {
+		a = p->particle_chi * rij;
+		e->Rpi = ri / (M_PI * ki * a * a);
+		e->Rpj = rj / (M_PI * kj * a * a);
+	}
 	kij = pair_k(ki, kj);
 	e->Rm = resist_middle_k(p, kij, h, e->rc, rij);
 	e->R = e->Rpi + e->Rm + e->Rpj;

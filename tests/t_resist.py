@@ -2,7 +2,7 @@
 the scenes: only the effects they call for."""
 import os
 
-from common import ok, close, run, frames, REAL, TMP, finish
+from common import ok, close, run, frames, tsv, REAL, TMP, finish
 import ref
 
 fr = frames("gh-read %s | gh-neighbors | gh-resist" % REAL)[0]
@@ -98,4 +98,38 @@ ok("--set over the stream's scene is said on stderr",
    want="a note naming gas vacuum -> air and the missing near-contacts")
 out, err = run("gh-read %s | gh-neighbors | gh-resist --set gas=helium > /dev/null" % REAL)
 ok("no note when the stream carries no scene", err == "", err, want="nothing on stderr")
+
+# the FEM study's variants (bench/fem): particle.model=none (R_p = 0) and
+# particle.chi (R_p's own chi; R_m keeps chi)
+base = frames("gh-read %s | gh-neighbors | gh-resist" % REAL)[0]["tables"]["edges"]
+fr = frames("gh-read %s | gh-neighbors | gh-resist --set particle.model=none" % REAL)[0]
+e = fr["tables"]["edges"]
+ok("particle.model=none: R_pi = R_pj = 0, R = R_m, R_m as the paper's",
+   set(e["R_pi"]) == {0} and set(e["R_pj"]) == {0} and e["R"] == e["R_m"] and e["R_m"] == base["R_m"])
+ok("particle.model=none is recorded in the scene", fr["meta"]["scene"].endswith(" particle.model=none"),
+   fr["meta"]["scene"])
+fr = frames("gh-read %s | gh-neighbors | gh-resist --set particle.chi=0.71" % REAL)[0]
+p, e = fr["tables"]["particles"], fr["tables"]["edges"]
+worst = 0
+for k in range(len(e["i"])):
+    ri, rj = p["r"][e["i"][k]], p["r"][e["j"][k]]
+    rij = 2 * ri * rj / (ri + rj)
+    worst = max(worst, abs(e["R_pi"][k] - ri / (3.141592653589793 * 3 * (0.71 * rij) ** 2)) / e["R_pi"][k])
+ok("particle.chi=0.71: R_p = r / (pi k_s (0.71 r_ij)^2) (worst rel %.2g), R_m unchanged" % worst,
+   worst < 1e-14 and e["R_m"] == base["R_m"], worst)
+ok("particle.chi is recorded", fr["meta"]["scene"].endswith(" particle.chi=0.70999999999999996"), fr["meta"]["scene"])
+# the SC vacuum cell of bench/fem by hand: r_c/r = 0.1, rp0: R = 1/(2 k_s r_c), k = 1/(R a)
+a = 2 * (1 - 0.01) ** 0.5
+text = "".join("%r %r %r 1\n" % (i * a, j * a, q * a) for i in range(4) for j in range(4) for q in range(4))
+rows, _ = tsv("gh-read -f xyzr | gh-neighbors --set gas=vacuum | gh-resist --set particle.model=none "
+              "--set effects=-radiation | gh-solve -x --length centres", text)
+# plates on a 4^3 block, L between the end planes' centres: k = n^2 a / (R s^2), s = 3 a + 2 r
+# (the infinite lattice's 1/(R a) = 0.30151 is bench/results/fem.tsv's rp0 value)
+close("SC vacuum r_c/r = 0.1, particle.model=none: k = 16 a / (R s^2), R = 1/(2 k_s r_c), by hand",
+      rows[0]["k_eff"], 16 * a * (2 * 3 * 0.1) / (3 * a + 2) ** 2, 1e-12)
+out, err = run("gh-resist --set particle.model=fem < /dev/null", check=False)
+ok("particle.model=fem: usage error naming the models", "particle.model: batchelor or none, not 'fem'" in err, err)
+out, err = run("gh-read %s | gh-neighbors | gh-resist --set network=liggghts --set particle.model=none"
+               % REAL, check=False)
+ok("network=liggghts refuses particle.model", out == b"" and "particle.model and particle.chi do not apply" in err, err)
 finish()
