@@ -341,6 +341,7 @@ def options():
         lines = f.read().splitlines()
     ok("-H: three rows and no header line", len(lines) == 3 and lines[0].split("\t")[:3] == ["0", "1", "0"],
        lines[:1])
+    ok("rows: 12 columns, source last", all(len(ln.split("\t")) == 12 for ln in lines), lines[:1])
     ok("--times 0:1:3 is 0, 0.5, 1", [float(f["meta"]["time"]) for f in fr] == [0.0, 0.5, 1.0])
     ok("t = 0: the initial state", T_of(fr[0]) == [393.0, 293.0, 293.0], T_of(fr[0]))
     # CG and CHOLMOD on the real sample heated from below (5400 free particles)

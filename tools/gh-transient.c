@@ -155,11 +155,12 @@ emit(size_t k, double t, const double *T, void *arg)
 		eprintf("%s", gh_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\ttime\tmean_T\tmean_T_free\theat\tq_held\t"
-		    "steps\trejected\tfactorisations\tseconds\n");
-	fprintf(c->out, "%ld\t%s\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%ld\t%ld\t%ld\t%.6f\n",
-	    c->frameno, timestep(c->f), t, sc > 0 ? sT / sc : 0, scf > 0 ? sTf / scf : 0,
+		    "steps\trejected\tfactorisations\tseconds\tsource\n");
+	fprintf(c->out, "%ld\t%s\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%ld\t%ld\t%ld\t%.6f\t%s\n",
+	    frame_index(c->f, c->frameno), timestep(c->f), t, sc > 0 ? sT / sc : 0,
+	    scf > 0 ? sTf / scf : 0,
 	    heat, q, c->st->steps, c->st->rejected, c->st->factorisations,
-	    now_seconds() - c->start);
+	    now_seconds() - c->start, frame_source(c->f));
 	(void)k;
 	return 0;
 }
