@@ -40,7 +40,7 @@ for case in range(100):
     if len(rows) != 3 or not frames:
         bad.append((case, "no output", err[:200]))
         continue
-    nums = [float(v) for row in rows for k, v in enumerate(row) if k not in (2, 11, 15)]  # axis, solver, status
+    nums = [float(v) for row in rows for k, v in enumerate(row[:17]) if k not in (2, 11, 15)]  # axis, solver, status
     if any(row[15] == "maxit" for row in rows):
         bad.append((case, "CG stopped at maxit", [row[15] for row in rows]))
         continue

@@ -120,13 +120,12 @@ print_row(ctx *c, long frame, const char *ts, const char *source, int ax,
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\taxis\tk_eff\tq_in\tq_out\tn_inlet\t"
 		    "n_outlet\tn_removed\tlength\tarea\tsolver\tresidual\tseconds\t"
-		    "iterations\tstatus\tk_bulk\n");
+		    "iterations\tstatus\tk_bulk\tsource\n");
 	fprintf(c->out, "%ld\t%s\t%c\t%.17g\t%.17g\t%.17g\t%zu\t%zu\t%zu\t%.17g\t%.17g\t"
-	    "%s\t%.3g\t%.6f\t%ld\t%s\t%.17g\n", frame, ts, 'x' + ax, r->k, r->qin,
+	    "%s\t%.3g\t%.6f\t%ld\t%s\t%.17g\t%s\n", frame, ts, 'x' + ax, r->k, r->qin,
 	    r->qout, r->nin, r->nout, r->nremoved, r->L, r->area,
 	    spd_method_name(method), r->residual, r->seconds, r->iterations,
-	    status_name(r->status), r->kbulk);
-	(void)source;
+	    status_name(r->status), r->kbulk, source);
 }
 
 static void
