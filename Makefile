@@ -106,6 +106,12 @@ bench: deps
 	@$(MAKE) tools
 	@sh bench/run.sh $(B)
 
+# the finite-element reference (bench/fem/README.md): installs gmsh and
+# DOLFINx when missing, rewrites bench/results/fem.tsv; hours, not in test
+fem: deps
+	@$(MAKE) tools
+	@GH_BIN=`pwd`/$(B) sh bench/fem/run.sh
+
 valgrind: deps
 	@$(MAKE) tools
 	@command -v valgrind >/dev/null || apt-get install -y -qq valgrind >/dev/null
@@ -137,4 +143,4 @@ uninstall:
 clean:
 	rm -rf build build-san build-fuzz
 
-.PHONY: all tools deps test test-san demo bench fuzz valgrind install uninstall clean
+.PHONY: all tools deps test test-san demo bench fem fuzz valgrind install uninstall clean
