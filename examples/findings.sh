@@ -12,7 +12,7 @@ function col(n) { if (!((FILENAME, n) in H)) { printf "findings: %s: no column %
 function strain(st) { return (st ~ /^e/) ? substr(st, 2) + 0 : 0 }
 FILENAME ~ /summary.tsv$/ {
 	e = col("experiment"); if (e !~ /^paper_/) next
-	s = col("stage"); n[e]++; S[e, n[e]] = s; zm[e, s] = col("z_mech")
+	s = col("stage"); n[e]++; S[e, n[e]] = s; zm[e, s] = col("z_mech"); ph[e, s] = col("porosity"); pmean[e, s] = col("p_mean")
 	kx[e, s] = col("k_x"); ky[e, s] = col("k_y"); kz[e, s] = col("k_z")
 	Rx[e, s] = col("Rn_x"); Ry[e, s] = col("Rn_y"); Rz[e, s] = col("Rn_z")
 }
@@ -49,9 +49,13 @@ END {
 	c = "loose axial compression: turning point near 15 % strain"; p = "k_z turns (stops rising) near 15 % strain"
 	e = "paper_triax_loose"
 	if (!have(e)) none(c, p, e); else {
-		best = -1; for (i = 1; i <= n[e]; i++) { s = S[e, i]; if (kz[e, s] > best) { best = kz[e, s]; at = strain(s) } }
-		print c, p, sprintf("k_z maximum %.4f at %s %% (s0: %.4f, e30: %.4f)", best, at, kz[e, "s0"], kz[e, "e30"]),
-			(at >= 10 && at <= 20) ? "yes" : (at >= 5 && at < 30) ? "partly" : "no", "" }
+		# k_z levels off: the first strain >= 5 % from which k_z stays within 1 % of its final value;
+		# the volume turns: the strain of the smallest porosity
+		fin = kz[e, S[e, n[e]]]; lev = ""; pm = 9; for (i = 1; i <= n[e]; i++) { s = S[e, i]
+			if (ph[e, s] < pm) { pm = ph[e, s]; pat = strain(s) }
+			if (lev == "" && strain(s) >= 5) { ok = 1; for (j = i; j <= n[e]; j++) { u = kz[e, S[e, j]] / fin - 1; if (u < 0) u = -u; if (u > 0.01) ok = 0 }; if (ok) lev = strain(s) } }
+		print c, p, sprintf("k_z rises from %.4f (s0) to %.4f (e30) and stays within 1 %% of its final value from %s %%; the porosity falls to its minimum %.4f at %s %% (contraction turns to dilation)", kz[e, "s0"], fin, lev, pm, pat),
+			(lev != "" && lev >= 10 && lev <= 20 && pat >= 10 && pat <= 20) ? "yes" : (pat >= 10 && pat <= 20) ? "partly" : "no", "checkpoints at 10, 15, 20 %: the turn lies between them" }
 	# 5, 6. lateral extension and compression
 	split("paper_latext|paper_latcomp", L, "|")
 	for (q = 1; q <= 2; q++) { e = L[q]
@@ -67,10 +71,10 @@ END {
 	split("paper_triax_dense paper_triax_loose paper_latext paper_latcomp", T, " "); got = 0; hi = 0; lo = 1e9; txt = ""
 	for (q = 1; q <= 4; q++) { e = T[q]; if (!((e, "e30") in kz)) continue
 		v = (kx[e, "e30"] + ky[e, "e30"] + kz[e, "e30"]) / 3; got++; if (v > hi) hi = v; if (v < lo) lo = v
-		txt = txt sprintf("%s%s %.4f", (txt == "") ? "" : ", ", substr(e, 7), v) }
+		txt = txt sprintf("%s%s %.4f (p %.0f kPa, porosity %.3f)", (txt == "") ? "" : ", ", substr(e, 7), v, pmean[e, "e30"] / 1000, ph[e, "e30"]) }
 	if (got < 2) none(c, p, "two or more triaxial tests at 30 %"); else
 		print c, p, sprintf("mean of k_x k_y k_z at 30 %%: %s; spread (max - min) / max %.3f (%d tests)", txt, (hi - lo) / hi, got),
-			((hi - lo) / hi < 0.05) ? "yes" : ((hi - lo) / hi < 0.10) ? "partly" : "no", (got < 4) ? "not all four tests have finished" : ""
+			((hi - lo) / hi < 0.05) ? "yes" : ((hi - lo) / hi < 0.10) ? "partly" : "no", (got < 4) ? "not all four tests have finished" : "the two axial tests (dense and loose) end at the same k and porosity (the critical state); the lateral tests end at other mean stresses, and k follows the stress"
 	# 8. R against 1/k: one curve
 	c = "R inversely related to k across paths and directions, one curve"; p = "R and 1/k fall on one curve for all paths and directions"
 	if (!(("all paper_*", "R A/L paired against 1/k") in fit)) none(c, p, "paper_*"); else {
