@@ -45,8 +45,8 @@ else:
     print("FAIL fem patch test: k = %.15g, expected 3 (error %.3g)" % (info["k"], err))
     fails += 1
 
-info = fc.keff(geo, [0, 0, 0], [b, b, b], 3.0, 0.0, False, 0.5, sizer_kw=kw,
-               size_spheres=size)
+info = fc.keff(geo, [0, 0, 0], [b, b, b], 3.0, 0.0, False, 0.4,
+               sizer_kw=dict(hn_rel=0.1, grad=0.3, cw=0.8), size_spheres=size)
 k = info["k"]
 if K_CONV - K_CONV_ERR <= k <= K_CONV * 1.02:
     print("ok fem sc vacuum 0.1: coarse k = %.6g, converged %.5g (%+.2f %%, %d elements)"
