@@ -16,6 +16,9 @@ try:
     import gmsh  # noqa: F401
     import dolfinx  # noqa: F401
 except Exception:
+    # the runner's python3 may not see Debian's modules: try Debian's own
+    if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
     print("ok fem smoke skipped (no dolfinx)")
     sys.exit(0)
 
