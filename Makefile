@@ -55,19 +55,21 @@ $(B)/rules.mk: Makefile $(LIBSRC) $(TOOLSRC)
 	  echo '.POSIX:'; \
 	  printf 'all:'; for t in $(TOOLS); do printf ' $$(B)/%s' $$t; done; echo; \
 	  objs=""; \
+	  incs() { for x in "$$@"; do sed -n 's/^#include "\(.*\)".*/\1/p' $$x; done | \
+	    while read i; do for d in lib tools; do if [ -f $$d/$$i ]; then echo $$d/$$i; fi; done; done; }; \
+	  deps() { h1=`incs $$1`; { echo $$h1; [ -z "$$h1" ] || incs $$h1; } | tr ' ' '\n' | \
+	    sed '/^$$/d' | sort -u | tr '\n' ' '; }; \
 	  for f in $(LIBSRC) $(TOOLSRC); do \
 	    o=$(B)/`basename $$f .c`.o; \
 	    case $$f in lib/*) objs="$$objs $$o" ;; esac; \
-	    h=`sed -n 's/^#include "\(.*\)".*/\1/p' $$f | while read i; do \
-	      for d in lib tools; do [ -f $$d/$$i ] && echo $$d/$$i; done; done | sort -u | tr '\n' ' '`; \
+	    h=`deps $$f`; \
 	    echo "$$o: $$f $$h"; \
 	    echo "	@echo cc -c $$f; \$$(CC) \$$(GH_CFLAGS) -c $$f -o $$o"; \
 	  done; \
 	  echo "$(B)/libgh.a:$$objs"; \
 	  echo "	@rm -f \$$@; ar rcs \$$@$$objs"; \
 	  for t in $(TOOLS); do \
-	    h=`sed -n 's/^#include "\(.*\)".*/\1/p' tools/$$t.c | while read i; do \
-	      for d in lib tools; do [ -f $$d/$$i ] && echo $$d/$$i; done; done | sort -u | tr '\n' ' '`; \
+	    h=`deps tools/$$t.c`; \
 	    ss=""; for c in $(CHOLMOD_TOOLS); do [ $$c = $$t ] && ss=' $$(SS_LIBS)'; done; \
 	    echo "$(B)/$$t: tools/$$t.c $(B)/tool.o $(B)/libgh.a $$h"; \
 	    echo "	@echo cc tools/$$t.c; \$$(CC) \$$(GH_CFLAGS) tools/$$t.c $(B)/tool.o $(B)/libgh.a$$ss \$$(LDLIBS) -o \$$@"; \
