@@ -1,12 +1,12 @@
 #!/bin/sh
 # A Slurm job array over the frames of one DEM run: task K of N takes frames
 # K, K+N, K+2N, ... (gh-read --shard) and writes its rows without a header;
-# afterwards `sort -n out/k.*.tsv` equals the rows of one serial run.
+# afterwards `sort -s -n -k1,1 out/k.*.tsv` equals the rows of one serial run.
 # Not run here (no Slurm on the development machine); the same sharding is
 # tested with GNU parallel and xargs -P in tests/t_parallel.sh.
 #
 #   sbatch --array=0-15 examples/slurm.sh run.dump.gz
-#   sort -n out/k.*.tsv > k.tsv; sort -n out/R.*.tsv > R.tsv
+#   sort -s -n -k1,1 out/k.*.tsv > k.tsv; sort -s -n -k1,1 out/R.*.tsv > R.tsv
 #
 #SBATCH --job-name=granheat
 #SBATCH --ntasks=1
