@@ -136,3 +136,11 @@ grep -q ' solid.rho=3000 solid.k.2=5$' "$T/s2.txt" && ok "a later stage reads th
 gh-resist --set solid.k.2=5 < "$T/n.gh" | gh-resist --set solid.k.2=6 2> "$T/err" > /dev/null
 grep -q 'override the scene the stream carries: solid.k.2 5 -> 6' "$T/err" \
 	&& ok "overriding a type's k is said on stderr" || fail "overriding a type's k is said" "$(cat "$T/err")"
+# the bounds of gh-stats take the volume-weighted solid: two spheres of
+# radii 1 and 2, types 1 (k 3) and 2 (k 6): (3 * 1 + 6 * 8) / 9 = 17/3
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 6\n0 4\n0 4\nITEM: ATOMS id type x y z radius\n1 1 1 2 2 1\n2 2 4 2 2 2\n' > "$T/two.dump"
+gh-read "$T/two.dump" | gh-neighbors | gh-stats --bounds --set solid.k.2=6 -o "$T/tb" 2> "$T/err"
+ks=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "k_s") c = i } NR == 2 { print $c }' "$T"/tb*bounds*)
+awk -v k="$ks" 'BEGIN { d = k - 17 / 3; exit !(d < 1e-14 && d > -1e-14) }' \
+	&& ok "gh-stats --bounds: two materials give the volume-weighted k_s 17/3" \
+	|| fail "gh-stats --bounds, two materials" "expected k_s 5.666666666666667, got '$ks' $(cat "$T/err")"

@@ -211,11 +211,12 @@ t_fabric(ctx *c, gh_net *N, long fr, const char *ts)
 /* the k_s, k_f of the frame's scene with -s/--set; refused before any
  * table of the frame is printed (a refusal is one line, no half frame) */
 static void
-bounds_k(ctx *c, gh_frame *f, long fr, double *ks, double *kf)
+bounds_k(ctx *c, gh_frame *f, long fr, const gh_net *N, double *ks, double *kf)
 {
 	gh_scene s;
 	gh_physics p;
 	char changed[1024];
+	int32_t *type;
 
 	if (scene_for_frame(f, &c->scene, &s, changed, sizeof changed) < 0 ||
 	    scene_resolve(&s, 1e-3, &p))
@@ -223,7 +224,11 @@ bounds_k(ctx *c, gh_frame *f, long fr, double *ks, double *kf)
 	if (!(p.kf > 0))
 		eprintf("frame %ld: bounds need a gas (k_f > 0)", fr);
 	frame_scene(f, fr, &c->scene, &s);    /* says an override once */
-	*ks = p.ks;
+	/* several materials: the volume-weighted solid (gh-stats(1)) */
+	if (!(type = particle_types(gh_table_get(f, GH_PARTICLES))))
+		eprintf("frame %ld: %s", fr, gh_error());
+	*ks = scene_mean_ks(&p, N->np, type, N->r);
+	free(type);
 	*kf = p.kf;
 }
 
@@ -385,7 +390,7 @@ process(gh_frame *f, long fr, void *arg)
 	if (want[T_COORD] || want[T_ORIENT] || want[T_FABRIC] || want[T_HEAT])
 		view(f, fr, NET_GEOM | NET_NORMAL | NET_KIND, &N);
 	if (want[T_BOUNDS])
-		bounds_k(c, f, fr, &ks, &kf);
+		bounds_k(c, f, fr, &N, &ks, &kf);
 	if (want[T_HEAT]) {
 		gh_table *et = need_table(f, fr, GH_EDGES);
 		if (!gh_col_get(et, "q_x") && !gh_col_get(et, "q_y") && !gh_col_get(et, "q_z"))
