@@ -1,7 +1,6 @@
-# PENDING (helper R, 13:00 UTC): families 1, 2, 9, the text readers of 6 and
-# the fuzz hangs pass and moved to tests/t_hostile_read.sh; what is left here
-# is the physics (3, 6 scene, 8) and solver (4, 5, 7, 8) families, for the
-# helpers P and S: move each family to tests/ when it passes.
+# Families 1, 2, 9, the text readers of 6 and the fuzz hangs are in
+# tests/t_hostile_read.sh; here the physics (3, 6 scene, 8) and solver
+# (4, 5, 7, 8) families.
 # Issue 14: hostile input, family by family.  Every check wants either a
 # clear refusal (exit 1, or 2 for a usage error, one line on stderr, nothing
 # on stdout) or a correct finite result computed independently (the same
@@ -288,8 +287,13 @@ refused "7: -a --periodic on a walled frame" "1 2" "periodic" "$T/r.gh" "gh-solv
 refused "7: -x --walls on a periodic frame (plates short-circuited)" "1 2" "periodic\|walls" "$T/pr.gh" "gh-solve -x --walls"
 refused "7: --tensor --periodic on a periodic dump searched with --periodic none" "1 2" "periodic" \
 	"$T/per.dump" "gh-read" "gh-neighbors --periodic none" "gh-resist" "gh-solve --tensor --periodic"
-refused "7: gh-solve on a partially periodic frame (a control)" 1 "periodic" \
-	"$T/per.dump" "gh-read" "gh-neighbors --periodic xy" "gh-resist" "gh-solve -a"
+# a partially periodic frame is solved (gh-solve(1): plates along z, the
+# macroscopic gradient along x and y; the values are tests/t_mixed.py's)
+gh-read "$T/per.dump" | gh-neighbors --periodic xy | gh-resist | $TO gh-solve -a > "$T/mixed.tsv" 2> "$T/mixed.err"
+rc=$?
+if [ $rc -eq 0 ] && finite "$T/mixed.tsv" && [ "$(wc -l < "$T/mixed.tsv")" = 4 ] \
+	&& [ "$(col "$T/mixed.tsv" status 3)" = ok ]; then ok "7: gh-solve on a partially periodic frame: three finite rows (a control)"
+else fail "7: gh-solve on a partially periodic frame (a control)" "expected exit 0 and 3 finite rows, got exit $rc: $(head -c 300 "$T/mixed.err")"; fi
 
 # ============================================================================
 # 8. settings out of range
