@@ -16,7 +16,7 @@ mkdir -p "$O/walls"
 S=$O/summary.tsv
 # the mean sphere diameter (radii uniform in 0.30-0.35 mm) and density, for I
 D50=0.00065 RHO=2600
-printf 'experiment\tstage\ttimestep\tporosity\te_xx\te_yy\te_zz\tsx\tsy\tsz\tp_mean\tk_x\tk_y\tk_z\tR_x\tR_y\tR_z\tR_all_x\tR_all_y\tR_all_z\tz_mech\tanisotropy\tRn_x\tRn_y\tRn_z\tRn_all_x\tRn_all_y\tRn_all_z\ttime\tn_particles\n' > "$S"
+printf 'experiment\tstage\ttimestep\tporosity\te_xx\te_yy\te_zz\tsx\tsy\tsz\tp_mean\tk_x\tk_y\tk_z\tR_x\tR_y\tR_z\tR_all_x\tR_all_y\tR_all_z\tz_mech\tanisotropy\tRn_x\tRn_y\tRn_z\tRn_all_x\tRn_all_y\tRn_all_z\ttime\tn_particles\tkb_x\tkb_y\tkb_z\n' > "$S"
 : > "$O/bounds.tsv"
 : > "$O/orient.tsv"
 printf 'experiment\tstage\taxis\tR\tn_paths\tmean_hops\tr_per_resistor\n' > "$O/paths.tsv"
@@ -63,7 +63,7 @@ for walls in "$O"/walls/*_walls.tsv; do
 			L0=$(awk -F'\t' "$HDR"'FNR == 2 { print col("lx"), col("ly"), col("lz") }' "$O/st.sample.tsv"); first=0
 		fi
 		awk -F'\t' -v e="$exp" -v st="$stage" -v L0="$L0" -v sx="$sx" -v sy="$sy" -v sz="$sz" -v time="$time" "$HDR"'
-			FILENAME ~ /k.tsv$/ { k[col("axis")] = col("k_eff") }
+			FILENAME ~ /k.tsv$/ { k[col("axis")] = col("k_eff"); kb[col("axis")] = col("k_bulk") }
 			FILENAME ~ /R.tsv$/ { R[col("axis")] = col("R") }
 			FILENAME ~ /Ra.tsv$/ { Ra[col("axis")] = col("R") }
 			FILENAME ~ /sample.tsv$/ && FNR == 2 { ts = col("timestep"); n = col("porosity"); lx = col("lx"); ly = col("ly"); lz = col("lz"); np = col("n_particles") }
@@ -71,10 +71,10 @@ for walls in "$O"/walls/*_walls.tsv; do
 			FILENAME ~ /fabric.tsv$/ && FNR == 2 { an = col("anisotropy") }
 			# R normalised by the box, R A / L: a resistivity, comparable across sizes
 			END { split(L0, l0, " ")
-			printf "%s\t%s\t%s\t%.6f\t%.6f\t%.6f\t%.6f\t%.6g\t%.6g\t%.6g\t%.6g\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.4f\t%.4f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%s\t%d\n",
+			printf "%s\t%s\t%s\t%.6f\t%.6f\t%.6f\t%.6f\t%.6g\t%.6g\t%.6g\t%.6g\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.4f\t%.4f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%s\t%d\t%.6f\t%.6f\t%.6f\n",
 			e, st, ts, n, (l0[1]-lx)/l0[1], (l0[2]-ly)/l0[2], (l0[3]-lz)/l0[3], sx, sy, sz,
 			(sx+sy+sz)/3, k["x"], k["y"], k["z"], R["x"], R["y"], R["z"], Ra["x"], Ra["y"], Ra["z"], zm, an,
-			R["x"]*ly*lz/lx, R["y"]*lx*lz/ly, R["z"]*lx*ly/lz, Ra["x"]*ly*lz/lx, Ra["y"]*lx*lz/ly, Ra["z"]*lx*ly/lz, time, np }' \
+			R["x"]*ly*lz/lx, R["y"]*lx*lz/ly, R["z"]*lx*ly/lz, Ra["x"]*ly*lz/lx, Ra["y"]*lx*lz/ly, Ra["z"]*lx*ly/lz, time, np, kb["x"], kb["y"], kb["z"] }' \
 			"$O/k.tsv" "$O/R.tsv" "$O/Ra.tsv" "$O/st.sample.tsv" "$O/st.coord.tsv" "$O/st.fabric.tsv" >> "$S"
 		# the directed paths: R = (mean hops x mean resistor resistance) / paths
 		awk -F'\t' -v e="$exp" -v st="$stage" "$HDR"'{ h = col("mean_hops"); np = col("n_resistors")
