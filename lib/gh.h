@@ -433,6 +433,8 @@ enum { GH_CONVERGED = 0, GH_NOT_CONVERGED = 1 };
 void spd_choose(gh_solve_opts *, size_t np, int tol_given);
 /* GH_CONVERGED; GH_NOT_CONVERGED (CG stopped at maxit, x the last
  * iterate); -1 failed (gh_error(): out of memory, not positive definite) */
+/* y = A x, A stored as its lower triangle (CG's and gh-transient's product) */
+void spd_mul(const gh_spd *, const double *x, double *y);
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);
 int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* NULL: gh_error() */

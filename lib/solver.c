@@ -79,8 +79,8 @@ spd_choose(gh_solve_opts *o, size_t np, int tol_given)
 }
 
 /* y = A x for the symmetric matrix stored as its lower triangle */
-static void
-spmv(const gh_spd *A, const double *x, double *y)
+void
+spd_mul(const gh_spd *A, const double *x, double *y)
 {
 	size_t j, k;
 
@@ -111,7 +111,7 @@ residual(const gh_spd *A, const double *b, const double *x, double *tmp)
 	double nb = norm2(b, A->n);
 	size_t i;
 
-	spmv(A, x, tmp);
+	spd_mul(A, x, tmp);
 	for (i = 0; i < A->n; i++)
 		tmp[i] = b[i] - tmp[i];
 	return nb > 0 ? norm2(tmp, A->n) / nb : norm2(tmp, A->n);
@@ -270,7 +270,7 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 			if ((size_t)A->rowi[k] == j)
 				dinv[j] = 1 / A->val[k];
 	if (o->guess) {
-		spmv(A, x, q);
+		spd_mul(A, x, q);
 		for (i = 0; i < n; i++)
 			r[i] = b[i] - q[i];
 	} else {
@@ -284,7 +284,7 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		rz += r[i] * z[i];
 	for (it = 0; it < maxit && nb > 0 && norm2(r, n) > o->tol * nb; it++) {
 		double pq = 0;
-		spmv(A, p, q);
+		spd_mul(A, p, q);
 		for (i = 0; i < n; i++)
 			pq += p[i] * q[i];
 		alpha = rz / pq;

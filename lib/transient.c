@@ -68,22 +68,6 @@ tr_check(tr_sys *s, const char *what)
 	return 0;
 }
 
-/* y = A x, A symmetric stored as its lower triangle */
-static void
-spmv(const gh_spd *A, const double *x, double *y)
-{
-	size_t j, k;
-
-	memset(y, 0, A->n * sizeof *y);
-	for (j = 0; j < A->n; j++)
-		for (k = A->colp[j]; k < A->colp[j + 1]; k++) {
-			size_t i = (size_t)A->rowi[k];
-			y[i] += A->val[k] * x[j];
-			if (i != j)
-				y[j] += A->val[k] * x[i];
-		}
-}
-
 static int
 sys_start(tr_sys *s)
 {
@@ -324,7 +308,7 @@ run_fixed(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 			} else if (op->scheme == TR_CN) {
 				/* (2C/h + L) u1 = (2C/h - L) u0 + 2 f */
 				beta = 2 / h;
-				spmv(&s->A, u, Lu);
+				spd_mul(&s->A, u, Lu);
 				for (i = 0; i < n; i++)
 					r[i] = beta * s->c[i] * u[i] - Lu[i] + 2 * s->f[i];
 				rc = sys_solve(s, beta, r, x);
@@ -372,10 +356,10 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 		goto outputs;
 	ltol = 4 * op->tol * sqrt(op->tol / op->span);
 	/* h0: backward Euler's local error h^2/2 |T''(0)| = ltol */
-	spmv(&s->A, u, d1);
+	spd_mul(&s->A, u, d1);
 	for (i = 0; i < n; i++)
 		d1[i] = (s->f[i] - d1[i]) / s->c[i];
-	spmv(&s->A, d1, d2);
+	spd_mul(&s->A, d1, d2);
 	for (i = 0; i < n; i++)
 		m2 = fmax(m2, fabs(d2[i] / s->c[i]));
 	h = m2 > 0 ? sqrt(2 * ltol / m2) : tend;

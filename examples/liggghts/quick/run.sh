@@ -14,7 +14,7 @@ command -v liggghts >/dev/null 2>&1 || {
 }
 W=$(mktemp -d "${TMPDIR:-/tmp}/ghdem.XXXXXX")
 trap 'rm -rf "$W"' EXIT INT TERM
-cp "$here"/*.in "$here"/walls.sh "$W"/
+cp "$here"/*.in "$here"/../paper/walls.sh "$W"/   # one STL writer for both sets
 cd "$W"
 exp() {  # NAME INPUT VARS...
 	name=$1 in=$2; shift 2
