@@ -2,6 +2,7 @@
 
 Independent of the C library: the tests build inputs and check outputs
 with it."""
+import math
 import sys
 
 
@@ -98,3 +99,25 @@ def read_tsv(stream):
 if __name__ == "__main__":
     json_like = read(sys.stdin)
     print(len(json_like))
+
+
+def bonds(pts, a, R, period=None):
+    """nearest-neighbour bonds of a point set (minimum image along the axes
+    of period, a 3-list of periods or None)"""
+    cols = {c: [] for c in ("i", "j", "d", "h", "rc", "nx", "ny", "nz", "kind", "R")}
+    for i in range(len(pts)):
+        for j in range(i + 1, len(pts)):
+            dx = [pts[j][c] - pts[i][c] for c in range(3)]
+            if period:
+                for c in range(3):
+                    if period[c]:
+                        dx[c] -= period[c] * round(dx[c] / period[c])
+            d = math.sqrt(sum(v * v for v in dx))
+            if abs(d - a) < 1e-6 * a:
+                cols["i"].append(i); cols["j"].append(j); cols["d"].append(d)
+                cols["h"].append(-1e-9 * a); cols["rc"].append(0.0)
+                for c, k in enumerate(("nx", "ny", "nz")):
+                    cols[k].append(dx[c] / d)
+                cols["kind"].append(1); cols["R"].append(R)
+    types = {"i": "i32", "j": "i32", "kind": "u8"}
+    return ("edges", [(c, types.get(c, "f64"), v) for c, v in cols.items()])

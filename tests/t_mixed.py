@@ -3,29 +3,9 @@
 in z, with the answers known by hand: plates along z (k = n/(n-1)/(R a),
 A the product of the periods), the macroscopic gradient along x and y
 (k = 1/(R a)), --tensor's block, gh-directed unwrapped along x and y only."""
-import math
 
 from common import ok, close, run, tsv, tsv_frame, finish
 import ghtsv
-
-
-def bonds(pts, a, R, period):
-    cols = {c: [] for c in ("i", "j", "d", "h", "rc", "nx", "ny", "nz", "kind", "R")}
-    for i in range(len(pts)):
-        for j in range(i + 1, len(pts)):
-            dx = [pts[j][c] - pts[i][c] for c in range(3)]
-            for c in range(3):
-                if period[c]:
-                    dx[c] -= period[c] * round(dx[c] / period[c])
-            d = math.sqrt(sum(v * v for v in dx))
-            if abs(d - a) < 1e-6 * a:
-                cols["i"].append(i); cols["j"].append(j); cols["d"].append(d)
-                cols["h"].append(-1e-9 * a); cols["rc"].append(0.0)
-                for c, k in enumerate(("nx", "ny", "nz")):
-                    cols[k].append(dx[c] / d)
-                cols["kind"].append(1); cols["R"].append(R)
-    types = {"i": "i32", "j": "i32", "kind": "u8"}
-    return ("edges", [(c, types.get(c, "f64"), v) for c, v in cols.items()])
 
 
 a = 2.0 ** -10          # exact in binary
@@ -34,7 +14,7 @@ for n, R in ((4, 2.5), (5, 1.0)):
     pts = [((i + 0.5) * a, (j + 0.5) * a, (k + 3) * a) for i in range(n) for j in range(n) for k in range(n)]
     meta = {"timestep": "0", "boundary": "pp pp ff",
             "domain": "0 %r 0 %r %r %r" % (L, L, -2 * a, (n + 8) * a)}   # z domain: not the sample's
-    text = tsv_frame([ghtsv.particles(pts, a / 2), bonds(pts, a, R, (L, L, 0))], meta)
+    text = tsv_frame([ghtsv.particles(pts, a / 2), ghtsv.bonds(pts, a, R, (L, L, 0))], meta)
     rows, err = tsv("gh-read -f tsv | gh-solve -a", text)
     x, y, z = rows
     close("n=%d: k_z between plates = n/(n-1)/(R a) (wrap bonds in the network)" % n, z["k_eff"],
@@ -64,7 +44,7 @@ for n, R in ((4, 2.5), (5, 1.0)):
         close("n=%d: gh-directed -%s: R = (n-1) R / n^2" % (n, r["axis"]), r["R"], (n - 1) * R / n ** 2, 1e-12)
     # the same lattice shifted by whole periods in x and y (unwrapped): same answers
     sh = [(p[0] + L * (i % 3 - 1), p[1] - 2 * L * (i % 2), p[2]) for i, p in enumerate(pts)]
-    text2 = tsv_frame([ghtsv.particles(sh, a / 2), bonds(pts, a, R, (L, L, 0))], meta)
+    text2 = tsv_frame([ghtsv.particles(sh, a / 2), ghtsv.bonds(pts, a, R, (L, L, 0))], meta)
     r2, _ = tsv("gh-read -f tsv | gh-directed -a", text2)
     ok("n=%d: unwrapped along x, y: gh-directed R unchanged" % n,
        all(abs(p["R"] - q["R"]) <= 1e-12 * p["R"] for p, q in zip(rows, r2)), (rows, r2))
@@ -74,7 +54,7 @@ for n, R in ((4, 2.5), (5, 1.0)):
 
 # a mixed frame needs its domain; a wrong forced mask is refused
 pts = [((i + 0.5) * a, (j + 0.5) * a, k * a) for i in range(3) for j in range(3) for k in range(3)]
-text = tsv_frame([ghtsv.particles(pts, a / 2), bonds(pts, a, 1.0, (3 * a, 3 * a, 0))],
+text = tsv_frame([ghtsv.particles(pts, a / 2), ghtsv.bonds(pts, a, 1.0, (3 * a, 3 * a, 0))],
                  {"timestep": "0", "boundary": "pp pp ff"})
 out, err = run("gh-read -f tsv | gh-solve -x", text, check=False)
 ok("mixed frame without a domain: refused with a message", not out and "needs the frame's domain" in err, err)

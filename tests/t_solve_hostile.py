@@ -2,34 +2,11 @@
 no nan with exit 0, unwrapped periodic coordinates, methods that do not
 fit the frame, options and plates out of range, domains that are not boxes.
 Expected values are independent: the SC lattice answers of gh-physics(7)."""
-import math
 import subprocess
 
 from common import ok, close, run, tsv, tsv_frame, finish
 import ghtsv
 import ref
-
-
-def sc_edges(pts, a, R, period=None):
-    """nearest-neighbour bonds of a point set (minimum image along the axes
-    of period, a 3-list of periods or None)"""
-    cols = {c: [] for c in ("i", "j", "d", "h", "rc", "nx", "ny", "nz", "kind", "R")}
-    for i in range(len(pts)):
-        for j in range(i + 1, len(pts)):
-            dx = [pts[j][c] - pts[i][c] for c in range(3)]
-            if period:
-                for c in range(3):
-                    if period[c]:
-                        dx[c] -= period[c] * round(dx[c] / period[c])
-            d = math.sqrt(sum(v * v for v in dx))
-            if abs(d - a) < 1e-6 * a:
-                cols["i"].append(i); cols["j"].append(j); cols["d"].append(d)
-                cols["h"].append(-1e-9 * a); cols["rc"].append(0.0)
-                for c, k in enumerate(("nx", "ny", "nz")):
-                    cols[k].append(dx[c] / d)
-                cols["kind"].append(1); cols["R"].append(R)
-    types = {"i": "i32", "j": "i32", "kind": "u8"}
-    return ("edges", [(c, types.get(c, "f64"), v) for c, v in cols.items()])
 
 
 def proc(cmd, text):
@@ -48,7 +25,7 @@ def refused(name, cmd, text, pat, codes=(1,)):
 
 a, R, n = 1e-3, 2.5, 4
 pts = ref.lattice("sc", n - 1, a)
-walled = tsv_frame([ghtsv.particles(pts, a / 2), sc_edges(pts, a, R)], {"timestep": "3"})
+walled = tsv_frame([ghtsv.particles(pts, a / 2), ghtsv.bonds(pts, a, R)], {"timestep": "3"})
 k_plates = n / (n - 1) / (R * a)
 
 # family 4: T_in - T_out that rounds to 0 or overflows; k from the theta flows
@@ -65,7 +42,7 @@ ok("--tin 1e308 --gradient 1e308: T_out finite, row finite", rc == 0 and "nan" n
 # radii far below a nanometre: the same k (scale invariance), not nan
 s = 1e-21
 tiny = tsv_frame([ghtsv.particles([(x * s, y * s, z * s) for x, y, z in pts], a * s / 2),
-                  sc_edges([(x * s, y * s, z * s) for x, y, z in pts], a * s, R)], {"timestep": "0"})
+                  ghtsv.bonds([(x * s, y * s, z * s) for x, y, z in pts], a * s, R)], {"timestep": "0"})
 rows, _ = tsv("gh-read -f tsv | gh-solve -a", tiny)
 ok("radii 5e-25 m: k = n/(n-1)/(R a s), finite", all(abs(r["k_eff"] - k_plates / s) <= 1e-9 * k_plates / s
                                                      for r in rows), rows)
@@ -80,10 +57,10 @@ a = 2.0 ** -10
 m, L = 4, 4 * a
 cell = [(i * a + a / 2, j * a + a / 2, k * a + a / 2) for i in range(m) for j in range(m) for k in range(m)]
 meta = {"timestep": "0", "boundary": "pp pp pp", "domain": "0 %r 0 %r 0 %r" % (L, L, L)}
-wrapped = tsv_frame([ghtsv.particles(cell, a / 2), sc_edges(cell, a, 1.0, (L, L, L))], meta)
+wrapped = tsv_frame([ghtsv.particles(cell, a / 2), ghtsv.bonds(cell, a, 1.0, (L, L, L))], meta)
 shift = [((p[0] + L * ((i % 3) - 1), p[1] + 2 * L * (i % 2), p[2] - L * ((i // 3) % 3)))
          for i, p in enumerate(cell)]
-unwr = tsv_frame([ghtsv.particles(shift, a / 2), sc_edges(cell, a, 1.0, (L, L, L))], meta)
+unwr = tsv_frame([ghtsv.particles(shift, a / 2), ghtsv.bonds(cell, a, 1.0, (L, L, L))], meta)
 for mode in ("paired", "all"):
     r0, _ = tsv("gh-read -f tsv | gh-directed -a --mode " + mode, wrapped)
     r1, _ = tsv("gh-read -f tsv | gh-directed -a --mode " + mode, unwr)
@@ -122,12 +99,12 @@ rows, _ = tsv("gh-read -f tsv | gh-solve -z --boundary layer:1e-4", walled)
 ok("--boundary layer:1e-4 (one layer each side) accepted, k = n/(n-1)/(R a)",
    abs(rows[0]["k_eff"] - k_plates) <= 1e-12 * k_plates, rows)
 two = ref.lattice("sc", 1, a)
-rows, _ = tsv("gh-read -f tsv | gh-solve -z", tsv_frame([ghtsv.particles(two, a / 2), sc_edges(two, a, R)],
+rows, _ = tsv("gh-read -f tsv | gh-solve -z", tsv_frame([ghtsv.particles(two, a / 2), ghtsv.bonds(two, a, R)],
                                                        {"timestep": "0"}))
 close("two layers, every particle on a plate but none on both: accepted, k = 2/(R a)",
       rows[0]["k_eff"], 2 / (R * a), 1e-12)
 big = ref.lattice("sc", 7, a)
-E = sc_edges(big, a, R)
+E = ghtsv.bonds(big, a, R)
 E[1][-1] = ("R", "f64", [R * (1 + (k * 7919 % 13) / 4.0) for k in range(len(E[1][0][2]))])
 rc, out, err = proc("gh-read -f tsv | gh-solve -z --solver cg --maxit 1",
                     tsv_frame([ghtsv.particles(big, a / 2), E], {"timestep": "0"}))
@@ -136,7 +113,7 @@ ok("CG stopped unconverged: a warning on stderr, status maxit",
 
 # domain metadata that is not a box
 for dom in ("0 nan 0 1 0 1", "0 1 0 inf 0 1", "1 0 0 1 0 1", "0 1 0 1 0"):
-    bad = tsv_frame([ghtsv.particles(cell, a / 2), sc_edges(cell, a, 1.0, (L, L, L))],
+    bad = tsv_frame([ghtsv.particles(cell, a / 2), ghtsv.bonds(cell, a, 1.0, (L, L, L))],
                     {"timestep": "0", "boundary": "pp pp pp", "domain": dom})
     for tool in ("gh-solve -x", "gh-directed -x", "gh-solve --tensor"):
         rc, out, err = proc("gh-read -f tsv | " + tool, bad)
