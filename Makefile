@@ -14,7 +14,7 @@ CC = cc
 OPT = -O2 -g
 SANITIZE = 0
 SAN_0 =
-SAN_1 = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+SAN_1 = -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 B_0 = build
 B_1 = build-san
 B = $(B_$(SANITIZE))

@@ -205,3 +205,15 @@ for a in "-a" "--tensor"; do
 done
 $TO gh-solve -a --solver cg < "$T/r.gh" > "$T/cg.out" 2> "$T/cg.err"
 [ ! -s "$T/cg.err" ] && ok "8: converged CG says nothing (a control)" || fail "8: converged CG says nothing" "$(_why "$T/cg.err")"
+
+# ---- gh-transient's plates: T_out = T_in - G L must stay above 0 K (a 3 m
+# cell at the default 400 K/m would put the outlet at -907 K)
+refused "gh-transient: T_out below 0 K from the gradient is refused" 1 "T_out = .* is not above 0 K" \
+	"$T/r.gh" "gh-transient --times 1 -x --gradient 1e9"
+refused "gh-transient: --tout -5 is refused" "1 2" "T_out\|0 K" "$T/r.gh" "gh-transient --times 1 -x --tout -5"
+finite_T() {   # every particle temperature finite and above 0 K
+	gh-cat -t particles < "$1" > "$T/tt.tsv" && finite "$T/tt.tsv" && why="T > 0 K in every row" &&
+	    awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "T") c = i; next }
+		{ n++; if (!($c > 0)) bad = 1 } END { exit bad || !c || !n }' "$T/tt.tsv"
+}
+accepted "gh-transient: T_out above 0 K runs (a control)" "$T/r.gh" finite_T "gh-transient --times 1 -x --gradient 1 -o /dev/null"

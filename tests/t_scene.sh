@@ -144,3 +144,20 @@ ks=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "k_s") c = i } NR
 awk -v k="$ks" 'BEGIN { d = k - 17 / 3; exit !(d < 1e-14 && d > -1e-14) }' \
 	&& ok "gh-stats --bounds: two materials give the volume-weighted k_s 17/3" \
 	|| fail "gh-stats --bounds, two materials" "expected k_s 5.666666666666667, got '$ks' $(cat "$T/err")"
+
+# ---- the note on missing near-contacts judges the frame's own radii: the
+# radiation criterion (gh-physics(7)) keeps radiation out for 1 mm spheres in
+# vacuum at 293 K (no note), in for them at 1500 K and for 1 m spheres at 293 K
+awk '{ print $1 * 1000, $2 * 1000, $3 * 1000, $4 * 1000 }' "$T/row.xyzr" > "$T/row1.xyzr"
+note() {   # note NAME FILE WANT(0|1) SET...
+	n=$1 f=$2 want=$3; shift 3
+	gh-read -f xyzr "$f" | gh-neighbors --contacts-only --set gas=air | gh-resist "$@" 2> "$T/err" > /dev/null
+	if ! grep -q 'override the scene the stream carries: gas air -> vacuum' "$T/err"; then
+		fail "$n" "expected the override on stderr, got $(cat "$T/err")"
+	elif [ "$(grep -c 'near-contacts this scene needs are missing' "$T/err")" != "$want" ]; then
+		fail "$n" "expected the near-contact note $want times, got $(cat "$T/err")"
+	else ok "$n"; fi
+}
+note "vacuum, 1 mm spheres, 293 K: no radiation, no near-contact note" "$T/row.xyzr" 0 --set gas=vacuum
+note "vacuum, 1 mm spheres, 1500 K: radiation, the note" "$T/row.xyzr" 1 --set gas=vacuum --set temperature=1500
+note "vacuum, 1 m spheres, 293 K: radiation, the note" "$T/row1.xyzr" 1 --set gas=vacuum

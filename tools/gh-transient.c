@@ -232,6 +232,10 @@ process(gh_frame *f, long frameno, void *arg)
 			    frameno, 'x' + c->axis, nin, nout);
 		L = box[2 * c->axis + 1] - box[2 * c->axis];
 		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
+		if (!(tout > 0))
+			eprintf("frame %ld: axis %c: T_out = %g K is not above 0 K "
+			    "(T_in %g K - %g K/m x L %g m): give --tout or a smaller --gradient",
+			    frameno, 'x' + c->axis, tout, c->tin, c->gradient, L);
 		for (i = 0; i < np; i++) {
 			held[i] = role[i] != 0;
 			T[i] = role[i] > 0 ? c->tin : role[i] < 0 ? tout :

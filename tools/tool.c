@@ -336,9 +336,16 @@ frame_scene(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s)
 	if (changed[0] && !said++) {
 		gh_nbinfo nb;
 		gh_physics p;
+		gh_table *pt = gh_table_get(f, GH_PARTICLES);
+		double *r = pt ? gh_f64(pt, "r") : NULL, rmean = 0;
 		int searched = gh_meta_neighbors(f, &nb) > 0;
+		size_t i;
+
+		for (i = 0; r && i < pt->nrows; i++)
+			rmean += r[i] / pt->nrows;
 		weprintf("frame %ld: -s/--set override the scene the stream carries: %s%s",
-		    frameno, changed, searched && nb.cutoff == 0 && !scene_resolve(s, 1, &p) &&
+		    frameno, changed, searched && nb.cutoff == 0 && rmean > 0 &&
+		    !scene_resolve(s, rmean, &p) &&
 		    scene_wants_near(&p) ? " (gh-neighbors searched contacts only: the "
 		    "near-contacts this scene needs are missing)" : "");
 	}

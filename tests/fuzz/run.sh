@@ -80,7 +80,7 @@ run() {  # NAME SEEDS STDIN(0|1) CMD...
 	return 0
 }
 n=0
-targets=${FUZZ_TARGETS:-dump xyzr tsv vtk csv stream neighbors resist solve directed stats}
+targets=${FUZZ_TARGETS:-dump xyzr tsv vtk csv stream neighbors resist solve directed stats ghvtk transient}
 for name in $targets; do
 	case $name in
 	dump) t="dump dump 0 $F/gh-read -f dump" ;;
@@ -95,6 +95,8 @@ for name in $targets; do
 	tensor) t="tensor stream 1 $F/gh-solve --tensor" ;;
 	vtk) t="vtk vtk 0 $F/gh-read -f vtk" ;;
 	csv) t="csv csv 0 $F/gh-read -f csv" ;;
+	ghvtk) mkdir -p "$out/ghvtk.files"; t="ghvtk stream 1 $F/gh-vtk -o $out/ghvtk.files/f" ;;
+	transient) t="transient stream 1 $F/gh-transient --times 0:1:3 -z" ;;
 	*) echo "fuzz: unknown target $name" >&2; exit 2 ;;
 	esac
 	set -- $t
