@@ -17,14 +17,25 @@ set title "granheat: peak memory per stage"
 set ylabel "peak RSS (MiB)"
 plot for [s in stages] R."/stages.tsv" using 1:(strcol(2) eq s ? $6/1024 : 1/0) with linespoints title s
 
+# ---- accuracy.png (the last part; bench/fem/accuracy_rows.py runs it alone)
+set terminal pngcairo size 1100,700 noenhanced
 set output R."/accuracy.png"
-set title "what accuracy costs: k_z error against time (per sample size and knob)"
-set xlabel "seconds"
-set ylabel "relative error in k_z"
+set title "what accuracy costs: error in k against time\nknobs: N spheres, against the best setting; network models and the FEM: against the FEM"
+set key outside right font ",10"
+set xlabel "seconds (network: the whole pipeline; FEM: three meshes, P2)"
+set ylabel "relative error in k"
 set logscale xy
-set yrange [1e-16:1]
+set yrange [1e-16:3]
+set xrange [1e-2:1e4]
 plot for [n in "6000 96000 1080000"] for [k in "solver cutoff effects"] \
     R."/accuracy.tsv" using 4:(strcol(1) eq n && strcol(2) eq k ? ($6 > 1e-16 ? $6 : 1e-16) : 1/0) \
     with points pointsize 1.5 title k." N=".n, \
     for [n in "6000 96000"] R."/accuracy.tsv" using 4:(strcol(1) eq n && strcol(2) eq "solver" ? ($6 > 1e-16 ? $6 : 1e-16) : 1/0):3 \
-    with labels offset 0,0.8 font ",7" notitle
+    with labels offset 0,0.8 font ",7" notitle, \
+    for [m in "paper chi0.71 rp0 pchi"] R."/accuracy.tsv" \
+    using 4:(strcol(2) eq "model" && strstrt(strcol(3), m.":") == 1 ? ($6 > 1e-16 ? $6 : 1e-16) : 1/0) \
+    with points pointtype (m eq "paper" ? 9 : m eq "chi0.71" ? 11 : m eq "rp0" ? 13 : 15) pointsize 1.3 \
+    lc rgb (m eq "paper" ? "black" : m eq "chi0.71" ? "dark-orange" : m eq "rp0" ? "blue" : "dark-green") \
+    title "model ".m." vs FEM", \
+    R."/accuracy.tsv" using 4:(strcol(2) eq "fem" ? $6 : 1/0) \
+    with points pointtype 6 pointsize 1.2 lc rgb "gray40" title "FEM (P2, its uncertainty)"

@@ -7,6 +7,7 @@ along it, hence adiabatic: the octant with fixed T on its x faces and
 insulated sides is exactly the infinite lattice.
 
   lattice.py sc|bcc|fcc contact|gap VALUE KS KF [--levels N] [--check]
+             [--degree 2|3] [--algo 1,10] [--id ID]
 
 VALUE is r_c/r (contact: centre distance 2 r sqrt(1 - (r_c/r)^2)) or h/r
 (gap: 2 r + h). KF = 0 is vacuum (no gas domain). Prints one JSON line per
@@ -76,7 +77,12 @@ def main():
     ap.add_argument("--check", action="store_true",
                     help="also P3 on the middle level's mesh")
     ap.add_argument("--degree", type=int, default=2)
+    ap.add_argument("--algo", default="1,10",
+                    help="gmsh 3D meshers to try in order (1 Delaunay, 10 HXT)")
+    ap.add_argument("--id", default=None,
+                    help="the result's id (default: the five positional arguments)")
     a = ap.parse_args()
+    algos = tuple(int(x) for x in a.algo.split(","))
     gas = a.kf > 0
     geo, size, A, d = cell(a.lattice, a.case, a.value)
     b = A / 2
@@ -87,13 +93,14 @@ def main():
     for l in range(a.first, a.first + a.levels):
         par = level_params(a.case, gas, l)
         info = fc.keff(geo, [0, 0, 0], [b, b, b], a.ks, a.kf, gas,
-                       par["hmax"], degree=a.degree, algos=(1, 10),
+                       par["hmax"], degree=a.degree, algos=algos,
                        sizer_kw=par["sizer_kw"], size_spheres=size)
         info.update(level=l, h=par["sizer_kw"]["hn_rel"])
         rows.append(info)
         print(json.dumps(dict(kind="level", **info)), flush=True)
     kext, err, p = fc.richardson([(r["h"], r["k"]) for r in rows])
-    out = dict(kind="result", id=" ".join(sys.argv[1:6]), lattice=a.lattice, case=a.case, value=a.value,
+    out = dict(kind="result", id=a.id or " ".join(sys.argv[1:6]), degree=a.degree,
+               lattice=a.lattice, case=a.case, value=a.value,
                ks=a.ks, kf=a.kf, k_fem=kext, k_fem_err=err, p=p,
                k_levels=[r["k"] for r in rows],
                elements=[r["elements"] for r in rows],

@@ -16,11 +16,12 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import network as nw  # noqa: E402
+from lattice import BASIS  # noqa: E402
 
 FEMTMP = os.environ.get("FEMTMP", "/work/femtmp")
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results", "fem.tsv")
 COLS = ("lattice case value k_s k_f model k_fem k_fem_err k_tnm ratio fem_s tnm_s "
-        "elements k_fem_bulk k_tnm_bulk").split()
+        "elements k_fem_bulk k_tnm_bulk k_fem_bulk_err sample particles source").split()
 
 
 def load(path):
@@ -46,7 +47,7 @@ def fit_chi_p(train):
         s = 0.0
         for (lat, case, v, ks, kf, kfem) in train:
             r = nw.lattice_tnm(lat, case, v, ks, kf, {"x": dict(chi=0.5, chi_p=cp)},
-                               check=False)
+                               check=False, tool=False)
             s += math.log(r["x"][0] / kfem) ** 2
         return s
     # golden section on log chi_p in [0.3, 10]
@@ -73,6 +74,47 @@ def fmt(v):
     if isinstance(v, float):
         return repr(v)
     return str(v)
+
+
+CHECK_COLS = ("check lattice case value k_s k_f k_check k_check_err k_ref k_ref_err "
+              "rel_diff within k_p2_same_mesh elements seconds").split()
+
+
+def write_checks(lat, chk, path):
+    """fem_checks.tsv: the same cell through another element order or
+    mesher against the P2 reference (Richardson over three levels).
+    k_check_err blank: one mesh (no extrapolation). within: |k_check -
+    k_ref| <= sqrt(k_ref_err^2 + k_check_err^2)."""
+    rows = []
+
+    def add(name, d, k, kerr, elements, secs, k_same=None):
+        diff = k - d["k_fem"]
+        tol = math.hypot(d["k_fem_err"], kerr or 0.0)
+        rows.append(dict(check=name, lattice=d["lattice"], case=d["case"], value=d["value"],
+                         k_s=d["ks"], k_f=d["kf"], k_check=k, k_check_err=kerr,
+                         k_ref=d["k_fem"], k_ref_err=d["k_fem_err"],
+                         rel_diff=diff / d["k_fem"], within="yes" if abs(diff) <= tol else "no",
+                         k_p2_same_mesh=k_same, elements=elements, seconds=secs))
+    for d in lat.values():
+        if d.get("check_p3_k") is None:
+            continue
+        # P3 on one P2 mesh: the middle level (check_level), or the finest
+        # (results before check_level was recorded)
+        lv = d.get("check_level")
+        idx = len(d["k_levels"]) - 1 if lv is None else len(d["k_levels"]) - 2
+        add("p3_one_mesh_" + ("finest" if lv is None else "middle"), d, d["check_p3_k"], None,
+            d.get("check_elements", d["elements"][idx]), d.get("check_s"), d["k_levels"][idx])
+    for key, c in chk.items():
+        name, ref = key.split(" ", 1)
+        if ref not in lat:
+            continue
+        d = lat[ref]
+        add(name + "_richardson", d, c["k_fem"], c["k_fem_err"], c["elements"][-1], c["fem_s"])
+    with open(path, "w") as f:
+        f.write("\t".join(CHECK_COLS) + "\n")
+        for r in rows:
+            f.write("\t".join(fmt(r.get(c)) for c in CHECK_COLS) + "\n")
+    print("wrote %s (%d rows)" % (path, len(rows)), file=sys.stderr)
 
 
 def main():
@@ -104,7 +146,7 @@ def main():
                              k_f=d["kf"], model="exact", k_fem=d["k_fem"],
                              k_fem_err=abs(d["k_fem"] - d["ks"]), k_tnm=d["ks"],
                              ratio=d["ks"] / d["k_fem"], fem_s=d["fem_s"], tnm_s=0.0,
-                             elements=d["elements"][-1]))
+                             elements=d["elements"][-1], source="exact"))
             continue
         net = nw.lattice_tnm(d["lattice"], d["case"], d["value"], d["ks"], d["kf"], models)
         for m in models:
@@ -112,7 +154,8 @@ def main():
             rows.append(dict(lattice=d["lattice"], case=d["case"], value=d["value"],
                              k_s=d["ks"], k_f=d["kf"], model=m, k_fem=d["k_fem"],
                              k_fem_err=d["k_fem_err"], k_tnm=k, ratio=k / d["k_fem"],
-                             fem_s=d["fem_s"], tnm_s=s, elements=d["elements"][-1]))
+                             fem_s=d["fem_s"], tnm_s=s, elements=d["elements"][-1],
+                             particles=27 * len(BASIS[d["lattice"]]), source=src))
     if ran:
         import random_pack as rp
         specs = {}
@@ -131,11 +174,15 @@ def main():
                                  k_f=kf, model=m, k_fem=d["k_fem"], k_fem_err=d["k_fem_err"],
                                  k_tnm=n["k"], ratio=n["k"] / d["k_fem"], fem_s=d["fem_s"],
                                  tnm_s=n["s"], elements=d["elements"][-1],
-                                 k_fem_bulk=d["k_fem_bulk"], k_tnm_bulk=n["k_bulk"]))
+                                 k_fem_bulk=d["k_fem_bulk"], k_tnm_bulk=n["k_bulk"],
+                                 k_fem_bulk_err=d["k_fem_bulk_err"],
+                                 sample=name, particles=len(S), source=n["src"]))
     with open(OUT, "w") as f:
         f.write("\t".join(COLS) + "\n")
         for r in rows:
             f.write("\t".join(fmt(r.get(c)) for c in COLS) + "\n")
+    write_checks(lat, load(os.path.join(FEMTMP, "checks.jsonl")),
+                 os.path.join(os.path.dirname(OUT), "fem_checks.tsv"))
     if fit:
         with open(os.path.join(FEMTMP, "pchi_fit.json"), "w") as f:
             json.dump(fit, f)

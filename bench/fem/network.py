@@ -1,20 +1,20 @@
 #!/usr/bin/python3
 """The network side of bench/fem: the toolkit's own k_tnm (gh-read |
-gh-neighbors | gh-resist | gh-solve, from /work/ref/build or $GH_BIN), and a
-small Python network solver on the same edges for model variants the
-toolkit has no scene key for yet. The Python solver is checked against the
-tool (model paper): every edge's R and k to 1e-10.
+gh-neighbors | gh-resist | gh-solve, from $GH_BIN, default the work tree's
+build/) for every model with scene keys, checked on every run against a
+small Python network solver on the tool's own edges (every edge's R and
+k to 1e-10), and that solver alone for a variant without a scene key.
 
-Models (R_ij = R_p(i) + R_m + R_p(j), physics.md section 2):
+Models (R_ij = R_p(i) + R_m + R_p(j), physics.md section 2; model_keys):
   paper     chi = 0.5 everywhere (the toolkit's default)
   chi0.71   chi = 0.71 everywhere (scene key chi=0.71)
+  rp0       R_p = 0 (scene key particle.model=none)
   pchi      R_p(n) = r_n / (pi k_s (chi_p r_ij)^2) with its own chi_p, R_m as the
-            paper's (chi = 0.5 in the near-contact formula): proposed
-            scene key particle.chi; chi_p fitted on the SC vacuum contact
-            cells only (make_tsv.py), tested on every other case.
+            paper's (chi = 0.5 in the near-contact formula): scene key
+            particle.chi; chi_p fitted on the SC vacuum contact cells only
+            (make_tsv.py), tested on every other case.
   pchi_log  pchi with the gas term dlambda_g of a contact blended linearly
-            in ln(beta) (proposed scene key contact.blend=log).
-  rp0       R_p = 0 (proposed particle.model=none).
+            in ln(beta) (no scene key; a proposed contact.blend=log).
 """
 import math
 import os
@@ -24,11 +24,11 @@ import time
 
 import numpy as np
 
-GH = os.environ.get("GH_BIN", "/work/ref/build")
+GH = os.environ.get("GH_BIN", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))
 SCENE_OFF = ["--set", "effects=-radiation,-rarefaction"]
 
 
-def scene_args(kf, ks=3.0, chi=None):
+def scene_args(kf, ks=3.0, chi=None, keys=()):
     a = ["--set", "solid.k=%.17g" % ks]
     if kf == 0:
         a += ["--set", "gas=vacuum"]
@@ -36,7 +36,26 @@ def scene_args(kf, ks=3.0, chi=None):
         a += ["--set", "gas=custom", "--set", "gas.k=%.17g" % kf]
     if chi is not None:
         a += ["--set", "chi=%.17g" % chi]
+    for kv in keys:
+        a += ["--set", kv]
     return a + SCENE_OFF
+
+
+def model_keys(m):
+    """The scene keys that give model m in the toolkit (gh-physics(7)), or
+    None when the toolkit has no key for it (pchi_log: a proposed
+    contact.blend=log)."""
+    if m.get("blend", "linear") != "linear":
+        return None
+    keys = []
+    if m.get("chi", 0.5) != 0.5:
+        keys.append("chi=%.17g" % m["chi"])
+    cp = m.get("chi_p")
+    if cp is not None and math.isinf(cp):
+        keys.append("particle.model=none")
+    elif cp is not None:
+        keys.append("particle.chi=%.17g" % cp)
+    return keys
 
 
 def lattice_dump(lat, A, n, path, r=1.0):
@@ -94,12 +113,12 @@ def col(tab, name, typ=float):
     return np.array([typ(r[k]) for r in rows])
 
 
-def tool_network(src, kf, ks=3.0, chi=None, fmt=None):
+def tool_network(src, kf, ks=3.0, chi=None, fmt=None, keys=()):
     """gh-read SRC | gh-neighbors | gh-resist: the network frame (bytes)."""
     rd = [GH + "/gh-read"] + (["-f", fmt] if fmt else []) + [src]
     a = run(rd)
-    b = run([GH + "/gh-neighbors"] + scene_args(kf, ks, chi), a)
-    c = run([GH + "/gh-resist"] + scene_args(kf, ks, chi), b)
+    b = run([GH + "/gh-neighbors"] + scene_args(kf, ks, chi, keys), a)
+    c = run([GH + "/gh-resist"] + scene_args(kf, ks, chi, keys), b)
     return c
 
 
@@ -239,10 +258,12 @@ def bulk_slope(xc, T, lo, hi, keep):
 
 
 def lattice_tnm(lat, case, value, ks, kf, models, tmpdir="/tmp", n=3,
-                check=True):
+                check=True, tool=True):
     """k_xx of the infinite lattice by the periodic tensor of the tool
-    (paper, chi0.71) and by the Python solver (every model). Returns
-    {model: (k, seconds, source)}."""
+    (every model with scene keys, model_keys) and by the Python solver
+    (the others, and the check of the tool's: every edge's R and k_xx to
+    1e-10). Returns {model: (k, seconds, source)}; with tool=False (the
+    chi_p fit) every model by the Python solver."""
     from lattice import cell
     _, _, A, d = cell(lat, case, value)
     path = os.path.join(tmpdir, "lat_%s_%s_%g_%d.dump" % (lat, case, value, os.getpid()))
@@ -251,25 +272,31 @@ def lattice_tnm(lat, case, value, ks, kf, models, tmpdir="/tmp", n=3,
     res = {}
     net = tool_network(path, kf, ks)
     parts, e = edges_of(net)
-    kt, dt = tool_tensor(net)
-    res["paper"] = (kt, dt, "gh-solve")
-    net71 = tool_network(path, kf, ks, chi=0.71)
-    kt71, dt71 = tool_tensor(net71)
-    res["chi0.71"] = (kt71, dt71, "gh-solve")
-    if check:
-        Rp = model_R(parts, e, ks, kf, MODELS["paper"])
-        errR = float(np.max(np.abs(Rp / e["R"] - 1)))
-        kp = periodic_kxx(parts, e, Rp, V)
-        if errR > 1e-10 or abs(kp / kt - 1) > 1e-10:
-            raise RuntimeError("python network disagrees with the tool: R %.3g, k %.3g"
-                               % (errR, abs(kp / kt - 1)))
-        res["check"] = (errR, abs(kp / kt - 1))
+    worst = [0.0, 0.0]
     for name, m in models.items():
-        if name in ("paper", "chi0.71"):
+        keys = model_keys(m) if tool else None
+        if keys is not None:
+            # seconds: the whole pipeline, gh-read to gh-solve --tensor
+            t0 = time.time()
+            netm = tool_network(path, kf, ks, keys=keys)
+            kt, _ = tool_tensor(netm)
+            dt = time.time() - t0
+            res[name] = (kt, dt, "gh-solve" + "".join(" " + k for k in keys))
+            if check:
+                _, em = edges_of(netm)
+                Rm = model_R(parts, em, ks, kf, m)
+                errR = float(np.max(np.abs(Rm / em["R"] - 1)))
+                kp = periodic_kxx(parts, em, Rm, V)
+                if errR > 1e-10 or abs(kp / kt - 1) > 1e-10:
+                    raise RuntimeError("%s: python network disagrees with the tool: R %.3g, k %.3g"
+                                       % (name, errR, abs(kp / kt - 1)))
+                worst = [max(worst[0], errR), max(worst[1], abs(kp / kt - 1))]
             continue
         t0 = time.time()
         Rm = model_R(parts, e, ks, kf, m)
         res[name] = (periodic_kxx(parts, e, Rm, V), time.time() - t0, "network.py")
+    if check:
+        res["check"] = tuple(worst)
     os.unlink(path)
     return res
 
@@ -280,7 +307,8 @@ if __name__ == "__main__":
     for lat, case, v, kf in (("sc", "contact", 0.1, 0.0), ("sc", "contact", 0.1, 0.025),
                              ("bcc", "contact", 0.2, 0.0), ("fcc", "contact", 0.1, 0.0),
                              ("sc", "gap", 0.01, 0.025)):
-        r = lattice_tnm(lat, case, v, 3.0, kf, {})
+        r = lattice_tnm(lat, case, v, 3.0, kf, dict(MODELS, rp0=dict(chi=0.5, chi_p=math.inf),
+                                                    pchi=dict(chi=0.5, chi_p=1.83)))
         print(lat, case, v, kf, "paper", r["paper"][0], "chi0.71", r["chi0.71"][0],
               "python-vs-tool R %.2g k %.2g" % r["check"])
     # SC vacuum by hand: R = 2 R_p + 1/(2 k_s r_c), k = 1/(R a)

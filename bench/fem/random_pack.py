@@ -103,9 +103,9 @@ def network_side(S, X0, X1, lo, hi, kf, ks, models, tmp):
     L = X1 - X0
     A = (hi[1] - lo[1]) * (hi[2] - lo[2])
     for name, m in models.items():
-        chi = m.get("chi", 0.5) if name in ("paper", "chi0.71") else 0.5
-        net = nw.tool_network(path, kf, ks, chi=chi, fmt="xyzr")
-        t0 = time.time()
+        keys = nw.model_keys(m)
+        t0 = time.time()  # seconds: the whole pipeline, gh-read to gh-solve
+        net = nw.tool_network(path, kf, ks, fmt="xyzr", keys=keys or ())
         rowf = path + ".rows"
         frame = nw.run([nw.GH + "/gh-solve", "-x", "--box", box, "--boundary", "touch:1e-9",
                         "--temps", "-o", rowf], net)
@@ -117,17 +117,18 @@ def network_side(S, X0, X1, lo, hi, kf, ks, models, tmp):
         tx = nw.tables(nw.run([nw.GH + "/gh-cat"], frame))
         parts = dict(x=nw.col(tx["particles"], "x"), r=nw.col(tx["particles"], "r"))
         role = nw.col(tx["particles"], "role_x", int)
-        Ttool = nw.col(tx["particles"], "T_x")
         parts_e, e = nw.edges_of(net)
-        if name in ("paper", "chi0.71"):
-            R = nw.model_R(parts_e, e, ks, kf, dict(chi=chi))
+        if keys is not None:
+            # the tool's value, checked against the Python network on its edges
+            R = nw.model_R(parts_e, e, ks, kf, m)
             errR = float(np.max(np.abs(R / e["R"] - 1)))
             kpy, T = nw.plates_k(parts_e, e, e["R"], role, L, A)
             if abs(kpy / k_tool - 1) > 1e-10 or errR > 1e-10:
-                raise RuntimeError("python network disagrees with gh-solve: %g %g (R %g)"
-                                   % (kpy, k_tool, errR))
-            k, src = k_tool, "gh-solve"
+                raise RuntimeError("%s: python network disagrees with gh-solve: %g %g (R %g)"
+                                   % (name, kpy, k_tool, errR))
+            k, src = k_tool, "gh-solve" + "".join(" " + kv for kv in keys)
         else:
+            # no scene key (pchi_log): the Python network on the paper's edges
             t0 = time.time()
             R = nw.model_R(parts_e, e, ks, kf, m)
             k, T = nw.plates_k(parts_e, e, R, role, L, A)

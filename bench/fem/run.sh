@@ -7,7 +7,7 @@
 # (meshes and logs stay in $FEMTMP, default /work/femtmp or /tmp/granheat-fem),
 # and rewrites bench/results/fem.tsv. A case whose result is in the JSON
 # files already is not run again: delete them (or FEM_REDO=1) to redo all.
-# FEM_ONLY=lattice or FEM_ONLY=random runs one kind only.
+# FEM_ONLY=lattice, random or check runs one kind only.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 PY=/usr/bin/python3
@@ -24,12 +24,24 @@ if [ -z "$FEMTMP" ]; then
 fi
 export FEMTMP OMP_NUM_THREADS=1
 mkdir -p "$FEMTMP"
-[ "${FEM_REDO:-0}" = 1 ] && rm -f "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl"
+[ "${FEM_REDO:-0}" = 1 ] && rm -f "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl" "$FEMTMP/checks.jsonl"
 touch "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl"
 cd "$FEMTMP"
 grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 	[ -n "$kind" ] || continue
-	if [ "$kind" = lattice ]; then
+	if [ "$kind" = check ]; then
+		# check NAME LATTICE CASE VALUE K_S K_F OPTIONS: lattice.py with
+		# OPTIONS (another element order or mesher), to checks.jsonl
+		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != check ] && continue
+		set -- $a2 $a3 $a4 $a5 $a6
+		id="$a1 $1 $2 $3 $4 $5"
+		touch checks.jsonl
+		grep -qF "\"id\": \"$id\"" checks.jsonl && continue
+		echo "fem: check $id" >&2
+		err="$FEMTMP/check_${a1}_$1_$2_$3_$4_$5.err"
+		nice -n 10 $PY "$here/lattice.py" "$@" --id "$id" 2>"$err" >>checks.jsonl || true
+		grep -qF "\"id\": \"$id\"" checks.jsonl || echo "fem: check $id failed, see $err" >&2
+	elif [ "$kind" = lattice ]; then
 		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != lattice ] && continue
 		id="$a1 $a2 $a3 $a4 $a5"
 		grep -qF "\"id\": \"$id\"" lattice.jsonl && continue

@@ -19,7 +19,7 @@ for r in rows:
 cases = []
 by = {}
 for r in rows:
-    key = (r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"])
+    key = (r["lattice"], r["case"], r["value"] or r.get("sample", ""), r["k_s"], r["k_f"])
     if key not in by:
         cases.append(key)
         by[key] = {}
