@@ -2,7 +2,11 @@
 SciPy (cKDTree + scipy.sparse), to time granheat against and to check that
 both give the same k_eff.  Reads x y z r columns; prints TSV.
 
-usage: baseline.py FILE.xyzr [--solver direct|cg] [--cutoff C]"""
+With --directed also the directed network thermal resistance R of every
+axis in gh-directed's `--mode all` (least inlet-outlet paths by Dijkstra of
+scipy.sparse.csgraph from all outlets on the reversed graph).
+
+usage: baseline.py FILE.xyzr [--solver direct|cg] [--cutoff C] [--directed]"""
 import sys
 import time
 
@@ -37,6 +41,31 @@ def resistance(ri, rj, d, h):
     small = (1 - kappa) * np.log(alpha ** 2) + kappa * np.log1p(CHI ** 2 * alpha ** 2)
     rm[n] = 1 / (np.pi * KF * rij[n] * np.where(kappa >= 1, big, small))
     return rpi + rm + rpj
+
+
+def directed_all(x, i, j, d, R, ax, inlet, outlet):
+    """R in gh-directed's all mode: every edge from the particle of larger
+    coordinate to the smaller (equal: dropped), R_d = R |dx_a| / d; rho_j the
+    in-edges of j in parallel; a path costs the rho of the particles it
+    enters; every inlet's least path to any outlet is one resistor; R their
+    parallel sum."""
+    n = len(x)
+    keep = x[i, ax] != x[j, ax]
+    a, b = i[keep], j[keep]
+    hi_first = x[a, ax] > x[b, ax]
+    a, b = np.where(hi_first, a, b), np.where(hi_first, b, a)   # a -> b
+    Rd = R[keep] * np.abs(x[i[keep], ax] - x[j[keep], ax]) / d[keep]
+    gin = np.bincount(b, weights=1 / Rd, minlength=n)
+    with np.errstate(divide="ignore"):
+        rho = np.where(gin > 0, 1 / gin, np.inf)
+    # reversed graph b -> a, the cost of entering b forwards: rho[b]; no
+    # path continues past an outlet
+    m = ~outlet[a]
+    G = sp.csr_matrix((rho[b[m]], (b[m], a[m])), shape=(n, n))
+    dist = sp.csgraph.dijkstra(G, directed=True, indices=np.flatnonzero(outlet), min_only=True)
+    res = dist[inlet]
+    res = res[np.isfinite(res)]
+    return 1 / np.sum(1 / res) if len(res) else np.inf
 
 
 def main():
@@ -101,6 +130,13 @@ def main():
         area = np.prod([hi[a] - lo[a] for a in range(3) if a != ax])
         k = qin / area / ((tin - tout) / L)
         print("%s\t%.17g\t%.6f\t%s" % ("xyz"[ax], k, time.perf_counter() - t0, solver))
+    if "--directed" in sys.argv:
+        for ax in range(3):
+            t0 = time.perf_counter()
+            inlet = x[:, ax] + r >= hi[ax] - skin
+            outlet = (x[:, ax] - r <= lo[ax] + skin) & ~inlet
+            print("R_%s\t%.17g\t%.6f\tdijkstra" % ("xyz"[ax], directed_all(x, i, j, d, 1 / g, ax,
+                  inlet, outlet), time.perf_counter() - t0))
     for k, v in t.items():
         print("#stage\t%s\t%.6f" % (k, v))
 
