@@ -1,12 +1,28 @@
 # make -C examples: the study over the bundled DEM samples, with plots
 # (examples/out/).  make -C examples dem: the paper-scale DEM runs (LIGGGHTS,
 # hours; resumes from the last restart); quick-dem: the 1000-sphere set.
+# Parallel: make -C examples -j2 runs the experiments (one target each, a
+# name of EXPS) and the other parts at once; combine joins them in the order
+# of EXPS, so summary.tsv and fit.tsv are the same bytes as with -j1.
+# EXPS="paper_iso paper_k0" (on the command line): only these experiments.
 .POSIX:
 B = build
+EXPS != sh study.sh list
+PARTS = periodic temps vtk
 
-all:
+all: combine
+
+tools:
 	@$(MAKE) -C .. tools
-	@B=$(B) sh study.sh
+
+$(EXPS): tools
+	@B=$(B) sh study.sh exp $@
+
+$(PARTS): tools
+	@B=$(B) sh study.sh $@
+
+combine: $(EXPS) $(PARTS)
+	@B=$(B) EXPS="$(EXPS)" sh study.sh combine
 
 dem:
 	@sh liggghts/run.sh
@@ -17,4 +33,4 @@ quick-dem:
 clean:
 	rm -rf out
 
-.PHONY: all dem quick-dem clean
+.PHONY: all tools combine $(EXPS) $(PARTS) dem quick-dem clean

@@ -145,19 +145,28 @@ set autoscale
 set key outside right
 
 set output O."/fig_R_k_one_curve.png"
-set multiplot layout 1,2 title "does R fall on one curve with 1/k across paths and directions? (paired R, normalised by the box: R A / L)"
+set terminal pngcairo size 1400,1100 noenhanced
+if (!exists("RPE")) { RPE = "nan"; RPB = "nan"; RQE = "nan"; RQB = "nan" }
+set multiplot layout 2,2 title "does R fall on one curve with 1/k across paths and directions? (paired R, normalised by the box: R A / L; colour: experiment, symbol: axis x o, y square, z triangle)"
 set key inside top left font ",8"
 set xlabel "R A / L (m K / W)"
-set ylabel "1 / k (m K / W)"
+# top: 1/k_eff (plates at the walls); bottom: 1/k_bulk (the interior slope)
+do for [kk in "k_eff k_bulk"] {
 do for [set in "paper quick"] {
-	set title set."_* (".(set eq "paper" ? "5968 / 9549 spheres, quasi-static" : "1000 spheres, walls at 0.2 m/s").")"
+	r = (kk eq "k_eff") ? (set eq "paper" ? RPE : RQE) : (set eq "paper" ? RPB : RQB)
+	set title set."_* (".(set eq "paper" ? "5968 / 9549 spheres, quasi-static" : "1000 spheres, walls at 0.2 m/s")."): 1/".kk.", Pearson r ".r
+	set ylabel "1 / ".kk." (m K / W)"
+	c0 = (kk eq "k_eff") ? 12 : 31
 	L = ""
 	do for [t in "iso k0 triax_dense triax_loose latext latcomp"] { if (here(set."_".t)) { L = L." ".set."_".t } }
 	if (L eq "") { set xrange [0:0.3]; set yrange [0:3]; set label 1 "not run yet" at 0.1,1.5; plot 1/0 notitle; unset label 1; set autoscale } else {
-	plot for [e in L] S using (strcol(1) eq e ? $23 : 1/0):(1/$12) with points pt 7 title e." x", \
-	     for [e in L] S using (strcol(1) eq e ? $25 : 1/0):(1/$14) with points pt 9 title e." z" }
+	plot for [i = 1:words(L)] S using (strcol(1) eq word(L, i) ? $23 : 1/0):(1/column(c0)) with points pt 7 lc i title word(L, i), \
+	     for [i = 1:words(L)] S using (strcol(1) eq word(L, i) ? $24 : 1/0):(1/column(c0 + 1)) with points pt 5 lc i notitle, \
+	     for [i = 1:words(L)] S using (strcol(1) eq word(L, i) ? $25 : 1/0):(1/column(c0 + 2)) with points pt 9 lc i notitle }
+}
 }
 unset multiplot
+set terminal pngcairo size 900,650 noenhanced
 set key outside right font ""
 
 set output O."/temperature_field.png"
