@@ -151,6 +151,9 @@ def main():
         net = nw.lattice_tnm(d["lattice"], d["case"], d["value"], d["ks"], d["kf"], models)
         for m in models:
             k, s, src = net[m]
+            if m.startswith("pchi") and d["lattice"] == "sc" and d["case"] == "contact" \
+                    and d["kf"] == 0:
+                src += " (training cell of chi_p: a fit residual, not a test)"
             rows.append(dict(lattice=d["lattice"], case=d["case"], value=d["value"],
                              k_s=d["ks"], k_f=d["kf"], model=m, k_fem=d["k_fem"],
                              k_fem_err=d["k_fem_err"], k_tnm=k, ratio=k / d["k_fem"],
