@@ -559,6 +559,7 @@ void sym3_eigen(double m[3][3], double w[3], double v[3][3]);
 
 /* ---- transient.c ----------------------------------------------------- */
 /* C dT/dt = -L T on the free particles (man/gh-transient.1) */
+#define GH_TRANSIENT_MAXSTEPS 1e7   /* --dt: refused beyond this many steps */
 enum { TR_BDF2, TR_CN, TR_BE };
 typedef struct {
 	int scheme;             /* TR_* */

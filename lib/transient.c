@@ -285,6 +285,10 @@ run_fixed(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 	long nsteps = 0;
 	int rc = 0, have_prev = 0;
 
+	/* one step per dt up to the last time, plus one per output time */
+	if (o->nt && !(o->times[o->nt - 1] / dt <= GH_TRANSIENT_MAXSTEPS))
+		rc = gh_fail("--dt %g s: %.3g steps to reach t = %g s, more than %.0e",
+		    dt, o->times[o->nt - 1] / dt, o->times[o->nt - 1], GH_TRANSIENT_MAXSTEPS);
 	for (; o->q < o->nt && !rc; o->q++) {
 		double tout = o->times[o->q];
 		while (t < tout * (1 - 1e-14) && !rc) {
@@ -348,12 +352,17 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 	    *r = emalloc(nn * sizeof *r), *x = emalloc(nn * sizeof *x),
 	    *Tb = emalloc(nn * sizeof *Tb), *out = emalloc(nn * sizeof *out),
 	    *hu[3], ht[3];
-	int nh = 0, rc = 0, j;
+	int nh = 0, rc = 0, j, halvings = 0;
 
 	for (j = 0; j < 3; j++)
 		hu[j] = emalloc(nn * sizeof *hu[j]);
 	if (!(tend > 0))
 		goto outputs;
+	if (!(op->tol >= 1e-12 * op->span)) {
+		rc = gh_fail("--tol %g K is below 1e-12 of the temperature span %g K: "
+		    "double precision cannot resolve it", op->tol, op->span);
+		goto outputs;
+	}
 	ltol = 4 * op->tol * sqrt(op->tol / op->span);
 	/* h0: backward Euler's local error h^2/2 |T''(0)| = ltol */
 	spd_mul(&s->A, u, d1);
@@ -418,11 +427,22 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 				est = c * h * h * h / (P - c * h * h * h) * dmax;
 			}
 		}
-		if (est > ltol && h > 1e-12 * tend) {
-			h /= 2;
-			s->st->rejected++;
-			continue;
+		if (!(est < INFINITY)) {   /* nan or inf: the numbers overflowed */
+			rc = gh_fail("the step error estimate is not finite at t = %g s "
+			    "(times, temperatures or heat capacities beyond double precision)", t);
+			break;
 		}
+		if (est > ltol) {   /* halved and redone, 40 times in a row at most */
+			if (++halvings <= 40 && t + h / 2 > t) {
+				h /= 2;
+				s->st->rejected++;
+				continue;
+			}
+			rc = gh_fail("--tol %g K cannot be met: the step fell to %g s "
+			    "at t = %g s", op->tol, h, t);
+			break;
+		}
+		halvings = 0;
 		/* accepted: the history keeps the last three solutions */
 		if (nh == 3) {
 			double *p = hu[0];

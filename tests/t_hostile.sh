@@ -210,10 +210,20 @@ $TO gh-solve -a --solver cg < "$T/r.gh" > "$T/cg.out" 2> "$T/cg.err"
 # cell at the default 400 K/m would put the outlet at -907 K)
 refused "gh-transient: T_out below 0 K from the gradient is refused" 1 "T_out = .* is not above 0 K" \
 	"$T/r.gh" "gh-transient --times 1 -x --gradient 1e9"
-refused "gh-transient: --tout -5 is refused" "1 2" "T_out\|0 K" "$T/r.gh" "gh-transient --times 1 -x --tout -5"
+refused "gh-transient: --tout -5 is refused" "1 2" "T_out\|outside (0" "$T/r.gh" "gh-transient --times 1 -x --tout -5"
 finite_T() {   # every particle temperature finite and above 0 K
 	gh-cat -t particles < "$1" > "$T/tt.tsv" && finite "$T/tt.tsv" && why="T > 0 K in every row" &&
 	    awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "T") c = i; next }
 		{ n++; if (!($c > 0)) bad = 1 } END { exit bad || !c || !n }' "$T/tt.tsv"
 }
 accepted "gh-transient: T_out above 0 K runs (a control)" "$T/r.gh" finite_T "gh-transient --times 1 -x --gradient 1 -o /dev/null"
+# temperatures are kelvin in (0, 1e9]; a run that cannot end is refused
+for t in "--hold 'z<0.002:-5'" "--hold 'z<0.002:1e308' --t0 1" "--hold 'z<0.002:0'" "-x --t0 -3" "-x --tin 1e308" "-x --tin 0"; do
+	refused "gh-transient $t: outside (0, 1e9] K, refused" 2 "outside (0, 1e9\] K" "$T/r.gh" "gh-transient --times 1 $t"
+done
+refused "gh-transient --dt 1e-300: 1e300 steps, refused" 1 "steps to reach" "$T/r.gh" "gh-transient --times 1 -x --dt 1e-300"
+refused "gh-transient --dt: 1e8 steps, refused" 1 "more than 1e+07" "$T/r.gh" "gh-transient --times 100 -x --dt 1e-6"
+refused "gh-transient --tol 1e-300: below double precision, refused" 1 "below 1e-12 of the temperature span" "$T/r.gh" "gh-transient --times 1 -x --tol 1e-300"
+refused "gh-transient --times 1e300: the estimate overflows, refused" 1 "not finite" "$T/r.gh" "gh-transient --times 1e300 -x"
+refused "gh-transient solid.cp=1e-300: the estimate overflows, refused" 1 "not finite" "$T/r.gh" "gh-transient --times 1 -x --set solid.cp=1e-300 2>&1 >/dev/null | grep -v override >&2; exit 1"
+accepted "gh-transient --times 1e30: ends (the steady state; a control)" "$T/r.gh" finite_T "gh-transient --times 1e30 -x -o /dev/null"

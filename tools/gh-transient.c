@@ -102,6 +102,15 @@ parse_times(ctx *c, const char *s)
 			usage_error("--times: times must be >= 0 and increasing");
 }
 
+/* temperatures are absolute (K): above 0, and at most 1e9 K, so that
+ * differences, squares and sums of them cannot overflow */
+static void
+check_kelvin(const char *what, double T)
+{
+	if (!(T > 0 && T <= 1e9))
+		usage_error("%s: temperature %g K is outside (0, 1e9] K", what, T);
+}
+
 static void
 parse_hold(ctx *c, const char *s)
 {
@@ -376,6 +385,13 @@ main(int argc, char **argv)
 		usage_error("--scheme %s needs --dt", c.op.scheme == TR_CN ? "cn" : "be");
 	if (c.axis >= 0 && (c.have_tout ? !(c.tout < c.tin) : !(c.gradient > 0)))
 		usage_error("need T_out < T_in (a positive gradient)");
+	if (c.have_t0)
+		check_kelvin("--t0", c.t0);
+	check_kelvin("--tin", c.tin);
+	if (c.have_tout)
+		check_kelvin("--tout", c.tout);
+	for (o = 0; o < c.nholds; o++)
+		check_kelvin(c.holds[o].text, c.holds[o].T);
 	refuse_tty_stdout();
 	c.out = report_open(ofile, 1);
 	filter(process, &c, 0, c.out);
