@@ -59,7 +59,7 @@ grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 	else
 		[ -n "$FEM_ONLY" ] && [ "$FEM_ONLY" != random ] && continue
 		grep -qF "\"id\": \"$a1\"" random.jsonl && continue
-		spec=$(awk -v n="$a1" '$1 == n { print $2, $3, $4, $5, $6, $7 }' "$here/cases_random.txt")
+		spec=$(awk -v n="$a1" '$1 == n { print $2, $3, $4, $5, $6, $7, (NF > 7 ? "--first " $8 : "") }' "$here/cases_random.txt")
 		echo "fem: random $a1 $spec" >&2
 		err="$FEMTMP/random_$a1.err"
 		nice -n 10 $PY "$here/random_pack.py" $a1 $spec 2>"$err" >>random.jsonl || true
