@@ -78,7 +78,7 @@ set yrange [0.5:2]
 AN = ""
 do for [e in "paper_iso paper_k0 paper_triax_dense paper_triax_loose paper_latext paper_latcomp quick_iso quick_k0 quick_triax_dense quick_triax_loose quick_latext quick_latcomp iso_N6000 k0_N1000"] { if (here(e)) { AN = AN." ".e } }
 plot for [e in AN] \
-     S using (strcol(1) eq e ? $25/$23 : 1/0):($14/$12) with points pt 7 ps 1.2 title e, \
+     S using (strcol(1) eq e ? $25/$23 : 1/0):($14/$12) with points pt (strstrt(e, "paper_") == 1 ? 7 : strstrt(e, "quick_") == 1 ? 6 : 4) ps 1.2 title e, \
      1/x with lines dt 2 lc rgb "gray" title "k_z/k_x = R_x/R_z"
 set autoscale
 
@@ -166,6 +166,31 @@ do for [set in "paper quick"] {
 }
 }
 unset multiplot
+set terminal pngcairo size 900,650 noenhanced
+set key outside right font ""
+
+# the quasi-static check: the seeds of the dense sample at the standard rate
+# against the ten times slower tests
+QS = ""; QL = ""
+do for [i = 1:words(P)] { w = word(P, i)
+	if (strstrt(w, "paper_triax_dense") == 1) { if (strstrt(w, "_slow") > 0) { QL = QL." ".w } else { QS = QS." ".w } } }
+set output O."/fig_quasistatic.png"
+set terminal pngcairo size 1400,500 noenhanced
+set multiplot layout 1,3 title "quasi-static check, dense axial compression: seeds at 20 /s (thin lines) against the ten times slower tests from the samples of triax_dense and triax_dense2 (thick)"
+set key inside top right font ",8"
+set xlabel "axial strain (%)"
+set xrange [0:30]
+do for [q in "12:k_x 14:k_z 25:R_z"] {
+	c = int(q[1:strstrt(q, ":")-1]); nm = q[strstrt(q, ":")+1:]
+	set title nm.(nm eq "R_z" ? " (R A/L paired, m K/W)" : " (W/(m K))")
+	set ylabel nm
+	if (nm eq "R_z") { set key inside bottom right font ",8" } else { set key inside top right font ",8" }
+	if (QS eq "") { set yrange [0:1]; set label 1 "not run yet" at 10,0.5; plot 1/0 notitle; unset label 1; set yrange [*:*] } else {
+	plot for [i = 1:words(QS)] S using (strcol(1) eq word(QS, i) ? 100*$7 : 1/0):(column(c)) with linespoints lw 1 pt 7 ps 0.6 lc i title word(QS, i)[7:], \
+	     for [i = 1:words(QL)] S using (strcol(1) eq word(QL, i) ? 100*$7 : 1/0):(column(c)) with linespoints lw 3 pt 5 ps 1 lc rgb (i == 1 ? "black" : "red") title word(QL, i)[7:] }
+}
+unset multiplot
+set autoscale
 set terminal pngcairo size 900,650 noenhanced
 set key outside right font ""
 
