@@ -105,7 +105,7 @@ JOBLIST="prep_dense: prep_cube: prep_loose: triax_dense:prep_dense iso:prep_cube
 latext:prep_dense k0:prep_cube triax_loose:prep_loose latcomp:prep_dense
 prep_dense2: triax_dense2:prep_dense2 triax_dense_slow:prep_dense
 prep_dense3: triax_dense3:prep_dense3 prep_dense4: triax_dense4:prep_dense4
-triax_dense2_slow:prep_dense2 prep_dense5: triax_dense5:prep_dense5 prep_dense6: triax_dense6:prep_dense6"
+triax_dense2_slow:prep_dense2"
 SHEAR_STAGES="e0.25 e0.5 e0.75 e1 e2 e3 e4 e5 e10 e15 e20 e25 e30"
 PATH_STAGES="s1 s2 s3 s4 s5 s6 s7 s8 s9"
 stages() {  # the checkpoint stages of a job, in order (s0 from its preparation)
@@ -122,8 +122,6 @@ job() {
 	prep_dense2) prep "$D/prep_dense2" 9549 0.015 0.015 0.030 2 0 0 0 2 1e5 0.5 ;;
 	prep_dense3) prep "$D/prep_dense3" 9549 0.015 0.015 0.030 2 0 0 0 3 1e5 0.5 ;;
 	prep_dense4) prep "$D/prep_dense4" 9549 0.015 0.015 0.030 2 0 0 0 4 1e5 0.5 ;;
-	prep_dense5) prep "$D/prep_dense5" 9549 0.015 0.015 0.030 2 0 0 0 5 1e5 0.5 ;;
-	prep_dense6) prep "$D/prep_dense6" 9549 0.015 0.015 0.030 2 0 0 0 6 1e5 0.5 ;;
 	prep_loose) prep "$D/prep_loose" 9549 0.015 0.015 0.030 2 0.95 0.1 0.432 1 1e5 0.5 ;;
 	prep_cube) prep "$D/prep_cube" 5968 0.015 0.015 0.015 1 0 0 0.40 1 1e4 0 ;;
 	iso) path paper_iso 1 ;;
@@ -133,8 +131,6 @@ job() {
 	triax_dense3) shear paper_triax_dense3 "$D/prep_dense3" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense4) shear paper_triax_dense4 "$D/prep_dense4" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense_slow) shear paper_triax_dense_slow "$D/prep_dense" z 3 1 $(awk -v r=${RATE_TAC:-20} 'BEGIN { print r / 10 }') ;;
-	triax_dense5) shear paper_triax_dense5 "$D/prep_dense5" z 3 1 ${RATE_TAC:-20} ;;
-	triax_dense6) shear paper_triax_dense6 "$D/prep_dense6" z 3 1 ${RATE_TAC:-20} ;;
 	triax_dense2_slow) shear paper_triax_dense2_slow "$D/prep_dense2" z 3 1 $(awk -v r=${RATE_TAC:-20} 'BEGIN { print r / 10 }') ;;
 	triax_loose) shear paper_triax_loose "$D/prep_loose" z 3 1 ${RATE_LOOSE:-19} ;;
 	latext) shear paper_latext "$D/prep_dense" x 1 -1 ${RATE_LE:-8} ;;
