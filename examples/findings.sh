@@ -89,7 +89,7 @@ END {
 	if (!((G6, "R A/L paired against 1/k") in fit)) none(c, p, "paper_*"); else {
 		r = fit[G6, "R A/L paired against 1/k"]
 		txt = ""; for (q = 1; q <= ne; q++) { e = EO[q]; if (e ~ /^paper_triax_dense./ || !(("" e, "R A/L paired against 1/k") in fit)) continue
-			txt = txt sprintf(" %s %.2f", substr(e, 7), fit[e, "R A/L paired against 1/k"])
+			txt = txt sprintf(" %s %.2f", substr(e, 7), fit[e, "R A/L paired against 1/k"]); ne6++; if (fit[e, "R A/L paired against 1/k"] > 0.6) ok6++
 			if ((e, "R A/L paired against 1/k_bulk") in fit) txt = txt sprintf(" (k_bulk %.2f)", fit[e, "R A/L paired against 1/k_bulk"])
 			txt = txt ";" }
 		e = "paper_triax_dense"; note = ""
@@ -97,7 +97,8 @@ END {
 			rp[e, "s0", "z"], rp[e, "e30", "z"], rp[e, "s0", "x"], rp[e, "e30", "x"], 100 * (kz[e, "e30"] / kz[e, "s0"] - 1), 100 * (kx[e, "e30"] / kx[e, "s0"] - 1), zm[e, "s0"], zm[e, "e30"])
 		print c, p, sprintf("Pearson r of R A/L (paired) with 1/k_eff over the frames of the six experiments: %.3f (with 1/k_bulk, the interior slope: %.3f; all modes: %.3f; R alone: %.3f; the 1000-sphere set: %.3f); per experiment, R A/L paired with 1/k_eff (1/k_bulk):%s", r,
 			fit[G6, "R A/L paired against 1/k_bulk"], fit[G6, "R A/L all modes against 1/k"], fit[G6, "R paired against 1/k"], fit["all quick_*", "R A/L paired against 1/k"], txt),
-			(r > 0.9) ? "yes" : (r > 0.6) ? "partly" : "no", note }
+			(r > 0.9) ? "yes" : (r > 0.6 && ok6 >= ne6 / 2) ? "partly" : "no",
+			sprintf("yes needs r > 0.9 over the six, partly r > 0.6 there and in at least half of the experiments (here %d of %d): the overall r comes mostly from the stress paths, which span the widest range of k; ", ok6, ne6) note }
 	# 9. R_z/R_x tracks k_z/k_x in the triaxial tests (R a resistance: the
 	# inverse relation asks R_z/R_x to follow k_x/k_z)
 	c = "R_z/R_x tracks k_z/k_x in TAC, TLE, TLC"; p = "the anisotropy of R follows the anisotropy of k (R_z/R_x up where k_z/k_x is down)"
@@ -131,16 +132,25 @@ END {
 				m = 0; k = 0; for (j = 1; j <= ns; j++) if ((SD[j], s) in kz) { vv[j] = val(q, SD[j], s); m += vv[j]; k++ } else vv[j] = ""
 				if (k < 2) continue; m /= k; var = 0; dev = 0
 				for (j = 1; j <= ns; j++) if (vv[j] != "") { var += (vv[j] - m)^2; u = vv[j] / m - 1; if (u < 0) u = -u; if (u > dev) dev = u }
-				sdr = sqrt(var / (k - 1)) / m; qc[q]++; sd2[q] += 2 * sdr * sdr
+				sdr = sqrt(var / (k - 1)) / m; qc[q]++; sd2[q] += 2 * sdr * sdr; rg = (strain(s) <= 1) ? 1 : 2; rsd[q, rg] += 2 * sdr * sdr; rqc[q, rg]++
 				printf "%s\t%s\t%d\t%.6f\t%.5f\t%.5f\t%.5f", strain(s), QN[q], k, m, sdr, sqrt(2) * sdr, dev > QF
 				for (j = 1; j <= np_; j++) { if (!((SL[j], s) in kz)) { printf "\t" > QF; continue }
 					d = val(q, SL[j], s) / val(q, FA[j], s) - 1; printf "\t%.5f", d > QF
-					ss[q] += d * d; nd[q]++; dbias[q] += d; u = (d < 0) ? -d : d; if (u > dmax[q]) { dmax[q] = u; dat[q] = strain(s) " % (" substr(SL[j], 7) ")" } }
+					ss[q] += d * d; nd[q]++; dbias[q] += d; rg = (strain(s) <= 1) ? 1 : 2; rss[q, rg] += d * d; rnd[q, rg]++; DD[q, s, j] = d; u = (d < 0) ? -d : d; if (u > dmax[q]) { dmax[q] = u; dat[q] = strain(s) " % (" substr(SL[j], 7) ")" } }
 				printf "\n" > QF } }
 		close(QF)
 		txt = ""; worst = 0
 		for (q = 1; q <= 4; q++) { if (!nd[q]) continue; rr = sqrt(ss[q] / nd[q]); rs = sqrt(sd2[q] / qc[q]); if (rr / rs > worst) worst = rr / rs
 			txt = txt sprintf("%s%s: rate %.4f (largest %.4f at %s, mean signed %+.4f), seeds %.4f", (txt == "") ? "" : "; ", QN[q], rr, dmax[q], dat[q], dbias[q] / nd[q], rs) }
+		# the two regimes: small strain (0.25-1 %, where the confining servo lags) and 2-30 %
+		reg = ""; for (q = 1; q <= 2; q++) { reg = reg sprintf("%s%s rate %.4f against seeds %.4f at 0.25-1 %%, %.4f against %.4f at 2-30 %%", (reg == "") ? "" : "; ", QN[q],
+			sqrt(rss[q, 1] / rnd[q, 1]), sqrt(rsd[q, 1] / rqc[q, 1]), sqrt(rss[q, 2] / rnd[q, 2]), sqrt(rsd[q, 2] / rqc[q, 2])) }
+		# do the slow tests agree with each other (a systematic effect)?  the
+		# largest |d_1 - d_2| of k_x over 0.25-1 % and over 2-30 %
+		if (np_ >= 2) { a1 = 0; a2 = 0; for (i = 1; i <= n[SD[1]]; i++) { s = S[SD[1], i]
+			if (!((1, s, 1) in DD) || !((1, s, 2) in DD)) continue; u = DD[1, s, 1] - DD[1, s, 2]; if (u < 0) u = -u
+			if (strain(s) <= 1) { if (u > a1) a1 = u } else if (u > a2) a2 = u }
+			reg = reg sprintf("; the two slow tests change k_x alike at 0.25-1 %% (they differ by at most %.4f: a systematic effect of the rate) and not beyond (by up to %.4f)", a1, a2) }
 		# the confining stress at 1 % strain: standard against slow tests (the lag of the servo)
 		lag = ""; f = FA[1]; g = SL[1]
 		if ((f, "e1") in kz && (g, "e1") in kz) {
@@ -153,7 +163,7 @@ END {
 			lag = sprintf("; at 1 %% strain the confining stress (mean of sx, sy) of %s is %.1f kPa against %.1f kPa in %s (all %d seeds at the standard rate: %.1f kPa on average: the confining servo lags at 20 /s whatever the sample), the mean stress %.1f against %.1f kPa; with k ~ p^%.3f (the isotropic path) that stress difference accounts for %+.1f %% of k, measured there: k_x %+.1f %%, k_z %+.1f %% (standard against slow)",
 				substr(f, 7), sf / 1000, sg / 1000, substr(g, 7), k, so / k / 1000, pmean[f, "e1"] / 1000, pmean[g, "e1"] / 1000, nk,
 				100 * ((pmean[f, "e1"] / pmean[g, "e1"])^nk - 1), 100 * (kx[f, "e1"] / kx[g, "e1"] - 1), 100 * (kz[f, "e1"] / kz[g, "e1"] - 1)) }
-		print c, p, sprintf("%d seeds at the standard rate, %d slow tests (ten times slower), 13 strains; rms over strains of the relative change from the slower loading against the rms of the typical difference between two seeds (sqrt(2) x their relative standard deviation): %s", ns, np_, txt),
+		print c, p, sprintf("%d seeds at the standard rate (20 /s), %d ten times slower tests (2 /s, each from the sample of a seed), 13 strains; rms over strains of the relative change slow / standard - 1 against the rms of the typical difference between two seeds (sqrt(2) x their relative standard deviation): %s", ns, np_, txt),
 			(worst < 1) ? "yes" : (worst < 2) ? "partly" : "no",
-			sprintf("largest ratio rate / seeds %.2f (over k_x, k_z, R_x, R_z; R = R A/L paired); per strain in quasistatic.tsv%s", worst, lag) }
+			sprintf("largest ratio rate / seeds %.2f (over k_x, k_z, R_x, R_z; R = R A/L paired); by strain range: %s; per strain in quasistatic.tsv%s", worst, reg, lag) }
 }' "$O/summary.tsv" "$O/fit.tsv" "$O/paths.tsv" > "$O/findings.tsv"

@@ -181,7 +181,7 @@ combine() {
 	awk -F'\t' "$HDR"'
 		function add(g, q, x, y) { K = g SUBSEP q; n[K]++; sx[K] += x; sy[K] += y; sxx[K] += x*x; syy[K] += y*y; sxy[K] += x*y; G[g] = 1 }
 		{ e = col("experiment"); set = (e ~ /^paper_/) ? "all paper_*" : (e ~ /^quick_/) ? "all quick_*" : ""
-		  six = (e ~ /^paper_/ && e !~ /^paper_triax_dense(_slow|[0-9])$/)
+		  six = (e ~ /^paper_/ && e !~ /^paper_triax_dense./)
 		  split("x y z", ax, " ")
 		  for (a = 1; a <= 3; a++) { x[1] = 1 / col("k_" ax[a]); kb = col("kb_" ax[a]) + 0; x[2] = (kb > 0) ? 1 / kb : ""
 		    split(col("R_" ax[a]) " " col("Rn_" ax[a]) " " col("R_all_" ax[a]) " " col("Rn_all_" ax[a]), v, " ")
