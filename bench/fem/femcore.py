@@ -188,20 +188,20 @@ def check_mesh(order):
     if det.size == 0:
         raise MeshRefused("no elements")
     repaired = 0
-    badel = np.nonzero((det.reshape(-1, npts) <= 0).any(axis=1))[0]
-    if badel.size and order == 2 and badel.size <= 100:
-        # repair: straighten the curved edges of the few tangled elements
-        # (mid-edge node to the midpoint of its edge), then check again
-        etags2, enodes = gmsh.model.mesh.getElementsByType(11)
-        enodes = np.asarray(enodes).reshape(-1, 10)
-        order_ = np.argsort(tags)
-        stags = np.asarray(tags)[order_]
-
-        def xyz_of(t):
-            return xyz[order_[np.searchsorted(stags, t)]]
+    # repair: straighten the curved edges of the few tangled elements
+    # (mid-edge node to the midpoint of its edge), then check again; a
+    # mid-edge node is shared, so straightening one element can tangle a
+    # neighbour: up to 5 rounds, at most 200 elements in all
+    for _round in range(5):
+        badel = np.nonzero((det.reshape(-1, npts) <= 0).any(axis=1))[0]
+        if not (badel.size and order == 2 and repaired + badel.size <= 200):
+            break
+        if _round == 0:
+            etags2, enodes = gmsh.model.mesh.getElementsByType(11)
+            enodes = np.asarray(enodes).reshape(-1, 10)
         for e in badel:
             nd = enodes[e]
-            X = np.array([xyz_of(t) for t in nd])
+            X = np.array([gmsh.model.mesh.getNode(int(t))[0] for t in nd])
             # gmsh's 10-node tetrahedron: nodes 4..9 on edges 01 12 20 30 32 31
             for k, (ea, eb) in enumerate(((0, 1), (1, 2), (2, 0), (3, 0), (3, 2), (3, 1))):
                 m = 0.5 * (X[ea] + X[eb])

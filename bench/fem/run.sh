@@ -5,7 +5,8 @@
 # case of cases.txt (one FEM process at a time, nice 10, OMP_NUM_THREADS=1),
 # appending JSON lines to $FEMTMP/lattice.jsonl and $FEMTMP/random.jsonl
 # (meshes and logs stay in $FEMTMP, default /work/femtmp or /tmp/granheat-fem),
-# and rewrites bench/results/fem.tsv. A case whose result is in the JSON
+# and rewrites bench/results/fem.tsv and fem_checks.tsv, the model rows of
+# accuracy.tsv (accuracy_rows.py) and fem_findings.tsv (findings.sh). A case whose result is in the JSON
 # files already is not run again: delete them (or FEM_REDO=1) to redo all.
 # FEM_ONLY=lattice, random or check runs one kind only.
 set -e
@@ -71,3 +72,7 @@ grep -v '^#' "$here/cases.txt" | while read -r kind a1 a2 a3 a4 a5 a6; do
 	fi
 done
 $PY "$here/make_tsv.py" "$here/../results/fem.tsv"
+# the models' rows of bench's accuracy-cost table (and accuracy.png), and
+# what the model error does to the paper's findings (network only, seconds)
+$PY "$here/accuracy_rows.py" "$here/../results"
+sh "$here/findings.sh" "$here/../results/fem_findings.tsv"
