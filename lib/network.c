@@ -194,9 +194,12 @@ enum { NCLASS = 64 };
 static int
 radius_class(double rmax, double r)
 {
+	double q = rmax / r;     /* >= 1; inf when r is denormal-small */
 	int e;
 
-	frexp(rmax / r, &e);     /* rmax / r = m 2^e, m in [0.5, 1) */
+	if (!(q < 0x1p62))
+		return NCLASS - 1;
+	frexp(q, &e);            /* q = m 2^e, m in [0.5, 1), e >= 1 */
 	return e - 1 < NCLASS - 1 ? e - 1 : NCLASS - 1;
 }
 
@@ -222,6 +225,10 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 		if (!(r[i] > 0) || !isfinite(r[i]))
 			return gh_fail("particle %zu: radius %g: must be positive and "
 			    "finite", i, r[i]);
+		/* the cells are (2 + c) r wide, ranges twice that: finite */
+		if (!isfinite(8 * (2 + c_cut) * r[i]))
+			return gh_fail("particle %zu: radius %g too large for double "
+			    "precision", i, r[i]);
 		for (a = 0; a < 3; a++)
 			if (!isfinite(p[a][i]))
 				return gh_fail("particle %zu: %c = %g is not finite", i,

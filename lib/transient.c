@@ -373,6 +373,12 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 		m2 = fmax(m2, fabs(d2[i] / s->c[i]));
 	h = m2 > 0 ? sqrt(2 * ltol / m2) : tend;
 	h = fmin(h, tend);
+	if (!(h > 0x1p-1000 * tend)) {   /* m2 inf or nan, or ltol underflowed */
+		rc = gh_fail("the first step's error estimate is not finite or the step "
+		    "underflows (times, temperatures or heat capacities beyond double "
+		    "precision)");
+		goto outputs;
+	}
 	j = (int)fmax(0, ceil(log2(tend / h)));
 	h = ldexp(tend, -j);
 	s->st->h0 = h;

@@ -4,7 +4,8 @@
 F=$top/tests/fuzz
 for f in "$F"/dump/* "$F"/xyzr/* "$F"/tsv/* "$F"/stream/* "$F"/crashes/*; do
 	[ -f "$f" ] || continue
-	for cmd in "gh-read" "gh-cat" "gh-solve -a" "gh-directed -a" "gh-stats --all"; do
+	for cmd in "gh-read" "gh-cat" "gh-neighbors" "gh-resist" "gh-solve -a" "gh-directed -a" "gh-stats --all" \
+	    "gh-vtk -o $T/v" "gh-transient --times 0:1:3 -z"; do
 		case $cmd in gh-read) $cmd "$f" > /dev/null 2> "$T/err" ;;
 		*) $cmd < "$f" > /dev/null 2> "$T/err" ;; esac
 		rc=$?

@@ -225,5 +225,5 @@ refused "gh-transient --dt 1e-300: 1e300 steps, refused" 1 "steps to reach" "$T/
 refused "gh-transient --dt: 1e8 steps, refused" 1 "more than 1e+07" "$T/r.gh" "gh-transient --times 100 -x --dt 1e-6"
 refused "gh-transient --tol 1e-300: below double precision, refused" 1 "below 1e-12 of the temperature span" "$T/r.gh" "gh-transient --times 1 -x --tol 1e-300"
 refused "gh-transient --times 1e300: the estimate overflows, refused" 1 "not finite" "$T/r.gh" "gh-transient --times 1e300 -x"
-refused "gh-transient solid.cp=1e-300: the estimate overflows, refused" 1 "not finite" "$T/r.gh" "gh-transient --times 1 -x --set solid.cp=1e-300 2>&1 >/dev/null | grep -v override >&2; exit 1"
+refused "gh-transient solid.cp=1e-300: the estimate overflows, refused" 1 "not finite\|underflows" "$T/r.gh" "gh-transient --times 1 -x --set solid.cp=1e-300 2>&1 >/dev/null | grep -v override >&2; exit 1"
 accepted "gh-transient --times 1e30: ends (the steady state; a control)" "$T/r.gh" finite_T "gh-transient --times 1e30 -x -o /dev/null"

@@ -66,6 +66,11 @@ typedef struct {
 	gh_transient_stats *st;
 	const char *desc;
 	double start;
+	/* per-frame work arrays, kept here (grown, freed at the end) so that
+	 * an error exit leaves nothing unreachable */
+	double *wC, *wT, *wT0;
+	unsigned char *wheld, *wfixed;
+	signed char *wrole;
 } ctx;
 
 static void
@@ -199,7 +204,7 @@ process(gh_frame *f, long frameno, void *arg)
 		eprintf("frame %ld: %s", frameno, gh_error());
 	pt = need_table(f, frameno, GH_PARTICLES);
 	type = gh_i32(pt, "type");
-	C = emalloc((np ? np : 1) * sizeof *C);
+	C = c->wC = ereallocarray(c->wC, np ? np : 1, sizeof *C);
 	for (i = 0; i < np; i++) {
 		int ty = type ? type[i] : 1;
 		C[i] = particle_capacity(&ph, ty, N.r[i]);
@@ -207,10 +212,12 @@ process(gh_frame *f, long frameno, void *arg)
 			eprintf("frame %ld: particle %zu (type %d): heat capacity %g: solid.rho "
 			    "and solid.cp must be positive", frameno, i, ty, C[i]);
 	}
-	T = emalloc((np ? np : 1) * sizeof *T);
-	T0 = emalloc((np ? np : 1) * sizeof *T0);
-	held = ecalloc(np ? np : 1, 1);
-	fixed = ecalloc(np ? np : 1, 1);
+	T = c->wT = ereallocarray(c->wT, np ? np : 1, sizeof *T);
+	T0 = c->wT0 = ereallocarray(c->wT0, np ? np : 1, sizeof *T0);
+	held = c->wheld = ereallocarray(c->wheld, np ? np : 1, 1);
+	fixed = c->wfixed = ereallocarray(c->wfixed, np ? np : 1, 1);
+	memset(held, 0, np ? np : 1);
+	memset(fixed, 0, np ? np : 1);
 	if (c->nholds) {
 		double t0 = c->have_t0 ? c->t0 : 293;
 		for (i = 0; i < np; i++)
@@ -231,20 +238,21 @@ process(gh_frame *f, long frameno, void *arg)
 			span = fmax(span, fabs(H->T - t0));
 		}
 	} else {
-		signed char *role = emalloc(np ? np : 1);
+		signed char *role;
 		size_t nin, nout;
 		double L, tout;
 		sample_box(&c->plates, np, N.xyz, N.r, box);
-		plates_roles(&c->plates, c->axis, np, N.xyz, N.r, box, role, &nin, &nout);
-		if (!nin || !nout)
-			eprintf("frame %ld: axis %c: no inlet or no outlet particle (%zu, %zu)",
-			    frameno, 'x' + c->axis, nin, nout);
 		L = box[2 * c->axis + 1] - box[2 * c->axis];
 		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
 		if (!(tout > 0))
 			eprintf("frame %ld: axis %c: T_out = %g K is not above 0 K "
 			    "(T_in %g K - %g K/m x L %g m): give --tout or a smaller --gradient",
 			    frameno, 'x' + c->axis, tout, c->tin, c->gradient, L);
+		role = c->wrole = ereallocarray(c->wrole, np ? np : 1, 1);
+		plates_roles(&c->plates, c->axis, np, N.xyz, N.r, box, role, &nin, &nout);
+		if (!nin || !nout)
+			eprintf("frame %ld: axis %c: no inlet or no outlet particle (%zu, %zu)",
+			    frameno, 'x' + c->axis, nin, nout);
 		for (i = 0; i < np; i++) {
 			held[i] = role[i] != 0;
 			T[i] = role[i] > 0 ? c->tin : role[i] < 0 ? tout :
@@ -252,7 +260,6 @@ process(gh_frame *f, long frameno, void *arg)
 		}
 		span = fmax(fabs(c->tin - (c->have_t0 ? c->t0 : tout)),
 		    fabs(tout - (c->have_t0 ? c->t0 : tout)));
-		free(role);
 	}
 	/* a particle with no edge is not integrated: it keeps its temperature */
 	for (i = 0; i < np; i++)
@@ -302,7 +309,6 @@ process(gh_frame *f, long frameno, void *arg)
 		    "iterations, h0 %.6g s, largest step %.6g s, last %.6g s, %.3f s", frameno,
 		    st.steps, st.rejected, st.factorisations, st.iterations, st.h0, st.hmax,
 		    st.hlast, st.seconds);
-	free(C); free(T); free(T0); free(held); free(fixed);
 	gh_net_free(&N);
 	return 0;
 }
@@ -398,6 +404,7 @@ main(int argc, char **argv)
 	report_close(c.out, ofile);
 	close_stdout();
 	scene_args_free(&c.sargs);
+	free(c.wC); free(c.wT); free(c.wT0); free(c.wheld); free(c.wfixed); free(c.wrole);
 	free(c.times);
 	free(c.holds);
 	return 0;
