@@ -110,6 +110,11 @@ def write_checks(lat, chk, path):
             continue
         d = lat[ref]
         add(name + "_richardson", d, c["k_fem"], c["k_fem_err"], c["elements"][-1], c["fem_s"])
+        if c.get("degree", 2) != 2 and c["elements"][1] == d["elements"][1]:
+            # the other order on the reference's middle mesh (the same mesh:
+            # same parameters, same mesher, the same element count)
+            add(name + "_one_mesh_middle", d, c["k_levels"][1], None, c["elements"][1], None,
+                d["k_levels"][1])
     with open(path, "w") as f:
         f.write("\t".join(CHECK_COLS) + "\n")
         for r in rows:
