@@ -40,6 +40,8 @@ tbl "$R/baseline.tsv"
 echo
 echo "## What accuracy costs in time (k_z; reference named per row)"
 echo
+echo "Knobs model and fem: k along the FEM's heat axis, the network models' error against the FEM (bench/fem/accuracy_rows.py)."
+echo
 tbl "$R/accuracy.tsv"
 echo
 echo "## R: paired against all, across the bundled samples"

@@ -162,6 +162,9 @@ for n in $sizes; do
 		acc $n effects "without_$eff" "$r1" "with_$eff" "gh-neighbors $sc --set effects=-$eff < $W/p$n.gh | gh-resist $sc --set effects=-$eff | gh-solve -z --solver cg --tol 1e-12"
 	done
 done
+# the network models against the FEM (bench/results/fem.tsv, `make fem`):
+# the rows of knobs model and fem, kept when this section is rerun
+[ -f "$R/fem.tsv" ] && /usr/bin/python3 "$top/bench/fem/accuracy_rows.py" "$R"
 
 # ---- R: paired against all, and how each predicts 1 / k_eff --------------
 M=$R/modes.tsv
