@@ -18,7 +18,7 @@ echo "percent below the original's along the tiled axes."
 echo
 echo "## Targets"
 echo
-[ -f "$R/target20000.tsv" ] && awk -F'\t' 'NR == 2 { printf "- 2e4 spheres, k in 3 axes + R, < 0.5 s: 20000 spheres %.2f s with CG 1e-8 and R mode all (%s); the direct solver %.2f s for the three axes\n", $2, $2 < 0.5 ? "met" : "missed", $3 }' "$R/target20000.tsv"
+[ -f "$R/target20000.tsv" ] && awk -F'\t' 'NR == 2 { printf "- 2e4 spheres, k in 3 axes + R, < 0.5 s: 20000 spheres %.2f s with the default settings (%s; bench/study.sh)\n", $4, $4 < 0.5 ? "met" : "missed" } $2 == "scipy" { printf "  - SciPy baseline, %s: %.2f times\n", $3, $5 }' "$R/target20000.tsv"
 [ -f "$R/target20000.tsv" ] || awk -F'\t' '$2 == "pipeline" && $1 >= 20000 && $1 <= 30000 { printf "- 2e4 spheres, k in 3 axes (CG 1e-8) + R (all), < 0.5 s: %s spheres %.2f s (%s)\n", $1, $3, $3 < 0.5 ? "met" : "missed" }
 	' "$R/stages.tsv"
 awk -F'\t' '$2 == "pipeline" && $1 >= 900000 && $1 <= 1200000 { printf "- 1e6 spheres, 3 axes + R, < 30 s and < 4 GiB: %s spheres %.1f s, %.2f GB (%s)\n", $1, $3, $6 / 1048576, ($3 < 30 && $6 < 4194304) ? "met" : "missed" }' "$R/stages.tsv"

@@ -192,17 +192,9 @@ modes_fit() {
 }
 modes_fit "$M" > "$R/modes_fit.tsv"
 
-# ---- the 2e4 target exactly: the 24000 tiling cut to its 20000 lowest-x
-# spheres; median of five runs of the whole pipeline, and of the direct solve
-if [ -f "$W/p24000.xyzr" ]; then
-	sort -g -k1,1 "$W/p24000.xyzr" | head -20000 > "$W/p20000.xyzr"
-	T2=$R/target20000.tsv
-	printf 'n\tpipeline_cg_all_s\tsolve_cholmod_3axes_s\n' > "$T2"
-	med() { sort -g | sed -n 3p; }
-	pl=$(for i in 1 2 3 4 5; do /usr/bin/time -f "%e" sh -c "gh-read -f xyzr $W/p20000.xyzr | gh-neighbors | gh-resist > $W/pp.gh && gh-solve -a --solver cg --tol 1e-8 < $W/pp.gh > /dev/null && gh-directed -a --mode all < $W/pp.gh > /dev/null" 2>&1; done | med)
-	dc=$(for i in 1 2 3 4 5; do /usr/bin/time -f "%e" sh -c "gh-solve -a --solver cholmod < $W/pp.gh > /dev/null" 2>&1; done | med)
-	printf '20000\t%s\t%s\n' "$pl" "$dc" >> "$T2"
-fi
+# ---- the 2e4 target exactly (20000 spheres, the default pipeline against
+# the SciPy baseline) and the frames per second of the examples study:
+# bench/study.sh, target20000.tsv and study.tsv
 
 # ---- the share of the time spent moving the stream (largest sample) --------
 big=$(echo $sizes | awk '{print $NF}')

@@ -37,7 +37,9 @@ command -v parallel >/dev/null 2>&1 || {
 now() { date +%s.%N; }
 load() { cut -d' ' -f1 /proc/loadavg; }
 
+# STUDY_PART=target runs part 2 only (study.tsv is kept)
 # ---- 1. the examples study ---------------------------------------------------
+if [ "${STUDY_PART:-all}" != target ]; then
 dumps=${STUDY_DUMPS:-$(ls "$top"/examples/data/paper_*.dump.gz)}
 nf=$(gh-read $dumps | gh-cat -m | grep -c '^# timestep')
 study() {   # MODE: serial | j2 | warm; prints seconds
@@ -98,6 +100,8 @@ for m in j2 warm; do
 		printf "%s\t%d\t%.2f\t%.3f\t%.2f\t%s\t%s\t%s\n", m, f, s, f / s, s0 / s, ek, eR, l }' >> "$S"
 done
 
+fi
+
 # ---- 2. 20000 spheres: the default pipeline against the SciPy baseline ------
 CFLAGS="-std=c11 -O2 -I$top/lib -I$top/tools `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
 LIBS="$B/tool.o $B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"
@@ -142,4 +146,4 @@ row scipy "direct (SuperLU), dijkstra (mode all)" "$s" "$(vals py)"
 {
 	echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores; load column: 1-minute load average after the run"
 } > "$R/study_machine.txt"
-cat "$S" "$T2"
+cat "$R/study.tsv" "$T2"
