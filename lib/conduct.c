@@ -178,6 +178,41 @@ gh_network_order(const gh_net *N, const gh_solve_opts *o)
 	return perm;
 }
 
+/* The mean heat flux of unit gradient g, <q>_a = (1/V) sum q_ij l_ij,a
+ * (l_ij = d n_ij the branch vector), into K[a][g] for the rows a in the
+ * mask rows.  c NULL: a macroscopic gradient, T = -x_g + phi with phi the
+ * solution (0 on a fixed particle); else the walls, T = phi, fixed
+ * particles at -(x - c)_g. */
+static void
+mean_flux(const gh_net *N, const unsigned char *keep, const int32_t *fi,
+    const double *phi, int g, const double *c, int rows, double V, double K[3][3])
+{
+	size_t k;
+	int a;
+
+	for (k = 0; k < N->ne; k++) {
+		int32_t p = N->i[k], q = N->j[k];
+		double l[3], dT, qf, phi_p, phi_q;
+		if (!keep[p] || !keep[q])
+			continue;
+		for (a = 0; a < 3; a++)
+			l[a] = N->d[k] * N->n[a][k];
+		if (!c) {
+			phi_p = fi[p] >= 0 ? phi[fi[p]] : 0;
+			phi_q = fi[q] >= 0 ? phi[fi[q]] : 0;
+			dT = l[g] + phi_p - phi_q;
+		} else {
+			phi_p = fi[p] >= 0 ? phi[fi[p]] : -(N->xyz[g][p] - c[g]);
+			phi_q = fi[q] >= 0 ? phi[fi[q]] : -(N->xyz[g][q] - c[g]);
+			dT = phi_p - phi_q;
+		}
+		qf = N->g[k] * dT;
+		for (a = 0; a < 3; a++)
+			if (rows >> a & 1)
+				K[a][g] += qf * l[a] / V;
+	}
+}
+
 /* Three unit gradients, one factorisation, three right-hand sides.
  * periodic: T = -G.x + phi, phi periodic, one particle per connected
  * component fixed at phi = 0 (the Laplacian is singular only by a
@@ -192,25 +227,23 @@ gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
 	unsigned char *keep;
 	signed char *role;
 	int32_t *fi;
-	size_t i, k, nf = 0, np1 = N->np ? N->np : 1;
+	size_t i, nf = 0, np1 = N->np ? N->np : 1;
 	gh_solve_opts so = *o;
 	gh_spd A;
 	int a, g, periodic = pmask == 7, st = GH_CONVERGED;
 
 	memset(res, 0, sizeof *res);
-	if (pmask != 0 && pmask != 7)       /* the same refusal as the assembly's */
-		return gh_assemble_gradient(N, pmask, 0, NULL, NULL, NULL, NULL, NULL);
+	if (pmask != 0 && pmask != 7)       /* gh_conduct_mixed's */
+		return gh_fail("partially periodic samples are not supported here "
+		    "(periodic axes %s%s%s)", pmask & 1 ? "x" : "", pmask & 2 ? "y" : "",
+		    pmask & 4 ? "z" : "");
 	keep = emalloc(np1);
 	role = ecalloc(np1, 1);
 	fi = emalloc(np1 * sizeof *fi);
 	for (a = 0; a < 3; a++)
 		c[a] = 0.5 * (box[2 * a] + box[2 * a + 1]);
 	if (periodic) {
-		size_t *root = emalloc(np1 * sizeof *root);
-		gh_components(N->np, N->ne, N->i, N->j, root);
-		for (i = 0; i < N->np; i++)
-			role[i] = root[i] == i;                     /* fixed: phi = 0 */
-		free(root);
+		gh_pin_components(N, role);
 		memset(keep, 1, N->np);
 		res->method = "periodic";
 	} else {
@@ -246,29 +279,8 @@ gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
 	so.perm = NULL;
 	if (nf && (st = spd_solve(&A, b, x, 3, &so)) < 0)
 		goto done;
-	for (g = 0; g < 3; g++) {
-		double phi_p, phi_q;
-		for (k = 0; k < N->ne; k++) {
-			int32_t p = N->i[k], q = N->j[k];
-			double l[3], dT, qf;
-			if (!keep[p] || !keep[q])
-				continue;
-			for (a = 0; a < 3; a++)
-				l[a] = N->d[k] * N->n[a][k];
-			if (periodic) {
-				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : 0;
-				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : 0;
-				dT = l[g] + phi_p - phi_q;
-			} else {
-				phi_p = fi[p] >= 0 ? x[g * nf + fi[p]] : -(N->xyz[g][p] - c[g]);
-				phi_q = fi[q] >= 0 ? x[g * nf + fi[q]] : -(N->xyz[g][q] - c[g]);
-				dT = phi_p - phi_q;
-			}
-			qf = N->g[k] * dT;
-			for (a = 0; a < 3; a++)
-				res->K[a][g] += qf * l[a] / V;
-		}
-	}
+	for (g = 0; g < 3; g++)
+		mean_flux(N, keep, fi, x + g * nf, g, periodic ? NULL : c, 7, V, res->K);
 	res->residual = nf ? so.residual : 0;
 	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
 	res->seconds = now_seconds() - t0;
@@ -291,10 +303,10 @@ gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
 	unsigned char *keep;
 	signed char *role;
 	int32_t *fi;
-	size_t i, k, nf = 0, np1 = N->np ? N->np : 1, *root;
+	size_t i, nf = 0, np1 = N->np ? N->np : 1;
 	gh_solve_opts so = *o;
 	gh_spd A;
-	int a, g, col[3], nc = 0, st = GH_CONVERGED;
+	int g, col[3], nc = 0, st = GH_CONVERGED;
 
 	memset(res, 0, sizeof *res);
 	res->method = "mixed";
@@ -305,11 +317,7 @@ gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
 	keep = emalloc(np1);
 	role = ecalloc(np1, 1);
 	fi = emalloc(np1 * sizeof *fi);
-	root = emalloc(np1 * sizeof *root);
-	gh_components(N->np, N->ne, N->i, N->j, root);
-	for (i = 0; i < N->np; i++)
-		role[i] = root[i] == i;                     /* fixed: phi = 0 */
-	free(root);
+	gh_pin_components(N, role);
 	memset(keep, 1, N->np);
 	for (i = 0; i < N->np; i++)
 		fi[i] = role[i] ? -1 : (int32_t)nf++;
@@ -318,37 +326,16 @@ gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
 	x = ecalloc(nc * (nf ? nf : 1), sizeof *x);
 	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
 	memset(b, 0, nc * (nf ? nf : 1) * sizeof *b);
-	for (g = 0; g < 3; g++) {           /* b_i = -sum_j g_ij G.l_ij */
-		double *bg = b + col[g] * nf;
-		if (col[g] < 0)
-			continue;
-		for (k = 0; k < N->ne; k++) {
-			int32_t p = N->i[k], q = N->j[k];
-			double lg = N->d[k] * N->n[g][k];
-			if (fi[p] >= 0) bg[fi[p]] -= N->g[k] * lg;
-			if (fi[q] >= 0) bg[fi[q]] += N->g[k] * lg;
-		}
-	}
+	for (g = 0; g < 3; g++)
+		if (col[g] >= 0)
+			gh_assemble_gradient(N, pmask, g, NULL, role, keep, fi, b + col[g] * nf);
 	so.guess = 0;
 	so.perm = NULL;
 	if (nf && (st = spd_solve(&A, b, x, nc, &so)) < 0)
 		goto done;
-	for (g = 0; g < 3; g++) {
-		if (col[g] < 0)
-			continue;
-		for (k = 0; k < N->ne; k++) {
-			int32_t p = N->i[k], q = N->j[k];
-			double l[3], phi_p, phi_q, qf;
-			for (a = 0; a < 3; a++)
-				l[a] = N->d[k] * N->n[a][k];
-			phi_p = fi[p] >= 0 ? x[col[g] * nf + fi[p]] : 0;
-			phi_q = fi[q] >= 0 ? x[col[g] * nf + fi[q]] : 0;
-			qf = N->g[k] * (l[g] + phi_p - phi_q);
-			for (a = 0; a < 3; a++)
-				if (col[a] >= 0)    /* a walled row: insulated, not defined */
-					res->K[a][g] += qf * l[a] / V;
-		}
-	}
+	for (g = 0; g < 3; g++)     /* a walled row: insulated, not defined */
+		if (col[g] >= 0)
+			mean_flux(N, keep, fi, x + col[g] * nf, g, NULL, pmask, V, res->K);
 	res->residual = nf ? so.residual : 0;
 	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
 	res->seconds = now_seconds() - t0;

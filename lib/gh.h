@@ -393,12 +393,15 @@ void gh_assemble_dirichlet(const gh_net *, const signed char *role,
     const unsigned char *keep, const double *T, const int32_t *free_,
     size_t nf, gh_spd *A, double *b);
 /* Right-hand side of a unit temperature gradient along axis g,
- * T = -x_g + phi: periodic axes by the branch vectors d n (b_i = -sum g
- * l_g), the others by Dirichlet values T = -(x_g - c_g) on the fixed
- * particles.  pmask: periodic axes; supported: 7 (a periodic cell) or 0. */
-int gh_assemble_gradient(const gh_net *, int pmask, int g, const double c[3],
+ * T = -x_g + phi: with any periodic axis (pmask != 0) by the branch
+ * vectors d n (b_i = -sum g l_g; phi periodic along pmask, the walled faces
+ * insulated), else by Dirichlet values T = -(x_g - c_g) on the fixed
+ * particles (c: the centre).  Added to b. */
+void gh_assemble_gradient(const gh_net *, int pmask, int g, const double c[3],
     const signed char *role, const unsigned char *keep, const int32_t *free_,
-    double *b);                               /* 0, -1 mixed mask */
+    double *b);
+/* role[i] = 1 for one particle per connected component (phi = 0), else 0 */
+void gh_pin_components(const gh_net *, signed char *role);
 
 /* plates.c, on the network's view: */
 /* the sample box of a frame (gh-physics(7)): along the periodic axes of

@@ -553,17 +553,13 @@ gh_assemble_dirichlet(const gh_net *N, const signed char *role,
 	free(diag);
 }
 
-int
+void
 gh_assemble_gradient(const gh_net *N, int pmask, int g, const double c[3],
     const signed char *role, const unsigned char *keep, const int32_t *fi,
     double *bg)
 {
 	size_t k;
 
-	if (pmask != 0 && pmask != 7)
-		return gh_fail("partially periodic samples are not supported "
-		    "(periodic axes %s%s%s)", pmask & 1 ? "x" : "", pmask & 2 ? "y" : "",
-		    pmask & 4 ? "z" : "");
 	for (k = 0; k < N->ne; k++) {
 		int32_t p = N->i[k], q = N->j[k];
 		double lg = N->d[k] * N->n[g][k];
@@ -578,5 +574,17 @@ gh_assemble_gradient(const gh_net *N, int pmask, int g, const double c[3],
 			if (fi[q] >= 0 && role[p]) bg[fi[q]] += N->g[k] * Tp;
 		}
 	}
-	return 0;
+}
+
+/* Under a macroscopic gradient the Laplacian is singular by a constant per
+ * connected component: one particle of each (its root) is fixed at phi = 0 */
+void
+gh_pin_components(const gh_net *N, signed char *role)
+{
+	size_t i, *root = emalloc((N->np ? N->np : 1) * sizeof *root);
+
+	gh_components(N->np, N->ne, N->i, N->j, root);
+	for (i = 0; i < N->np; i++)
+		role[i] = root[i] == i;
+	free(root);
 }
