@@ -438,6 +438,12 @@ void spd_choose(gh_solve_opts *, size_t np, int tol_given);
  * iterate); -1 failed (gh_error(): out of memory, not positive definite) */
 /* y = A x, A stored as its lower triangle (CG's and gh-transient's product) */
 void spd_mul(const gh_spd *, const double *x, double *y);
+/* CHOLMOD for every user (solver.c, transient.c): started with its output
+ * on stderr and our allocator; a call's status checked, with its message
+ * (gh_error()): 0, -1 */
+struct cholmod_common_struct;
+void gh_cholmod_start(struct cholmod_common_struct *);
+int gh_cholmod_check(struct cholmod_common_struct *, const char *what);
 int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);
 int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* NULL: gh_error() */

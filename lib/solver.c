@@ -32,7 +32,7 @@ static void *ss_calloc(size_t n, size_t k) { return bigpages(calloc(n, k), n * k
 static void *ss_realloc(void *p, size_t n) { return bigpages(realloc(p, n), n); }
 
 /* CHOLMOD reports here, then returns with c->status set: the message is
- * kept for check_status */
+ * kept for gh_cholmod_check */
 static char ss_msg[256];
 
 static void
@@ -45,8 +45,8 @@ cholmod_error_handler(int status, const char *file, int line, const char *msg)
 		weprintf("CHOLMOD warning %d: %s", status, msg);
 }
 
-static int
-check_status(cholmod_common *c, const char *what)
+int
+gh_cholmod_check(cholmod_common *c, const char *what)
 {
 	if (c->status == CHOLMOD_OUT_OF_MEMORY)
 		return gh_fail("%s: out of memory (try --solver cg)", what);
@@ -125,14 +125,12 @@ phys_bytes(void)
 	return pages > 0 && size > 0 ? (double)pages * size : 1e18;
 }
 
-/* CHOLMOD started with its output on stderr, our allocator, the
- * ordering asked for; A copied in as its lower triangle */
-static cholmod_sparse *
-ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
+/* CHOLMOD started with its output on stderr (never the stream on
+ * stdout), our allocator, errors kept for gh_cholmod_check, warnings on
+ * stderr */
+void
+gh_cholmod_start(cholmod_common *c)
 {
-	cholmod_sparse *S;
-	size_t j, n = A->n;
-
 	cholmod_start(c);
 	SuiteSparse_config.printf_func = to_stderr;
 	SuiteSparse_config.malloc_func = ss_malloc;
@@ -141,6 +139,18 @@ ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
 	SuiteSparse_config.free_func = free;
 	c->print = 0;
 	c->error_handler = cholmod_error_handler;
+	ss_msg[0] = 0;
+}
+
+/* CHOLMOD started as above with the ordering asked for; A copied in as
+ * its lower triangle */
+static cholmod_sparse *
+ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
+{
+	cholmod_sparse *S;
+	size_t j, n = A->n;
+
+	gh_cholmod_start(c);
 	c->supernodal = CHOLMOD_SUPERNODAL;
 	if (o->ordering == 2) {
 		c->nmethods = 0;    /* CHOLMOD's default: AMD, then METIS if AMD fills badly */
@@ -149,9 +159,8 @@ ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
 		c->method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
 	}
 	c->postorder = 1;
-	ss_msg[0] = 0;
 	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, c);
-	if (!S || check_status(c, "cholmod_allocate_sparse")) {
+	if (!S || gh_cholmod_check(c, "cholmod_allocate_sparse")) {
 		cholmod_finish(c);
 		return NULL;
 	}
@@ -176,7 +185,7 @@ spd_order(const gh_spd *A, const gh_solve_opts *o)
 	if (!S)
 		return NULL;
 	L = cholmod_analyze(S, &c);
-	if (!L || check_status(&c, "cholmod_analyze")) {
+	if (!L || gh_cholmod_check(&c, "cholmod_analyze")) {
 		cholmod_free_sparse(&S, &c);
 		cholmod_finish(&c);
 		return NULL;
@@ -211,7 +220,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	} else {
 		L = cholmod_analyze(S, &c);
 	}
-	if (!L || check_status(&c, "cholmod_analyze"))
+	if (!L || gh_cholmod_check(&c, "cholmod_analyze"))
 		goto done;
 	t1 = now_seconds();
 	/* the factor: lnz doubles and about as many row indices */
@@ -223,7 +232,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 		goto done;
 	}
 	cholmod_factorize(S, L, &c);
-	if (check_status(&c, "cholmod_factorize"))
+	if (gh_cholmod_check(&c, "cholmod_factorize"))
 		goto done;
 	t2 = now_seconds();
 	if (c.status == CHOLMOD_NOT_POSDEF || L->minor < n) {
@@ -232,11 +241,11 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 		goto done;
 	}
 	B = cholmod_allocate_dense(n, nrhs, n, CHOLMOD_REAL, &c);
-	if (!B || check_status(&c, "cholmod_allocate_dense"))
+	if (!B || gh_cholmod_check(&c, "cholmod_allocate_dense"))
 		goto done;
 	memcpy(B->x, b, n * nrhs * sizeof(double));
 	X = cholmod_solve(CHOLMOD_A, L, B, &c);
-	if (!X || check_status(&c, "cholmod_solve"))
+	if (!X || gh_cholmod_check(&c, "cholmod_solve"))
 		goto done;
 	memcpy(x, X->x, n * nrhs * sizeof(double));
 	if (getenv("GH_DEBUG"))

@@ -47,27 +47,6 @@ typedef struct {
 	double tfac, tsolve;    /* seconds, for GH_DEBUG */
 } tr_sys;
 
-static char tr_msg[256];
-
-static void
-tr_handler(int status, const char *file, int line, const char *msg)
-{
-	if (status < 0)
-		snprintf(tr_msg, sizeof tr_msg, "CHOLMOD error %d (%s:%d): %s", status,
-		    file, line, msg);
-}
-
-static int
-tr_check(tr_sys *s, const char *what)
-{
-	if (s->cm.status == CHOLMOD_OUT_OF_MEMORY)
-		return gh_fail("%s: out of memory (try --solver cg)", what);
-	if (s->cm.status < 0)
-		return gh_fail("%s failed: CHOLMOD status %d%s%s", what, s->cm.status,
-		    tr_msg[0] ? ": " : "", tr_msg);
-	return 0;
-}
-
 static int
 sys_start(tr_sys *s)
 {
@@ -75,15 +54,12 @@ sys_start(tr_sys *s)
 	int *p, *ri;
 	double *v;
 
-	cholmod_start(&s->cm);
+	gh_cholmod_start(&s->cm);
 	s->cm_started = 1;
-	s->cm.print = 0;
-	s->cm.error_handler = tr_handler;
 	s->cm.nmethods = 0;
 	s->cm.postorder = 1;
-	tr_msg[0] = 0;
 	s->S = cholmod_allocate_sparse(n, n, s->A.colp[n], 1, 1, -1, CHOLMOD_REAL, &s->cm);
-	if (!s->S || tr_check(s, "cholmod_allocate_sparse"))
+	if (!s->S || gh_cholmod_check(&s->cm, "cholmod_allocate_sparse"))
 		return -1;
 	p = s->S->p;
 	ri = s->S->i;
@@ -96,7 +72,7 @@ sys_start(tr_sys *s)
 			v[k] = s->A.val[k] * s->isq[j] * s->isq[s->A.rowi[k]];
 		}
 	s->L0 = cholmod_analyze(s->S, &s->cm);
-	if (!s->L0 || tr_check(s, "cholmod_analyze"))
+	if (!s->L0 || gh_cholmod_check(&s->cm, "cholmod_analyze"))
 		return -1;
 	return 0;
 }
@@ -135,10 +111,10 @@ get_factor(tr_sys *s, double beta)
 	if (s->method == SOLVE_CHOLMOD) {
 		double b[2] = { beta, 0 }, t0 = now_seconds();
 		F->L = cholmod_copy_factor(s->L0, &s->cm);
-		if (!F->L || tr_check(s, "cholmod_copy_factor"))
+		if (!F->L || gh_cholmod_check(&s->cm, "cholmod_copy_factor"))
 			goto fail;
 		cholmod_factorize_p(s->S, b, NULL, 0, F->L, &s->cm);
-		if (tr_check(s, "cholmod_factorize_p"))
+		if (gh_cholmod_check(&s->cm, "cholmod_factorize_p"))
 			goto fail;
 		if (s->cm.status == CHOLMOD_NOT_POSDEF || F->L->minor < n) {
 			gh_fail("C/h + L not positive definite at column %zu (a bug)",
@@ -189,7 +165,7 @@ sys_solve(tr_sys *s, double beta, const double *rhs, double *x)
 		B.xtype = CHOLMOD_REAL;
 		B.dtype = CHOLMOD_DOUBLE;
 		X = cholmod_solve(CHOLMOD_A, F->L, &B, &s->cm);
-		if (!X || tr_check(s, "cholmod_solve"))
+		if (!X || gh_cholmod_check(&s->cm, "cholmod_solve"))
 			return -1;
 		for (i = 0; i < n; i++)
 			x[i] = ((double *)X->x)[i] * s->isq[i];
