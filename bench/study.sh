@@ -82,19 +82,18 @@ ts=$(study serial); l=$(load)
 awk -v f=$nf -v s=$ts -v l=$l 'BEGIN { printf "serial\t%d\t%.2f\t%.3f\t1.00\tyes\tyes\t%s\n", f, s, f / s, l }' >> "$S"
 for m in j2 warm; do
 	tm=$(study $m); l=$(load)
-	ek=no; eR=no
-	# j2 must equal the serial rows byte for byte but for the seconds column
-	# (the solve's wall time); warm equals them within the solver tolerance
-	cut_s() { awk -F'\t' -v OFS='\t' '{ $14 = ""; print }'; }
+	# R (no solver in it) must equal the serial rows byte for byte but for
+	# the wall-time column, k too for j2; warm's k within the solver tolerance
+	same_but() {   # KIND COLUMN: the serial and this mode's rows, the column blanked
+		for w in serial $m; do joined $w $1 | awk -F'\t' -v OFS='\t' -v c=$2 '{ $c = ""; print }' > "$W/$w.cmp"; done
+		cmp -s "$W/serial.cmp" "$W/$m.cmp" && echo yes || echo no
+	}
+	eR=$(same_but R 10)
 	if [ $m = j2 ]; then
-		joined serial k | cut_s > "$W/a"; joined j2 k | cut_s > "$W/b"; cmp -s "$W/a" "$W/b" && ek=yes
-		joined serial R | awk -F'\t' -v OFS='\t' '{ $10 = ""; print }' > "$W/a"
-		joined j2 R | awk -F'\t' -v OFS='\t' '{ $10 = ""; print }' > "$W/b"; cmp -s "$W/a" "$W/b" && eR=yes
+		ek=$(same_but k 14)
 	else
 		joined serial k > "$W/a"; joined warm k > "$W/b"
 		ek=$(paste "$W/a" "$W/b" | awk -F'\t' '{ n = NF / 2; d = $4 - $(n + 4); if (d < 0) d = -d; d /= $4; if (d > m) m = d } END { printf "%.1e", m }')
-		joined serial R | awk -F'\t' -v OFS='\t' '{ $10 = ""; print }' > "$W/a"
-		joined warm R | awk -F'\t' -v OFS='\t' '{ $10 = ""; print }' > "$W/b"; cmp -s "$W/a" "$W/b" && eR=yes
 	fi
 	awk -v m=$m -v f=$nf -v s=$tm -v s0=$ts -v ek=$ek -v eR=$eR -v l=$l 'BEGIN {
 		printf "%s\t%d\t%.2f\t%.3f\t%.2f\t%s\t%s\t%s\n", m, f, s, f / s, s0 / s, ek, eR, l }' >> "$S"

@@ -12,6 +12,24 @@ REAL = os.path.join(DATA, "iso_N6000_s3_iso1500kPa.dump.gz")
 failed = 0
 
 
+def need_numpy(skip=None):
+    """numpy, else this test again under /usr/bin/python3 (the runner's
+    python3 may lack numpy: the system one has it); where neither has it,
+    print `ok SKIP` and exit if skip is given, else raise."""
+    try:
+        import numpy
+        return numpy
+    except ImportError:
+        if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3" \
+                and not os.environ.get("GH_REEXEC"):
+            os.environ["GH_REEXEC"] = "1"
+            os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+        if skip is None:
+            raise
+        print("ok " + skip)
+        sys.exit(0)
+
+
 def ok(name, cond, why="", want=None):
     """one check; on failure the message says what was expected and what came:
     want (or the check's name) against why, the value got"""

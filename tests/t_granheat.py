@@ -9,23 +9,13 @@ import os
 import subprocess
 import sys
 
-try:
-    import numpy as np
-except ImportError:
-    # the runner's python3 may lack numpy: the system one has it
-    if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3" \
-            and not os.environ.get("GH_REEXEC"):
-        os.environ["GH_REEXEC"] = "1"
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    print("ok granheat.py: skipped, no python3 with numpy (/usr/bin/python3 "
-          "lacks it too)")
-    sys.exit(0)
+from common import REAL, TMP, ok, finish, need_numpy
 
+np = need_numpy("granheat.py: skipped, no python3 with numpy (/usr/bin/python3 lacks it too)")
 HERE = os.path.dirname(os.path.abspath(__file__))
 LIB = os.path.join(HERE, "..", "lib")
 sys.path.insert(0, LIB)
 import granheat  # noqa: E402
-from common import REAL, TMP, ok, finish  # noqa: E402
 import ghtsv  # noqa: E402
 
 env = dict(os.environ, PYTHONPATH=LIB + os.pathsep + os.environ.get("PYTHONPATH", ""))

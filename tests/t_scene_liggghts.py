@@ -7,17 +7,9 @@ import math
 import os
 import sys
 
-from common import ok, close, run, frames, DATA, finish
+from common import ok, close, run, frames, DATA, finish, need_numpy
 
-try:
-    import numpy as np
-except ImportError:
-    # the runner's python3 may lack numpy: the system one has it
-    if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3" \
-            and not os.environ.get("GH_REEXEC"):
-        os.environ["GH_REEXEC"] = "1"
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    raise
+np = need_numpy()
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bench", "transient"))
 import ghnet  # noqa: E402
 
