@@ -31,7 +31,7 @@ process(gh_frame *f, long frameno, void *arg)
 	gh_table *et;
 	gh_net N;
 	size_t k;
-	double lo[3], hi[3], rmean = 0, cut;
+	double lo[3], hi[3], cut;
 	int per[3], a, pmask;
 	gh_scene s;
 	gh_physics phys;
@@ -44,11 +44,7 @@ process(gh_frame *f, long frameno, void *arg)
 
 	view(f, frameno, 0, &N);
 	had = gh_meta_get(f, "scene") != NULL;
-	frame_scene(f, frameno, &c->scene, &s);
-	for (k = 0; k < N.np; k++)
-		rmean += N.r[k] / N.np;
-	if (scene_resolve(&s, rmean, &phys))
-		eprintf("frame %ld: %s", frameno, gh_error());
+	frame_physics(f, frameno, &c->scene, &s, &phys);
 	cut = c->contacts_only || !scene_wants_near(&phys) ? 0 : s.cutoff;
 	if (gh_meta_boundary(f, &pmask) < 0)
 		eprintf("frame %ld: %s", frameno, gh_error());

@@ -25,7 +25,7 @@ process(gh_frame *f, long frameno, void *arg)
 	ctx *c = arg;
 	gh_table *et;
 	gh_net N;
-	double *rpi, *rm, *rpj, *R, *rce, rmean = 0;
+	double *rpi, *rm, *rpj, *R, *rce;
 	size_t k, dropped = 0;
 	unsigned char *keep;
 	int32_t *type;
@@ -34,11 +34,7 @@ process(gh_frame *f, long frameno, void *arg)
 	char eff[128];
 
 	view(f, frameno, NET_EDGES | NET_GEOM, &N);
-	frame_scene(f, frameno, &c->scene, &s);
-	for (k = 0; k < N.np; k++)
-		rmean += N.r[k] / N.np;
-	if (scene_resolve(&s, rmean, &p))
-		eprintf("frame %ld: %s", frameno, gh_error());
+	frame_physics(f, frameno, &c->scene, &s, &p);
 	if (!(type = particle_types(need_table(f, frameno, GH_PARTICLES))))
 		eprintf("frame %ld: %s", frameno, gh_error());
 	et = need_table(f, frameno, GH_EDGES);

@@ -199,9 +199,7 @@ process(gh_frame *f, long frameno, void *arg)
 
 	view(f, frameno, NET_R, &N);
 	np = N.np;
-	frame_scene(f, frameno, &c->sargs, &sc);
-	if (scene_resolve(&sc, 1, &ph))
-		eprintf("frame %ld: %s", frameno, gh_error());
+	frame_physics(f, frameno, &c->sargs, &sc, &ph);
 	pt = need_table(f, frameno, GH_PARTICLES);
 	type = gh_i32(pt, "type");
 	C = c->wC = ereallocarray(c->wC, np ? np : 1, sizeof *C);

@@ -325,6 +325,20 @@ add_col(gh_table *t, const char *name, int type)
 	return d;
 }
 
+/* the frame's mean particle radius (0 without particles), which the
+ * effects' criteria take (scene_resolve) */
+static double
+mean_radius(gh_frame *f)
+{
+	gh_table *pt = gh_table_get(f, GH_PARTICLES);
+	double *r = pt ? gh_f64(pt, "r") : NULL, rmean = 0;
+	size_t i;
+
+	for (i = 0; r && i < pt->nrows; i++)
+		rmean += r[i] / pt->nrows;
+	return rmean;
+}
+
 void
 frame_scene(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s)
 {
@@ -336,19 +350,24 @@ frame_scene(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s)
 	if (changed[0] && !said++) {
 		gh_nbinfo nb;
 		gh_physics p;
-		gh_table *pt = gh_table_get(f, GH_PARTICLES);
-		double *r = pt ? gh_f64(pt, "r") : NULL, rmean = 0;
+		double rmean = mean_radius(f);
 		int searched = gh_meta_neighbors(f, &nb) > 0;
-		size_t i;
 
-		for (i = 0; r && i < pt->nrows; i++)
-			rmean += r[i] / pt->nrows;
 		weprintf("frame %ld: -s/--set override the scene the stream carries: %s%s",
 		    frameno, changed, searched && nb.cutoff == 0 && rmean > 0 &&
 		    !scene_resolve(s, rmean, &p) &&
 		    scene_wants_near(&p) ? " (gh-neighbors searched contacts only: the "
 		    "near-contacts this scene needs are missing)" : "");
 	}
+}
+
+void
+frame_physics(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s,
+    gh_physics *p)
+{
+	frame_scene(f, frameno, a, s);
+	if (scene_resolve(s, mean_radius(f), p))
+		eprintf("frame %ld: %s", frameno, gh_error());
 }
 
 const char *

@@ -60,6 +60,10 @@ void *add_col(gh_table *, const char *name, int type);
 /* the frame's scene with the tool's options; says once on stderr when the
  * options override the scene the stream carries */
 void frame_scene(gh_frame *, long frameno, const gh_scene_args *, gh_scene *);
+/* frame_scene, resolved for the frame's mean radius (which effects, the
+ * numbers of the formulas); exits with a message naming the frame */
+void frame_physics(gh_frame *, long frameno, const gh_scene_args *, gh_scene *,
+    gh_physics *);
 const char *timestep(const gh_frame *);     /* "0" when absent */
 /* what identifies a frame's rows: its number in gh-read's input (the
  * "index" metadata gh-read writes when its selection skipped frames, else
