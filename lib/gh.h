@@ -21,6 +21,7 @@
 #ifndef GH_H
 #define GH_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -43,7 +44,8 @@ void setprogname(const char *);
 _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */
 int gh_fail(const char *fmt, ...);   /* set the last error; returns -1 */
-const char *gh_error(void);          /* the last error's message */
+const char *gh_error(void);          /* the last error's message (per thread) */
+extern volatile sig_atomic_t gh_interrupted; /* stop long loops: -1 "interrupted" */
 void *emalloc(size_t n);
 void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */
 void *ecalloc(size_t n, size_t size);

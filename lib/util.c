@@ -3,6 +3,7 @@
 #define _DEFAULT_SOURCE       /* madvise */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -54,7 +55,12 @@ weprintf(const char *fmt, ...)
 	va_end(ap);
 }
 
-static char errbuf[1024];
+/* per thread: the API (lib/api.c) may be called from several threads */
+static _Thread_local char errbuf[1024];
+
+/* set by granheat_interrupt() (a signal handler or another thread): the
+ * long loops (CG, the transient's steps) stop with an error */
+volatile sig_atomic_t gh_interrupted;
 
 /* The last error of a lib/ function that returned a failure status. */
 int
