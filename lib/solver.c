@@ -291,7 +291,8 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		p[i] = z[i] = dinv[i] * r[i];
 	for (rz = 0, i = 0; i < n; i++)
 		rz += r[i] * z[i];
-	for (it = 0; it < maxit && nb > 0 && norm2(r, n) > o->tol * nb; it++) {
+	for (it = 0; it < maxit && nb > 0 && norm2(r, n) > o->tol * nb &&
+	    !gh_interrupted; it++) {
 		double pq = 0;
 		spd_mul(A, p, q);
 		for (i = 0; i < n; i++)
@@ -311,6 +312,8 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	o->iterations += it;
 	/* stopped by maxit, not by the tolerance: say so */
 	st = nb > 0 && !(norm2(r, n) <= o->tol * nb) ? GH_NOT_CONVERGED : GH_CONVERGED;
+	if (gh_interrupted)        /* granheat_interrupt(): Ctrl-C in Python */
+		st = gh_fail("interrupted (CG at iteration %ld)", it);
 	free(r); free(z); free(p); free(q); free(dinv);
 	return st;
 }
@@ -331,9 +334,13 @@ spd_solve(const gh_spd *A, const double *b, double *x, int nrhs,
 		if ((rc = solve_cholmod(A, b, x, nrhs, o)) < 0)
 			return rc;
 	} else {
-		for (k = 0; k < nrhs; k++)
-			if (solve_cg(A, b + k * A->n, x + k * A->n, o) == GH_NOT_CONVERGED)
+		for (k = 0; k < nrhs; k++) {
+			int st = solve_cg(A, b + k * A->n, x + k * A->n, o);
+			if (st < 0)
+				return st;
+			if (st == GH_NOT_CONVERGED)
 				rc = GH_NOT_CONVERGED;
+		}
 	}
 	tmp = emalloc(A->n * sizeof *tmp);
 	for (k = 0; k < nrhs; k++)
