@@ -39,7 +39,7 @@ extern const char *const gh_xyz_col[3];    /* "x" "y" "z" */
 extern const char *const gh_normal_col[3]; /* "nx" "ny" "nz" */
 
 /* ---- util.c ---------------------------------------------------------- */
-extern const char *argv0;            /* program name for messages */
+extern _Thread_local const char *argv0; /* program name for messages, history */
 void setprogname(const char *);
 _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */

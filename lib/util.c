@@ -13,7 +13,7 @@
 
 #include "gh.h"
 
-const char *argv0 = "granheat";
+_Thread_local const char *argv0 = "granheat";  /* per thread: the API names its stage */
 
 void
 setprogname(const char *s)
