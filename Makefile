@@ -42,7 +42,19 @@ MAN3 = man/granheat.3
 # sysconfig; print(sysconfig.get_path("purelib"))'`
 PYDIR = $(PREFIX)/lib/python3/dist-packages
 
-all: tools
+all: tools lib
+
+# libgranheat.so: every lib/ file and the C API lib/api.c (granheat.h,
+# man/granheat.3) in one position-independent link, apart from the tools'
+# objects; only the API's symbols are exported
+SONAME = libgranheat.so.0
+LIBHDR = lib/gh.h lib/vtk.h lib/granheat.h
+lib: $(B)/libgranheat.so
+$(B)/libgranheat.so: Makefile $(LIBSRC) lib/api.c $(LIBHDR)
+	@mkdir -p $(B)
+	@echo cc -shared -o $@
+	@$(CC) $(GH_CFLAGS) -fPIC -fvisibility=hidden -shared -Wl,-soname,$(SONAME) \
+	  $(LIBSRC) lib/api.c -o $@ $(SS_LIBS) $(LDLIBS)
 
 # the rules of $(B), from the lists above; remade when this file changes
 tools: $(B)/rules.mk
@@ -93,6 +105,7 @@ deps:
 
 test: deps
 	@$(MAKE) tools SANITIZE=$(SANITIZE)
+	@[ "$(SANITIZE)" = 1 ] || $(MAKE) -s lib
 	@$(MAKE) -s -f $(B)/rules.mk B="$(B)" CC="$(CC)" GH_CFLAGS="$(GH_CFLAGS)" \
 	  SS_LIBS="$(SS_LIBS)" LDLIBS="$(LDLIBS)" $(B)/unit
 	@sh tests/run.sh $(B)
@@ -145,4 +158,4 @@ uninstall:
 clean:
 	rm -rf build build-san build-fuzz
 
-.PHONY: all tools deps test test-san demo bench fem fuzz valgrind install uninstall clean
+.PHONY: all tools lib deps test test-san demo bench fem fuzz valgrind install uninstall clean

@@ -1,0 +1,1393 @@
+/* api.c: the C API of libgranheat.so (granheat.h, man/granheat.3).
+ *
+ * A stage copies its input frame and runs on the copy the lib/ calls that
+ * the tool's process() makes, in the same order with the same arguments:
+ * the numbers are the tool's, bit for bit (tests/t_api.py checks every
+ * stage against its tool).  What the tool prints as a warning is here a
+ * status in the result; what it exits on is a -1 with the message.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gh.h"
+#define GRANHEAT_BUILD
+#include "granheat.h"
+
+struct granheat_frame {
+	gh_frame f;
+};
+
+const char *
+granheat_version(void)
+{
+	return GH_VERSION;
+}
+
+int
+granheat_abi(void)
+{
+	return GRANHEAT_ABI;
+}
+
+const char *
+granheat_error(void)
+{
+	return gh_error();
+}
+
+void
+granheat_interrupt(void)
+{
+	gh_interrupted = 1;
+}
+
+void
+granheat_clear_interrupt(void)
+{
+	gh_interrupted = 0;
+}
+
+/* ---- options: "key=value" ------------------------------------------------ */
+
+/* the value of the last key=value for key, or NULL */
+static const char *
+opt(const char *const *o, const char *key)
+{
+	const char *v = NULL;
+	size_t n = strlen(key);
+
+	for (; o && *o; o++)
+		if (!strncmp(*o, key, n) && (*o)[n] == '=')
+			v = *o + n + 1;
+	return v;
+}
+
+/* every option is key=value with a key of known (NULL-terminated) */
+static int
+opts_check(const char *stage, const char *const *o, const char *const *known)
+{
+	for (; o && *o; o++) {
+		const char *eq = strchr(*o, '=');
+		size_t n = eq ? (size_t)(eq - *o) : strlen(*o);
+		const char *const *k;
+		for (k = known; *k; k++)
+			if (strlen(*k) == n && !strncmp(*k, *o, n))
+				break;
+		if (!*k)
+			return gh_fail("%s: unknown option '%.*s'", stage, (int)n, *o);
+		if (!eq)
+			return gh_fail("%s: option '%s' needs a value (%s=...)", stage, *o, *o);
+	}
+	return 0;
+}
+
+/* 0 absent, 1 set, -1 not a number */
+static int
+opt_num(const char *const *o, const char *key, double *v)
+{
+	const char *s = opt(o, key);
+
+	if (!s)
+		return 0;
+	if (!parse_double(s, v))
+		return gh_fail("%s: not a number: '%s'", key, s);
+	return 1;
+}
+
+static int
+opt_flag(const char *const *o, const char *key)
+{
+	const char *s = opt(o, key);
+
+	return s && strcmp(s, "0") && strcmp(s, "false") && strcmp(s, "no");
+}
+
+/* axes=x|xz|a|xyz into a[3]; 0, -1 */
+static int
+opt_axes(const char *const *o, int a[3])
+{
+	const char *s = opt(o, "axes"), *p;
+
+	a[0] = a[1] = a[2] = 0;
+	if (!s)
+		return gh_fail("give the axes (axes=x, xz, xyz or a)");
+	if (!strcmp(s, "a")) {
+		a[0] = a[1] = a[2] = 1;
+		return 0;
+	}
+	for (p = s; *p; p++) {
+		if (axis_parse(*p) < 0)
+			return gh_fail("axes: x, y, z, or a, not '%s'", s);
+		a[axis_parse(*p)] = 1;
+	}
+	if (!*s)
+		return gh_fail("axes: x, y, z, or a, not ''");
+	return 0;
+}
+
+/* boundary=touch:SKIN|layer:DEPTH, box=xlo,...,zhi (tools/tool.c's
+ * opt_plates, as statuses) */
+static int
+opt_plates(const char *const *o, gh_plates *p)
+{
+	const char *arg, *v;
+	char *end;
+	int i;
+
+	if ((arg = opt(o, "boundary"))) {
+		v = strchr(arg, ':');
+		if (!strncmp(arg, "touch", 5) && (!arg[5] || v == arg + 5)) {
+			p->kind = BND_TOUCH;
+			v = v ? v + 1 : "0.5";
+		} else if (!strncmp(arg, "layer:", 6)) {
+			p->kind = BND_LAYER;
+			v++;
+		} else {
+			return gh_fail("boundary: touch:SKIN or layer:DEPTH, not '%s'", arg);
+		}
+		if (!parse_double(v, &p->value))
+			return gh_fail("boundary: not a number: '%s'", v);
+		if (p->value < 0)
+			return gh_fail("boundary: negative skin or depth");
+	}
+	if (!(arg = opt(o, "box")))
+		return 0;
+	for (i = 0; i < 6; i++) {
+		p->box[i] = strtod(arg, &end);
+		if (end == arg || (i < 5 && *end != ',') || (i == 5 && *end) ||
+		    !isfinite(p->box[i]))
+			return gh_fail("box: expected xlo,xhi,ylo,yhi,zlo,zhi");
+		arg = end + 1;
+	}
+	for (i = 0; i < 3; i++)
+		if (!(p->box[2 * i + 1] > p->box[2 * i]))
+			return gh_fail("box: hi must exceed lo");
+	p->have_box = 1;
+	return 0;
+}
+
+/* periodic=AXES|none: the mask, or -1 when absent; -2 bad */
+static int
+opt_periodic(const char *const *o)
+{
+	const char *s = opt(o, "periodic");
+	int m;
+
+	if (!s)
+		return -1;
+	if ((m = axes_parse(s)) < 0) {
+		gh_fail("periodic: axes from xyz (e.g. xy), or none, not '%s'", s);
+		return -2;
+	}
+	return m;
+}
+
+/* the scene's "key=value" and "@FILE" entries */
+static int
+scene_args(const char *const *scene, gh_scene_args *a)
+{
+	memset(a, 0, sizeof *a);
+	for (; scene && *scene; scene++)
+		if ((**scene == '@' ? scene_args_load(a, *scene + 1) :
+		    scene_args_set(a, *scene)) < 0) {
+			scene_args_free(a);
+			return -1;
+		}
+	return 0;
+}
+
+/* ---- frames --------------------------------------------------------------- */
+granheat_frame *
+granheat_frame_new(void)
+{
+	granheat_frame *g = ecalloc(1, sizeof *g);
+
+	gh_frame_init(&g->f);
+	return g;
+}
+
+void
+granheat_frame_free(granheat_frame *g)
+{
+	if (!g)
+		return;
+	gh_frame_free(&g->f);
+	free(g);
+}
+
+/* dst := src's metadata and tables, in order; 0, -1 */
+static int
+frame_copy(gh_frame *dst, const gh_frame *src, int tables)
+{
+	int t, c, m;
+
+	for (m = 0; m < src->nmeta; m++)
+		gh_meta_set(dst, src->keys[m], src->vals[m]);
+	for (t = 0; tables && t < src->ntables; t++) {
+		const gh_table *st = &src->tables[t];
+		gh_table *dt = gh_table_add(dst, st->name, st->nrows);
+		if (!dt)
+			return -1;
+		for (c = 0; c < st->ncols; c++) {
+			void *d = gh_col_add(dt, st->cols[c].name, st->cols[c].type);
+			if (!d)
+				return -1;
+			memcpy(d, st->cols[c].data, st->nrows * gh_type_size(st->cols[c].type));
+		}
+	}
+	return 0;
+}
+
+static granheat_frame *
+copy_of(const granheat_frame *in, int tables)
+{
+	granheat_frame *g = granheat_frame_new();
+
+	if (frame_copy(&g->f, &in->f, tables)) {
+		granheat_frame_free(g);
+		return NULL;
+	}
+	return g;
+}
+
+granheat_frame *
+granheat_frame_copy(const granheat_frame *in)
+{
+	return copy_of(in, 1);
+}
+
+int
+granheat_meta_count(const granheat_frame *g)
+{
+	return g->f.nmeta;
+}
+
+const char *
+granheat_meta_key(const granheat_frame *g, int k)
+{
+	return k >= 0 && k < g->f.nmeta ? g->f.keys[k] : NULL;
+}
+
+const char *
+granheat_meta_value(const granheat_frame *g, int k)
+{
+	return k >= 0 && k < g->f.nmeta ? g->f.vals[k] : NULL;
+}
+
+const char *
+granheat_meta_get(const granheat_frame *g, const char *key)
+{
+	return gh_meta_get(&g->f, key);
+}
+
+int
+granheat_meta_set(granheat_frame *g, const char *key, const char *val)
+{
+	const char *p;
+
+	if (!*key || strlen(key) > 255)
+		return gh_fail("metadata key '%.40s': empty or longer than 255 bytes", key);
+	for (p = key; *p; p++)
+		if (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
+			return gh_fail("metadata key '%.40s': white space", key);
+	if (strchr(val, '\n'))
+		return gh_fail("metadata '%.40s': a newline in the value", key);
+	gh_meta_set(&g->f, key, val);
+	return 0;
+}
+
+int
+granheat_table_count(const granheat_frame *g)
+{
+	return g->f.ntables;
+}
+
+static const gh_table *
+table_at(const granheat_frame *g, int t)
+{
+	return t >= 0 && t < g->f.ntables ? &g->f.tables[t] : NULL;
+}
+
+const char *
+granheat_table_name(const granheat_frame *g, int t)
+{
+	return table_at(g, t) ? table_at(g, t)->name : NULL;
+}
+
+size_t
+granheat_table_rows(const granheat_frame *g, int t)
+{
+	return table_at(g, t) ? table_at(g, t)->nrows : 0;
+}
+
+int
+granheat_col_count(const granheat_frame *g, int t)
+{
+	return table_at(g, t) ? table_at(g, t)->ncols : 0;
+}
+
+static const gh_col *
+col_at(const granheat_frame *g, int t, int c)
+{
+	const gh_table *tb = table_at(g, t);
+
+	return tb && c >= 0 && c < tb->ncols ? &tb->cols[c] : NULL;
+}
+
+const char *
+granheat_col_name(const granheat_frame *g, int t, int c)
+{
+	return col_at(g, t, c) ? col_at(g, t, c)->name : NULL;
+}
+
+int
+granheat_col_type(const granheat_frame *g, int t, int c)
+{
+	return col_at(g, t, c) ? col_at(g, t, c)->type : 0;
+}
+
+void *
+granheat_col_data(const granheat_frame *g, int t, int c)
+{
+	return col_at(g, t, c) ? col_at(g, t, c)->data : NULL;
+}
+
+int
+granheat_table_add(granheat_frame *g, const char *name, size_t nrows)
+{
+	if (!*name || strlen(name) > 255 || strpbrk(name, " \t\r\n"))
+		return gh_fail("table name '%.40s': empty, too long or with white space",
+		    name);
+	if (!gh_table_add(&g->f, name, nrows))
+		return -1;
+	return g->f.ntables - 1;
+}
+
+void *
+granheat_col_add(granheat_frame *g, int t, const char *name, int type)
+{
+	if (t < 0 || t >= g->f.ntables) {
+		gh_fail("no table %d", t);
+		return NULL;
+	}
+	if (!gh_type_size(type)) {
+		gh_fail("column '%.40s': unknown type %d", name, type);
+		return NULL;
+	}
+	if (!*name || strlen(name) > 255 || strpbrk(name, " \t\r\n")) {
+		gh_fail("column name '%.40s': empty, too long or with white space", name);
+		return NULL;
+	}
+	return gh_col_add(&g->f.tables[t], name, type);
+}
+
+/* ---- reading: gh-read's frame_out over the text formats ------------------- */
+struct granheat_reader {
+	char **paths;
+	int npaths, cur;
+	gh_text *t;
+	int format, periodic, first, last, done;
+	double radius, tfrom, tto;
+	long every, nread, nselected, nout;
+};
+
+static const char *const read_keys[] = { "format", "radius", "periodic", "every",
+	"from", "to", "first", "last", NULL };
+
+granheat_reader *
+granheat_open(const char *const *paths, const char *const *opts)
+{
+	granheat_reader *r;
+	const char *s;
+	double v;
+	int n;
+
+	argv0 = "gh-read";
+	if (opts_check("read", opts, read_keys))
+		return NULL;
+	for (n = 0; paths && paths[n]; n++)
+		;
+	if (!n) {
+		gh_fail("no file to read");
+		return NULL;
+	}
+	r = ecalloc(1, sizeof *r);
+	r->format = FMT_AUTO;
+	r->every = 1;
+	r->tfrom = -1e300;
+	r->tto = 1e300;
+	if ((s = opt(opts, "format"))) {
+		if (!strcmp(s, "auto")) r->format = FMT_AUTO;
+		else if (!strcmp(s, "dump")) r->format = FMT_DUMP;
+		else if (!strcmp(s, "xyzr")) r->format = FMT_XYZR;
+		else if (!strcmp(s, "tsv")) r->format = FMT_TSV;
+		else {
+			gh_fail("format: auto, dump, xyzr or tsv, not '%s'", s);
+			goto bad;
+		}
+	}
+	if (opt_num(opts, "radius", &r->radius) < 0)
+		goto bad;
+	if (!(r->radius >= 0)) {
+		gh_fail("radius must be positive");
+		goto bad;
+	}
+	if ((r->periodic = opt_periodic(opts)) < -1)
+		goto bad;
+	if ((n = opt_num(opts, "every", &v)) < 0)
+		goto bad;
+	if (n) {
+		if (!(v >= 1 && v == floor(v) && v < 1e18)) {
+			gh_fail("every: not an integer >= 1: '%s'", opt(opts, "every"));
+			goto bad;
+		}
+		r->every = (long)v;
+	}
+	if (opt_num(opts, "from", &r->tfrom) < 0 || opt_num(opts, "to", &r->tto) < 0)
+		goto bad;
+	r->first = opt_flag(opts, "first");
+	r->last = opt_flag(opts, "last");
+	if (r->first && r->last) {
+		gh_fail("first and last exclude each other");
+		goto bad;
+	}
+	for (n = 0; paths[n]; n++)
+		;
+	r->paths = ecalloc(n, sizeof *r->paths);
+	for (r->npaths = 0; r->npaths < n; r->npaths++)
+		r->paths[r->npaths] = estrdup(paths[r->npaths]);
+	return r;
+bad:
+	free(r);
+	return NULL;
+}
+
+void
+granheat_close(granheat_reader *r)
+{
+	int i;
+
+	if (!r)
+		return;
+	if (r->t)
+		gh_text_close(r->t);
+	for (i = 0; i < r->npaths; i++)
+		free(r->paths[i]);
+	free(r->paths);
+	free(r);
+}
+
+/* --periodic on a text frame (gh-read's set_periodic) */
+static int
+set_periodic(const granheat_reader *r, gh_frame *f, const char *path)
+{
+	const char *flags[3];
+	double d[6];
+	int a;
+
+	if (r->periodic < 0)
+		return 0;
+	if (r->periodic && gh_meta_domain(f, d) <= 0)
+		return gh_fail("%s: periodic needs the domain, which this frame does not "
+		    "give (frame %ld)", strcmp(path, "-") ? path : "<stdin>", r->nread);
+	for (a = 0; a < 3; a++)
+		flags[a] = r->periodic >> a & 1 ? "pp" : "ff";
+	gh_meta_set_boundary(f, flags);
+	return 0;
+}
+
+/* the next frame of the files, before selection: 1, 0 the end, -1 */
+static int
+next_raw(granheat_reader *r, gh_frame *f, const char **path)
+{
+	int rc;
+
+	for (;;) {
+		if (!r->t) {
+			if (r->cur >= r->npaths)
+				return 0;
+			if (!(r->t = gh_text_open(r->paths[r->cur], r->format)))
+				return -1;
+			gh_text_set_radius(r->t, r->radius);
+		}
+		*path = r->paths[r->cur];
+		if ((rc = gh_text_next(r->t, f)) > 0)
+			return set_periodic(r, f, *path) ? (gh_frame_free(f), -1) : 1;
+		if (rc < 0)
+			return -1;
+		rc = gh_text_close(r->t);
+		r->t = NULL;
+		r->cur++;
+		if (rc)
+			return -1;
+	}
+}
+
+int
+granheat_next(granheat_reader *r, granheat_frame **out)
+{
+	granheat_frame *held = NULL;
+	const char *path;
+	gh_frame f;
+	int rc;
+
+	*out = NULL;
+	argv0 = "gh-read";
+	if (r->done)
+		return 0;
+	while ((rc = next_raw(r, &f, &path)) > 0) {
+		const char *ts = gh_meta_get(&f, "timestep");
+		double step = ts ? atof(ts) : 0;
+		long index = r->nread++;
+		if (step < r->tfrom || step > r->tto || index % r->every) {
+			gh_frame_free(&f);
+			continue;
+		}
+		r->nselected++;
+		if (index != (r->last ? 0 : r->nout))
+			gh_meta_setf(&f, "index", "%ld", index);
+		r->nout++;
+		if (r->format != FMT_TSV && !gh_meta_get(&f, "history"))
+			gh_history_add(&f, "%s", path);
+		if (!held)
+			held = ecalloc(1, sizeof *held);
+		else
+			gh_frame_free(&held->f);
+		held->f = f;
+		if (!r->last) {
+			r->done = r->first;
+			*out = held;
+			return 1;
+		}
+	}
+	r->done = 1;
+	if (rc < 0) {
+		granheat_frame_free(held);
+		return -1;
+	}
+	if (!r->nselected)
+		return gh_fail("no frame selected (%ld frame%s read; from/to/every "
+		    "select none)", r->nread, r->nread == 1 ? "" : "s");
+	*out = held;
+	return held != NULL;
+}
+
+/* ---- gh-neighbors ------------------------------------------------------- */
+
+/* the frame's mean radius (tools/tool.c's mean_radius) */
+static double
+mean_radius(gh_frame *f)
+{
+	gh_table *pt = gh_table_get(f, GH_PARTICLES);
+	double *r = pt ? gh_f64(pt, "r") : NULL, rmean = 0;
+	size_t i;
+
+	for (i = 0; r && i < pt->nrows; i++)
+		rmean += r[i] / pt->nrows;
+	return rmean;
+}
+
+/* tools/tool.c's frame_physics, without the override note */
+static int
+frame_physics(gh_frame *f, const gh_scene_args *a, gh_scene *s, gh_physics *p)
+{
+	char changed[1024];
+
+	if (scene_for_frame(f, a, s, changed, sizeof changed) < 0)
+		return -1;
+	return scene_resolve(s, mean_radius(f), p);
+}
+
+static const char *const nb_keys[] = { "cutoff", "contacts-only", "periodic", NULL };
+
+static int
+neighbors(gh_frame *f, const gh_scene_args *sa, int contacts_only, int periodic)
+{
+	gh_table *et;
+	gh_net N;
+	size_t k;
+	double lo[3], hi[3], cut;
+	int per[3], a, pmask;
+	gh_scene s;
+	gh_physics phys;
+	gh_pairs E;
+	gh_nbinfo nb = { 0 };
+	int32_t *ci, *cj;
+	double *cd, *ch, *crc, *cn[3];
+	uint8_t *kind;
+	int had;
+
+	if (gh_net_view(f, 0, &N))
+		return -1;
+	had = gh_meta_get(f, "scene") != NULL;
+	if (frame_physics(f, sa, &s, &phys))
+		return -1;
+	cut = contacts_only || !scene_wants_near(&phys) ? 0 : s.cutoff;
+	if (gh_meta_boundary(f, &pmask) < 0)
+		return -1;
+	if (periodic >= 0)
+		pmask = periodic;
+	for (a = 0; a < 3; a++)
+		per[a] = pmask >> a & 1;
+	if (gh_search_box(f, per, N.np, N.xyz, lo, hi) ||
+	    gh_neighbors(N.np, N.xyz, N.r, lo, hi, per, cut, &E))
+		return -1;
+	if (!(et = gh_table_add(f, GH_EDGES, E.n)) ||
+	    !(ci = gh_col_add(et, "i", GH_I32)) || !(cj = gh_col_add(et, "j", GH_I32)) ||
+	    !(cd = gh_col_add(et, "d", GH_F64)) || !(ch = gh_col_add(et, "h", GH_F64)) ||
+	    !(crc = gh_col_add(et, "rc", GH_F64)) ||
+	    !(cn[0] = gh_col_add(et, gh_normal_col[0], GH_F64)) ||
+	    !(cn[1] = gh_col_add(et, gh_normal_col[1], GH_F64)) ||
+	    !(cn[2] = gh_col_add(et, gh_normal_col[2], GH_F64)) ||
+	    !(kind = gh_col_add(et, "kind", GH_U8)) || gh_net_view(f, 0, &N)) {
+		gh_pairs_free(&E);
+		return -1;
+	}
+	for (k = 0; k < E.n; k++) {
+		const gh_pair *e = &E.e[k];
+		ci[k] = e->i; cj[k] = e->j;
+		cd[k] = e->d; ch[k] = e->h;
+		crc[k] = contact_radius_geom(e->d, N.r[e->i], N.r[e->j]);
+		for (a = 0; a < 3; a++)
+			cn[a][k] = e->n[a];
+		kind[k] = e->h < 0 ? 1 : 2;
+		nb.contacts += e->h < 0;
+	}
+	nb.cutoff = cut;
+	nb.periodic = per[0] | per[1] << 1 | per[2] << 2;
+	nb.near = E.n - nb.contacts;
+	nb.skipped = E.skipped;
+	gh_meta_set_neighbors(f, &nb);
+	if (had || sa->n)
+		gh_meta_set_scene(f, &s, &phys);
+	gh_history_add(f, "cutoff=%g%s", cut, contacts_only ? " contacts-only" : "");
+	gh_pairs_free(&E);
+	return 0;
+}
+
+/* a stage on a copy of in: *out on success */
+static int
+finish(granheat_frame *g, int rc, granheat_frame **out)
+{
+	if (rc) {
+		granheat_frame_free(g);
+		*out = NULL;
+		return -1;
+	}
+	*out = g;
+	return 0;
+}
+
+int
+granheat_neighbors(const granheat_frame *in, const char *const *opts,
+    const char *const *scene, granheat_frame **out)
+{
+	gh_scene_args sa;
+	const char *cutoff;
+	granheat_frame *g;
+	double v;
+	int rc, periodic;
+
+	*out = NULL;
+	argv0 = "gh-neighbors";
+	if (opts_check("neighbors", opts, nb_keys) || scene_args(scene, &sa))
+		return -1;
+	rc = -1;
+	if ((periodic = opt_periodic(opts)) < -1)
+		goto done;
+	if ((cutoff = opt(opts, "cutoff"))) {  /* wins over any scene's cutoff */
+		char kv[128];
+		if (opt_num(opts, "cutoff", &v) < 0)
+			goto done;
+		if (v < 0) {
+			gh_fail("cutoff must be >= 0");
+			goto done;
+		}
+		snprintf(kv, sizeof kv, "cutoff=%s", cutoff);
+		if (scene_args_set(&sa, kv))
+			goto done;
+	}
+	if (!(g = copy_of(in, 1)))
+		goto done;
+	rc = finish(g, neighbors(&g->f, &sa, opt_flag(opts, "contacts-only"), periodic),
+	    out);
+done:
+	scene_args_free(&sa);
+	return rc;
+}
+
+/* ---- gh-resist ------------------------------------------------------------ */
+static int
+resist(gh_frame *f, const gh_scene_args *sa)
+{
+	gh_table *et, *pt;
+	gh_net N;
+	double *rpi, *rm, *rpj, *R, *rce;
+	size_t k, dropped = 0;
+	unsigned char *keep;
+	int32_t *type;
+	gh_scene s;
+	gh_physics p;
+	char eff[128];
+	int rc = -1;
+
+	if (gh_net_view(f, NET_EDGES | NET_GEOM, &N))
+		return -1;
+	if (frame_physics(f, sa, &s, &p) || !(pt = gh_table_need(f, GH_PARTICLES)) ||
+	    !(type = particle_types(pt))) {
+		gh_net_free(&N);
+		return -1;
+	}
+	keep = NULL;
+	if (!(et = gh_table_need(f, GH_EDGES)) ||
+	    !(rce = gh_col_add(et, "rc_eff", GH_F64)) ||
+	    !(rpi = gh_col_add(et, "R_pi", GH_F64)) || !(rm = gh_col_add(et, "R_m", GH_F64)) ||
+	    !(rpj = gh_col_add(et, "R_pj", GH_F64)) || !(R = gh_col_add(et, "R", GH_F64)))
+		goto done;
+	keep = emalloc(N.ne ? N.ne : 1);
+	for (k = 0; k < N.ne; k++) {
+		int32_t i = N.i[k], j = N.j[k];
+		gh_edge_r e;
+		keep[k] = (unsigned char)edge_resistance(&p, particle_k(&p, type[i]),
+		    particle_k(&p, type[j]), N.r[i], N.r[j], N.d[k], N.h[k], &e);
+		if (!keep[k]) {
+			dropped++;
+			rce[k] = rpi[k] = rm[k] = rpj[k] = R[k] = 0;
+			continue;
+		}
+		if (!(isfinite(e.R) && e.R > 0)) {
+			gh_fail("edge %zu (particles %ld and %ld, gap %.17g m): R = %g K/W "
+			    "(R_p %g + R_m %g + R_p %g) is not a finite positive resistance",
+			    k, (long)i, (long)j, N.h[k], e.R, e.Rpi, e.Rm, e.Rpj);
+			goto done;
+		}
+		rce[k] = e.rc;
+		rpi[k] = e.Rpi;
+		rm[k] = e.Rm;
+		rpj[k] = e.Rpj;
+		R[k] = e.R;
+	}
+	if (dropped)
+		gh_table_keep_rows(et, keep);
+	gh_meta_set_scene(f, &s, &p);
+	gh_meta_set_effects(f, &s, &p);
+	effects_string(p.effects, eff, sizeof eff);
+	if (p.network == NETWORK_PAPER)
+		gh_meta_setf(f, "resist", "edges=%zu dropped=%zu", et->nrows, dropped);
+	else
+		gh_meta_setf(f, "resist", "edges=%zu dropped=%zu network=%s (contacts only: "
+		    "near-contacts dropped)", et->nrows, dropped, network_name(p.network));
+	gh_history_add(f, "effects=%s", eff);
+	rc = 0;
+done:
+	free(keep);
+	free(type);
+	gh_net_free(&N);
+	return rc;
+}
+
+int
+granheat_resist(const granheat_frame *in, const char *const *opts,
+    const char *const *scene, granheat_frame **out)
+{
+	static const char *const keys[] = { NULL };
+	gh_scene_args sa;
+	granheat_frame *g;
+	int rc = -1;
+
+	*out = NULL;
+	argv0 = "gh-resist";
+	if (opts_check("resist", opts, keys) || scene_args(scene, &sa))
+		return -1;
+	if ((g = copy_of(in, 1)))
+		rc = finish(g, resist(&g->f, &sa), out);
+	scene_args_free(&sa);
+	return rc;
+}
+
+/* ---- gh-solve -------------------------------------------------------------- */
+typedef struct {
+	int axes[3], temps, tensor, periodic, tol_given;
+	gh_conduct_opts co;
+} solve_ctx;
+
+static const char *const solve_keys[] = { "axes", "tensor", "periodic", "walls",
+	"boundary", "box", "length", "tin", "tout", "gradient", "solver", "tol",
+	"maxit", "ordering", "mem-limit", "temps", NULL };
+
+/* gh-solve's main(): the options and their checks */
+static int
+solve_options(const char *const *o, solve_ctx *c)
+{
+	const char *s;
+	double v;
+	int n;
+
+	memset(c, 0, sizeof *c);
+	c->co.plates = (gh_plates)GH_PLATES_DEFAULT;
+	c->co.tin = 293;
+	c->co.gradient = 400;
+	c->co.solve.method = SOLVE_AUTO;
+	c->co.solve.tol = 1e-10;
+	c->co.solve.ordering = 2;
+	if (opts_check("solve", o, solve_keys))
+		return -1;
+	c->tensor = opt_flag(o, "tensor");
+	c->temps = opt_flag(o, "temps");
+	if (opt(o, "axes") && opt_axes(o, c->axes))
+		return -1;
+	if (!opt(o, "axes") && !c->tensor)
+		return gh_fail("give the axes (axes=x, xz, xyz or a) or tensor=1");
+	if (c->tensor && (opt(o, "axes") || c->temps))
+		return gh_fail("tensor goes without axes and temps");
+	if (opt_plates(o, &c->co.plates))
+		return -1;
+	if ((s = opt(o, "length"))) {
+		if (!strcmp(s, "box")) c->co.length_centres = 0;
+		else if (!strcmp(s, "centres") || !strcmp(s, "centers"))
+			c->co.length_centres = 1;
+		else return gh_fail("length: box or centres");
+	}
+	if (opt_num(o, "tin", &c->co.tin) < 0 || (n = opt_num(o, "tout", &c->co.tout)) < 0 ||
+	    opt_num(o, "gradient", &c->co.gradient) < 0)
+		return -1;
+	c->co.have_tout = n;
+	if ((s = opt(o, "solver"))) {
+		if (!strcmp(s, "auto")) c->co.solve.method = SOLVE_AUTO;
+		else if (!strcmp(s, "cholmod")) c->co.solve.method = SOLVE_CHOLMOD;
+		else if (!strcmp(s, "cg")) c->co.solve.method = SOLVE_CG;
+		else return gh_fail("solver: auto, cholmod or cg");
+	}
+	if ((n = opt_num(o, "tol", &c->co.solve.tol)) < 0)
+		return -1;
+	c->tol_given = n;
+	if ((n = opt_num(o, "maxit", &v)) < 0)
+		return -1;
+	if (n) {
+		if (!(v >= 1 && v == floor(v) && v < 1e18))
+			return gh_fail("maxit: not an integer >= 1: '%s'", opt(o, "maxit"));
+		c->co.solve.maxit = (long)v;
+	}
+	if ((s = opt(o, "ordering"))) {
+		if (!strcmp(s, "amd")) c->co.solve.ordering = 0;
+		else if (!strcmp(s, "metis")) c->co.solve.ordering = 1;
+		else if (!strcmp(s, "auto")) c->co.solve.ordering = 2;
+		else return gh_fail("ordering: amd, metis or auto");
+	}
+	if ((n = opt_num(o, "mem-limit", &c->co.solve.mem_limit)) < 0)
+		return -1;
+	if (n && !(c->co.solve.mem_limit > 0))
+		return gh_fail("mem-limit: a positive number of bytes, not '%s'",
+		    opt(o, "mem-limit"));
+	if ((c->periodic = opt_periodic(o)) < -1)
+		return -1;
+	if (opt_flag(o, "walls"))
+		c->periodic = 0;
+	if (!(c->co.solve.tol > 0 && c->co.solve.tol < 1))
+		return gh_fail("tol: a relative residual in (0, 1)");
+	if (c->co.have_tout ? !(c->co.tout < c->co.tin) : !(c->co.gradient > 0))
+		return gh_fail("need T_out < T_in (a positive gradient)");
+	return 0;
+}
+
+static const char *
+axes_name(int mask, char buf[4])
+{
+	int a, n = 0;
+
+	for (a = 0; a < 3; a++)
+		if (mask >> a & 1)
+			buf[n++] = 'x' + a;
+	buf[n] = 0;
+	return n ? buf : "none";
+}
+
+/* gh-solve's frame_mask: -1 a method that does not fit the frame's edges */
+static int
+frame_mask(const solve_ctx *c, const gh_frame *f)
+{
+	int pm = gh_frame_periodic(f);
+	char b1[4], b2[4];
+
+	if (c->periodic < 0 || c->periodic == pm)
+		return pm;
+	if (c->periodic == 0)
+		return gh_fail("the edges wrap across the periodic faces (periodic axes "
+		    "%s): walls and periodic=none need a walled frame (search the edges "
+		    "with periodic=none)", axes_name(pm, b1));
+	return gh_fail("periodic=%s needs edges searched periodic along exactly those "
+	    "axes (this frame: %s)", axes_name(c->periodic, b1), axes_name(pm, b2));
+}
+
+/* the result table of gh-solve: one row an axis, its TSV's columns */
+enum { S_AXIS, S_K, S_QIN, S_QOUT, S_NIN, S_NOUT, S_NREM, S_L, S_AREA, S_SOLVER,
+	S_RES, S_SEC, S_ITER, S_STATUS, S_KBULK, S_NCOL };
+static const struct { const char *name; int type; } solve_cols[S_NCOL] = {
+	{ "axis", GH_I32 }, { "k_eff", GH_F64 }, { "q_in", GH_F64 },
+	{ "q_out", GH_F64 }, { "n_inlet", GH_I64 }, { "n_outlet", GH_I64 },
+	{ "n_removed", GH_I64 }, { "length", GH_F64 }, { "area", GH_F64 },
+	{ "solver", GH_I32 }, { "residual", GH_F64 }, { "seconds", GH_F64 },
+	{ "iterations", GH_I64 }, { "status", GH_I32 }, { "k_bulk", GH_F64 },
+};
+
+/* gh-solve's print_row: its guard, then the row */
+static int
+solve_row(gh_table *t, size_t row, int ax, const gh_axis_result *r, int method)
+{
+	const double v[] = { r->k, r->qin, r->qout, r->L, r->area, r->residual, r->kbulk };
+	const char *vn[] = { "k_eff", "q_in", "q_out", "length", "area", "residual",
+	    "k_bulk" };
+	size_t k;
+
+	for (k = 0; k < sizeof v / sizeof *v; k++)
+		if (!isfinite(v[k]))
+			return gh_fail("axis %c: %s = %g is not finite", 'x' + ax, vn[k], v[k]);
+	((int32_t *)t->cols[S_AXIS].data)[row] = ax;
+	((double *)t->cols[S_K].data)[row] = r->k;
+	((double *)t->cols[S_QIN].data)[row] = r->qin;
+	((double *)t->cols[S_QOUT].data)[row] = r->qout;
+	((int64_t *)t->cols[S_NIN].data)[row] = (int64_t)r->nin;
+	((int64_t *)t->cols[S_NOUT].data)[row] = (int64_t)r->nout;
+	((int64_t *)t->cols[S_NREM].data)[row] = (int64_t)r->nremoved;
+	((double *)t->cols[S_L].data)[row] = r->L;
+	((double *)t->cols[S_AREA].data)[row] = r->area;
+	((int32_t *)t->cols[S_SOLVER].data)[row] = method;
+	((double *)t->cols[S_RES].data)[row] = r->residual;
+	((double *)t->cols[S_SEC].data)[row] = r->seconds;
+	((int64_t *)t->cols[S_ITER].data)[row] = r->iterations;
+	((int32_t *)t->cols[S_STATUS].data)[row] = r->status;
+	((double *)t->cols[S_KBULK].data)[row] = r->kbulk;
+	return 0;
+}
+
+/* gh-solve's gradient_row: a periodic axis, K_aa of the gradient solve */
+static int
+gradient_row(gh_table *t, size_t row, const solve_ctx *c, int ax,
+    const gh_tensor_result *tr, const double box[6], int method)
+{
+	gh_axis_result r;
+
+	memset(&r, 0, sizeof r);
+	r.k = r.kbulk = tr->K[ax][ax];
+	r.L = box[2 * ax + 1] - box[2 * ax];
+	r.area = (box[2 * ((ax + 1) % 3) + 1] - box[2 * ((ax + 1) % 3)]) *
+	    (box[2 * ((ax + 2) % 3) + 1] - box[2 * ((ax + 2) % 3)]);
+	r.qin = r.qout = heat_from_k(r.k, c->co.gradient, r.area);
+	r.nremoved = tr->nremoved;
+	r.residual = tr->residual;
+	r.seconds = tr->seconds;
+	r.status = tr->status;
+	if (!isfinite(r.qin))
+		return gh_fail("axis %c: q_in = k %g x gradient %g x area %g is not finite",
+		    'x' + ax, r.k, c->co.gradient, r.area);
+	return solve_row(t, row, ax, &r, method);
+}
+
+/* gh-solve's print_tensor: the table "tensor", one row */
+static int
+tensor_table(gh_frame *out, const gh_tensor_result *r, int method)
+{
+	static const char *const names[] = { "k_xx", "k_xy", "k_xz", "k_yy", "k_yz",
+	    "k_zz", "k_1", "k_2", "k_3", "v1_x", "v1_y", "v1_z", "v2_x", "v2_y", "v2_z",
+	    "v3_x", "v3_y", "v3_z", "anisotropy", "asymmetry", "residual", "seconds" };
+	double S[3][3], w[3], v[3][3], asym = 0, kmax = 0, val[22];
+	gh_table *t;
+	int i, j, k = 0;
+
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++) {
+			S[i][j] = 0.5 * (r->K[i][j] + r->K[j][i]);
+			asym = fmax(asym, fabs(r->K[i][j] - r->K[j][i]));
+			kmax = fmax(kmax, fabs(r->K[i][j]));
+		}
+	sym3_eigen(S, w, v);
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++)
+			if (!isfinite(r->K[i][j]))
+				return gh_fail("tensor: k_%c%c = %g is not finite", 'x' + i,
+				    'x' + j, r->K[i][j]);
+	val[k++] = S[0][0]; val[k++] = S[0][1]; val[k++] = S[0][2];
+	val[k++] = S[1][1]; val[k++] = S[1][2]; val[k++] = S[2][2];
+	for (i = 0; i < 3; i++)
+		val[k++] = w[i];
+	for (j = 0; j < 3; j++)
+		for (i = 0; i < 3; i++)
+			val[k++] = v[i][j];
+	val[k++] = w[2] > 0 ? w[0] / w[2] : 0;
+	val[k++] = kmax > 0 ? asym / kmax : 0;
+	val[k++] = r->residual;
+	val[k++] = r->seconds;
+	if (!(t = gh_table_add(out, "tensor", 1)))
+		return -1;
+	for (k = 0; k < 22; k++) {
+		double *d = gh_col_add(t, names[k], GH_F64);
+		if (!d)
+			return -1;
+		*d = val[k];
+	}
+	{
+		int64_t *nr = gh_col_add(t, "n_removed", GH_I64);
+		int32_t *so = gh_col_add(t, "solver", GH_I32), *st = gh_col_add(t, "status",
+		    GH_I32);
+		if (!nr || !so || !st)
+			return -1;
+		*nr = (int64_t)r->nremoved;
+		*so = method;
+		*st = r->status;
+	}
+	gh_meta_set(out, "tensor.method", r->method);
+	return 0;
+}
+
+static int
+solve(gh_frame *f, gh_frame *out, solve_ctx *c)
+{
+	gh_conduct_opts co = c->co;
+	gh_table *pt, *et, *rt;
+	gh_net N;
+	double box[6], V;
+	size_t k, row = 0;
+	int ax, pmask, nwall = 0, nrow = 0, rc = -1;
+	signed char *role = NULL;
+	int32_t *perm = NULL;
+	gh_tensor_result tr;
+
+	if ((pmask = frame_mask(c, f)) < 0)
+		return -1;
+	if (gh_net_view(f, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N))
+		return -1;
+	spd_choose(&co.solve, N.np, c->tol_given);
+	if (gh_sample_cell(f, pmask, &co.plates, &N, box))
+		goto done;
+	V = (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4]);
+	if (!(isfinite(V) && V > 0)) {
+		gh_fail("the sample box has volume %g m3: not a finite positive size", V);
+		goto done;
+	}
+	if (c->tensor) {
+		if (pmask == 0 || pmask == 7 ?
+		    gh_conduct_tensor(&N, pmask, &co.plates, box, V, &co.solve, &tr) :
+		    gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+			goto done;
+		rc = tensor_table(out, &tr, co.solve.method);
+		goto done;
+	}
+	if (pmask & (c->axes[0] | c->axes[1] << 1 | c->axes[2] << 2)) {
+		if (pmask == 7 ? gh_conduct_tensor(&N, 7, &co.plates, box, V, &co.solve, &tr) :
+		    gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+			goto done;
+	}
+	for (ax = 0; ax < 3; ax++) {
+		nwall += c->axes[ax] && !(pmask >> ax & 1);
+		nrow += c->axes[ax];
+	}
+	role = emalloc(N.np ? N.np : 1);
+	if (!(pt = gh_table_need(f, GH_PARTICLES)) || !(et = gh_table_need(f, GH_EDGES)))
+		goto done;
+	if (co.solve.method == SOLVE_CHOLMOD && nwall > 1 &&
+	    !(perm = gh_network_order(&N, &co.solve)))
+		goto done;
+	if (!(rt = gh_table_add(out, "solve", (size_t)nrow)))
+		goto done;
+	for (k = 0; k < S_NCOL; k++)
+		if (!gh_col_add(rt, solve_cols[k].name, solve_cols[k].type))
+			goto done;
+	for (ax = 0; ax < 3; ax++) {
+		gh_axis_result res;
+		double *T = NULL, *q = NULL;
+		char name[16];
+		if (!c->axes[ax])
+			continue;
+		if (pmask >> ax & 1) {
+			if (gradient_row(rt, row++, c, ax, &tr, box, co.solve.method))
+				goto done;
+			continue;
+		}
+		if (c->temps) {
+			snprintf(name, sizeof name, "T_%c", 'x' + ax);
+			if (!(T = gh_col_add(pt, name, GH_F64)))
+				goto done;
+			snprintf(name, sizeof name, "q_%c", 'x' + ax);
+			if (!(q = gh_col_add(et, name, GH_F64)))
+				goto done;
+		} else {
+			T = emalloc((N.np ? N.np : 1) * sizeof *T);
+		}
+		co.guess = NULL;
+		co.theta = NULL;
+		if (gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res)) {
+			char msg[1024];
+			snprintf(msg, sizeof msg, "%s", gh_error());
+			gh_fail("axis %c: %s", 'x' + ax, msg);
+			if (!c->temps)
+				free(T);
+			goto done;
+		}
+		if (c->temps) {
+			int32_t *rcol;
+			snprintf(name, sizeof name, "role_%c", 'x' + ax);
+			if (!(rcol = gh_col_add(pt, name, GH_I32)))
+				goto done;
+			for (k = 0; k < N.np; k++)
+				rcol[k] = role[k];
+			gh_meta_setf(f, ax == 0 ? "solve.x" : ax == 1 ? "solve.y" : "solve.z",
+			    "k_eff=%.17g q_in=%.17g q_out=%.17g", res.k, res.qin, res.qout);
+		} else {
+			free(T);
+		}
+		if (solve_row(rt, row++, ax, &res, co.solve.method))
+			goto done;
+	}
+	if (c->temps)
+		gh_history_add(f, "temps");
+	rc = 0;
+done:
+	free(perm);
+	free(role);
+	gh_net_free(&N);
+	return rc;
+}
+
+/* the stage's result: a frame of the result table alone, or (keep) the
+ * input's copy with it; the metadata always */
+static int
+result_frame(granheat_frame *g, gh_frame *out)
+{
+	int t;
+
+	for (t = 0; t < out->ntables; t++) {
+		gh_table *src = &out->tables[t], *dst;
+		int c;
+		if (!(dst = gh_table_add(&g->f, src->name, src->nrows)))
+			return -1;
+		for (c = 0; c < src->ncols; c++) {
+			void *d = gh_col_add(dst, src->cols[c].name, src->cols[c].type);
+			if (!d)
+				return -1;
+			memcpy(d, src->cols[c].data, src->nrows * gh_type_size(src->cols[c].type));
+		}
+	}
+	for (t = 0; t < out->nmeta; t++)
+		gh_meta_set(&g->f, out->keys[t], out->vals[t]);
+	return 0;
+}
+
+int
+granheat_solve(const granheat_frame *in, const char *const *opts,
+    granheat_frame **out)
+{
+	solve_ctx c;
+	granheat_frame *g;
+	gh_frame res;
+	int rc;
+
+	*out = NULL;
+	argv0 = "gh-solve";
+	if (solve_options(opts, &c))
+		return -1;
+	/* the frame is copied: the tool's own view of it, its columns added */
+	if (!(g = copy_of(in, 1)))
+		return -1;
+	gh_frame_init(&res);
+	rc = solve(&g->f, &res, &c);
+	if (!rc && !c.temps) {         /* the result table alone */
+		granheat_frame *r = granheat_frame_new();
+		granheat_frame_free(g);
+		g = r;
+	}
+	if (!rc)
+		rc = result_frame(g, &res);
+	gh_frame_free(&res);
+	return finish(g, rc, out);
+}
+
+/* ---- gh-directed ------------------------------------------------------- */
+
+/* gh-directed's write_paths */
+static int
+write_paths(gh_frame *f, const gh_paths P[3])
+{
+	gh_table *t, *tn;
+	int32_t *pa, *pp, *pk, *pj, *pi, *po, *na, *nb, *nc, *nd;
+	size_t n = 0, m = 0, row = 0, node = 0, k, i;
+	double *pr;
+	int ax;
+
+	for (ax = 0; ax < 3; ax++)
+		for (k = 0, n += P[ax].n; k < P[ax].n; k++)
+			m += P[ax].p[k].n;
+	if (!(t = gh_table_add(f, "paths", n)) ||
+	    !(pa = gh_col_add(t, "axis", GH_I32)) || !(pp = gh_col_add(t, "path", GH_I32)) ||
+	    !(pk = gh_col_add(t, "kind", GH_I32)) || !(pj = gh_col_add(t, "joins", GH_I32)) ||
+	    !(pi = gh_col_add(t, "hops", GH_I32)) || !(pr = gh_col_add(t, "R", GH_F64)) ||
+	    !(po = gh_col_add(t, "inlet", GH_I32)))
+		return -1;
+	if (!(tn = gh_table_add(f, "path_nodes", m)) ||
+	    !(na = gh_col_add(tn, "axis", GH_I32)) || !(nb = gh_col_add(tn, "path", GH_I32)) ||
+	    !(nc = gh_col_add(tn, "pos", GH_I32)) || !(nd = gh_col_add(tn, "particle", GH_I32)))
+		return -1;
+	for (ax = 0; ax < 3; ax++)
+		for (k = 0; k < P[ax].n; k++, row++) {
+			const gh_path *p = &P[ax].p[k];
+			pa[row] = ax; pp[row] = (int32_t)k; pk[row] = p->kind;
+			pj[row] = p->joins; pi[row] = (int32_t)p->n - 1; pr[row] = p->R;
+			po[row] = p->nodes[0];
+			for (i = 0; i < p->n; i++, node++) {
+				na[node] = ax; nb[node] = (int32_t)k;
+				nc[node] = (int32_t)i; nd[node] = p->nodes[i];
+			}
+		}
+	return 0;
+}
+
+/* gh-directed's wrap_axis */
+static double *
+wrap_axis(const gh_net *N, int ax, const double dm[6])
+{
+	double lo = dm[2 * ax], L = dm[2 * ax + 1] - dm[2 * ax], *w = NULL;
+	const double *x = N->xyz[ax];
+	size_t i;
+
+	for (i = 0; i < N->np; i++)
+		if (x[i] < lo || x[i] >= lo + L)
+			break;
+	if (i == N->np)
+		return NULL;
+	w = emalloc(N->np * sizeof *w);
+	for (i = 0; i < N->np; i++) {
+		w[i] = x[i] - L * floor((x[i] - lo) / L);
+		if (w[i] >= lo + L)
+			w[i] -= L;
+		if (w[i] < lo)
+			w[i] = lo;
+	}
+	return w;
+}
+
+enum { D_AXIS, D_R, D_NRES, D_NIN, D_NOUT, D_NUNR, D_HOPS, D_SEC, D_MODE, D_NCOL };
+static const struct { const char *name; int type; } dir_cols[D_NCOL] = {
+	{ "axis", GH_I32 }, { "R", GH_F64 }, { "n_resistors", GH_I64 },
+	{ "n_inlet", GH_I64 }, { "n_outlet", GH_I64 }, { "n_unreached", GH_I64 },
+	{ "mean_hops", GH_F64 }, { "seconds", GH_F64 }, { "mode", GH_I32 },
+};
+
+static int
+directed(gh_frame *f, gh_frame *out, const int axes[3], int mode, int paths,
+    const gh_plates *plates)
+{
+	gh_net N;
+	double box[6], dm[6], period, *wrapped[3] = { NULL, NULL, NULL }, *own[3];
+	gh_paths P[3] = { { 0 } };
+	signed char *role = NULL;
+	int ax, pmask = gh_frame_periodic(f), rc = -1;
+	size_t row = 0;
+	gh_table *t = NULL;
+
+	if (gh_net_view(f, NET_R | NET_GEOM | NET_NORMAL, &N))
+		return -1;
+	for (ax = 0; ax < 3; ax++)
+		own[ax] = N.xyz[ax];
+	if (gh_sample_cell(f, pmask, plates, &N, dm))
+		goto done;
+	for (ax = 0; ax < 3; ax++)
+		if (pmask >> ax & 1 && (wrapped[ax] = wrap_axis(&N, ax, dm)))
+			N.xyz[ax] = wrapped[ax];
+	role = emalloc(N.np ? N.np : 1);
+	sample_box(plates, N.np, N.xyz, N.r, box);
+	if (!(t = gh_table_add(out, "directed", (size_t)(axes[0] + axes[1] + axes[2]))))
+		goto done;
+	for (ax = 0; ax < D_NCOL; ax++)
+		if (!gh_col_add(t, dir_cols[ax].name, dir_cols[ax].type))
+			goto done;
+	for (ax = 0; ax < 3; ax++) {
+		gh_directed_result res;
+		size_t nin, nout;
+		if (!axes[ax])
+			continue;
+		period = pmask >> ax & 1 ? dm[2 * ax + 1] - dm[2 * ax] : 0;
+		plates_roles(plates, ax, N.np, N.xyz, N.r, box, role, &nin, &nout);
+		if (gh_plates_check(plates, ax, &N, box, role, nin, nout)) {
+			char msg[1024];
+			snprintf(msg, sizeof msg, "%s", gh_error());
+			gh_fail("axis %c: %s", 'x' + ax, msg);
+			goto done;
+		}
+		gh_directed_axis(&N, ax, role, nin, nout, period, mode, &res, &P[ax]);
+		if (isnan(res.R) || (isinf(res.R) && res.nres) || !isfinite(res.mean_hops)) {
+			gh_fail("axis %c: R = %g, mean_hops = %g: not a number", 'x' + ax,
+			    res.R, res.mean_hops);
+			goto done;
+		}
+		((int32_t *)t->cols[D_AXIS].data)[row] = ax;
+		((double *)t->cols[D_R].data)[row] = res.R;
+		((int64_t *)t->cols[D_NRES].data)[row] = (int64_t)res.nres;
+		((int64_t *)t->cols[D_NIN].data)[row] = (int64_t)res.nin;
+		((int64_t *)t->cols[D_NOUT].data)[row] = (int64_t)res.nout;
+		((int64_t *)t->cols[D_NUNR].data)[row] = (int64_t)res.nunreached;
+		((double *)t->cols[D_HOPS].data)[row] = res.mean_hops;
+		((double *)t->cols[D_SEC].data)[row] = res.seconds;
+		((int32_t *)t->cols[D_MODE].data)[row] = mode;
+		row++;
+	}
+	for (ax = 0; ax < 3; ax++) {
+		N.xyz[ax] = own[ax];
+		free(wrapped[ax]);
+		wrapped[ax] = NULL;
+	}
+	if (paths) {
+		gh_table_remove(f, "paths");
+		gh_table_remove(f, "path_nodes");
+		if (write_paths(f, P))
+			goto done;
+		gh_history_add(f, "mode=%s paths", mode == R_ALL ? "all" : "paired");
+	}
+	rc = 0;
+done:
+	free(role);
+	for (ax = 0; ax < 3; ax++) {
+		free(wrapped[ax]);
+		gh_paths_free(&P[ax]);
+	}
+	gh_net_free(&N);
+	return rc;
+}
+
+int
+granheat_directed(const granheat_frame *in, const char *const *opts,
+    granheat_frame **out)
+{
+	static const char *const keys[] = { "axes", "mode", "boundary", "box", "paths",
+	    NULL };
+	gh_plates plates = GH_PLATES_DEFAULT;
+	int axes[3], mode = R_PAIRED, paths, rc;
+	const char *s;
+	granheat_frame *g;
+	gh_frame res;
+
+	*out = NULL;
+	argv0 = "gh-directed";
+	if (opts_check("directed", opts, keys) || opt_axes(opts, axes) ||
+	    opt_plates(opts, &plates))
+		return -1;
+	if ((s = opt(opts, "mode"))) {
+		if (!strcmp(s, "paired")) mode = R_PAIRED;
+		else if (!strcmp(s, "all")) mode = R_ALL;
+		else return gh_fail("mode: paired or all");
+	}
+	paths = opt_flag(opts, "paths");
+	if (!(g = copy_of(in, 1)))
+		return -1;
+	gh_frame_init(&res);
+	rc = directed(&g->f, &res, axes, mode, paths, &plates);
+	if (!rc && !paths) {
+		granheat_frame *r = granheat_frame_new();
+		granheat_frame_free(g);
+		g = r;
+	}
+	if (!rc)
+		rc = result_frame(g, &res);
+	gh_frame_free(&res);
+	return finish(g, rc, out);
+}

@@ -1,0 +1,540 @@
+"""The in-process stages over libgranheat.so (ctypes): granheat(3).
+
+Every stage runs the C code of its tool on a copy of its input frame, so
+the numbers are the tools' bit for bit.  Frames come back as Frame
+objects (a granheat.stream.Frame: .meta, .tables) whose columns are
+read-only numpy arrays over the library's memory, without copies.
+Failures raise GranheatError with the library's message; the call runs
+in a worker thread with the GIL released, and Ctrl-C stops a CG solve
+(granheat_interrupt) and raises KeyboardInterrupt.
+"""
+import ctypes
+import glob as _glob
+import os
+import threading
+
+import numpy as np
+
+from . import stream as _stream
+
+__all__ = ["Frame", "GranheatError", "read", "neighbors", "resist", "solve",
+           "directed", "library", "to_frame"]
+
+
+class GranheatError(RuntimeError):
+    """A failure of libgranheat: bad input, a bad option or scene key."""
+
+
+_DTYPES = {1: np.dtype("<f8"), 2: np.dtype("<f4"), 3: np.dtype("<i8"),
+           4: np.dtype("<i4"), 5: np.dtype("u1")}
+_CODES = {v: k for k, v in _DTYPES.items()}
+_CODES[np.dtype("bool")] = 5
+
+
+def _candidates():
+    env = os.environ.get("GRANHEAT_LIB")
+    if env:
+        return [env]
+    here = os.path.dirname(os.path.abspath(__file__))
+    out = [os.path.join(here, "libgranheat.so")]          # pip install, make install-python
+    top = os.path.dirname(os.path.dirname(here))           # the source tree
+    out.append(os.path.join(top, "build", "libgranheat.so"))
+    out.append("libgranheat.so.0")                          # make install: PREFIX/lib
+    return out
+
+
+def _load():
+    errors = []
+    for path in _candidates():
+        if os.sep in path and not os.path.exists(path):
+            errors.append(path + ": no such file")
+            continue
+        try:
+            return ctypes.CDLL(path), path
+        except OSError as e:
+            errors.append(str(e))
+    raise ImportError("libgranheat.so not found (%s); build it with `make lib`, "
+                      "or set GRANHEAT_LIB" % "; ".join(errors))
+
+
+_lib, _libpath = _load()
+_P = ctypes.c_void_p
+_S = ctypes.c_char_p
+_PP = ctypes.POINTER(ctypes.c_void_p)
+_ARGV = ctypes.POINTER(ctypes.c_char_p)
+
+
+def _sig(name, res, *args):
+    f = getattr(_lib, name)
+    f.restype = res
+    f.argtypes = list(args)
+    return f
+
+
+_version = _sig("granheat_version", _S)
+_abi = _sig("granheat_abi", ctypes.c_int)
+_error = _sig("granheat_error", _S)
+_interrupt = _sig("granheat_interrupt", None)
+_clear = _sig("granheat_clear_interrupt", None)
+_open = _sig("granheat_open", _P, _ARGV, _ARGV)
+_next = _sig("granheat_next", ctypes.c_int, _P, _PP)
+_close = _sig("granheat_close", None, _P)
+_fnew = _sig("granheat_frame_new", _P)
+_ffree = _sig("granheat_frame_free", None, _P)
+_nmeta = _sig("granheat_meta_count", ctypes.c_int, _P)
+_mkey = _sig("granheat_meta_key", _S, _P, ctypes.c_int)
+_mval = _sig("granheat_meta_value", _S, _P, ctypes.c_int)
+_mset = _sig("granheat_meta_set", ctypes.c_int, _P, _S, _S)
+_ntab = _sig("granheat_table_count", ctypes.c_int, _P)
+_tname = _sig("granheat_table_name", _S, _P, ctypes.c_int)
+_trows = _sig("granheat_table_rows", ctypes.c_size_t, _P, ctypes.c_int)
+_ncol = _sig("granheat_col_count", ctypes.c_int, _P, ctypes.c_int)
+_cname = _sig("granheat_col_name", _S, _P, ctypes.c_int, ctypes.c_int)
+_ctype = _sig("granheat_col_type", ctypes.c_int, _P, ctypes.c_int, ctypes.c_int)
+_cdata = _sig("granheat_col_data", _P, _P, ctypes.c_int, ctypes.c_int)
+_tadd = _sig("granheat_table_add", ctypes.c_int, _P, _S, ctypes.c_size_t)
+_cadd = _sig("granheat_col_add", _P, _P, ctypes.c_int, _S, ctypes.c_int)
+_neighbors = _sig("granheat_neighbors", ctypes.c_int, _P, _ARGV, _ARGV, _PP)
+_resist = _sig("granheat_resist", ctypes.c_int, _P, _ARGV, _ARGV, _PP)
+_solve = _sig("granheat_solve", ctypes.c_int, _P, _ARGV, _PP)
+_directed = _sig("granheat_directed", ctypes.c_int, _P, _ARGV, _PP)
+
+if _abi() != 1:
+    raise ImportError("%s: ABI %d, this module speaks 1" % (_libpath, _abi()))
+
+
+def library():
+    """(path, version) of the libgranheat.so in use"""
+    return _libpath, _version().decode()
+
+
+def _s(b):
+    return b.decode("utf-8", "surrogateescape")
+
+
+def _b(s):
+    return str(s).encode("utf-8", "surrogateescape")
+
+
+def _argv(items):
+    """a NULL-terminated char ** (and the buffers it points into)"""
+    items = [_b(x) for x in items]
+    arr = (ctypes.c_char_p * (len(items) + 1))(*items, None)
+    return arr
+
+
+def _fail():
+    raise GranheatError(_s(_error()))
+
+
+def _call(fn, *args):
+    """fn(*args, &out) in a worker thread (the GIL released, the library's
+    error read in that thread); Ctrl-C in the main thread sets the
+    library's interrupt flag, waits for the call and raises."""
+    out = ctypes.c_void_p()
+    box = {}
+
+    def run():
+        rc = fn(*args, ctypes.byref(out))
+        box["rc"] = rc
+        if rc < 0:
+            box["err"] = _s(_error())
+
+    if threading.current_thread() is not threading.main_thread():
+        run()
+    else:
+        t = threading.Thread(target=run, name="granheat", daemon=True)
+        t.start()
+        try:
+            t.join()
+        except KeyboardInterrupt:
+            _interrupt()
+            while t.is_alive():
+                try:
+                    t.join()
+                except KeyboardInterrupt:
+                    pass
+            _clear()
+            if out.value:
+                _ffree(out)
+            raise
+    if box["rc"] < 0:
+        raise GranheatError(box["err"])
+    return _Handle(out.value)
+
+
+class _Handle:
+    """owns one C frame; freed when the Frame and all its arrays are gone"""
+    __slots__ = ("p",)
+
+    def __init__(self, p):
+        self.p = p
+
+    def __del__(self):
+        if self.p:
+            _ffree(self.p)
+            self.p = None
+
+
+class _View:
+    """an array interface over a column of a C frame, keeping it alive"""
+
+    def __init__(self, ptr, dtype, n, owner):
+        self.__array_interface__ = {"data": (ptr, True), "shape": (n,),
+                                    "typestr": dtype.str, "version": 3}
+        self.owner = owner
+
+
+class Frame(_stream.Frame):
+    """A frame held by libgranheat: .meta and .tables as in granheat.stream
+    (granheat.write writes it), columns read-only numpy views of the C
+    memory.  number: its place in what read() yielded."""
+
+    def __init__(self, handle, number=0):
+        h = handle.p
+        meta = {}
+        for k in range(_nmeta(h)):
+            meta[_s(_mkey(h, k))] = _s(_mval(h, k))
+        tables = {}
+        for t in range(_ntab(h)):
+            n = _trows(h, t)
+            tb = _stream.Table(nrows=n)
+            for c in range(_ncol(h, t)):
+                dt = _DTYPES[_ctype(h, t, c)]
+                if n:
+                    a = np.asarray(_View(_cdata(h, t, c), dt, n, handle))
+                else:
+                    a = np.empty(0, dt)
+                    a.flags.writeable = False
+                tb[_s(_cname(h, t, c))] = a
+            tables[_s(_tname(h, t))] = tb
+        super().__init__(meta, tables)
+        self._handle = handle
+        self.number = number
+        self._ids = self._fingerprint()
+
+    def _fingerprint(self):
+        return (tuple(self.meta.items()), tuple(
+            (name, t.nrows, tuple((c, id(a)) for c, a in t.items()))
+            for name, t in self.tables.items()))
+
+    def _c(self):
+        """the C frame, or None when .meta or .tables were changed"""
+        return self._handle if self._fingerprint() == self._ids else None
+
+    # ---- the metadata, parsed ---------------------------------------------
+    @property
+    def particles(self):
+        return self.tables.get("particles")
+
+    @property
+    def edges(self):
+        return self.tables.get("edges")
+
+    @property
+    def timestep(self):
+        return _int(self.meta.get("timestep"))
+
+    @property
+    def index(self):
+        """the frame's number in gh-read's input (the tools' frame column)"""
+        i = _int(self.meta.get("index"))
+        return self.number if i is None else i
+
+    @property
+    def domain(self):
+        return domain(self.meta)
+
+    @property
+    def boundary(self):
+        return boundary(self.meta)
+
+    @property
+    def periodic(self):
+        return periodic(self.meta)
+
+    @property
+    def scene(self):
+        return scene(self.meta)
+
+    @property
+    def effects(self):
+        e = self.meta.get("effects")
+        return None if e is None else e.split(",") if e not in ("", "none") else []
+
+    def edge_ids(self):
+        """(id_i, id_j): the particle ids of the edges' ends (the rows i, j
+        of the particles table, mapped through its id column)"""
+        ids = self.tables["particles"].get("id")
+        e = self.tables["edges"]
+        if ids is None:
+            return e["i"], e["j"]
+        return ids[e["i"]], ids[e["j"]]
+
+    def __repr__(self):
+        return "granheat.Frame(number=%d, timestep=%s, tables={%s})" % (
+            self.number, self.meta.get("timestep"), ", ".join(
+                "%r: %d rows" % (n, t.nrows) for n, t in self.tables.items()))
+
+
+def _int(s):
+    try:
+        return int(s)
+    except (TypeError, ValueError):
+        return None
+
+
+def _num(s):
+    try:
+        return int(s)
+    except ValueError:
+        try:
+            return float(s)
+        except ValueError:
+            return s
+
+
+def domain(meta):
+    """the box xlo xhi ylo yhi zlo zhi as a float array, or None"""
+    d = meta.get("domain")
+    return None if d is None else np.array([float(x) for x in d.split()])
+
+
+def boundary(meta):
+    """the dump's boundary flags per axis, ("pp", "ff", "fs"), or None"""
+    b = meta.get("boundary")
+    return None if b is None else tuple(b.split())
+
+
+def periodic(meta):
+    """(x, y, z) periodic: what gh-neighbors searched, else the boundary"""
+    nb = meta.get("neighbors")
+    if nb:
+        for tok in nb.split():
+            if tok.startswith("periodic="):
+                return tuple(c == "1" for c in tok[9:12])
+    b = boundary(meta)
+    return tuple(f == "pp" for f in b) if b else (False, False, False)
+
+
+def scene(meta):
+    """the scene the frame carries as a dict (numbers as numbers), or None"""
+    s = meta.get("scene")
+    if s is None:
+        return None
+    out = {}
+    for tok in s.split():
+        k, _, v = tok.partition("=")
+        out[k] = _num(v)
+    return out
+
+
+# ---- frames from Python -----------------------------------------------------
+def to_frame(frame):
+    """a Frame held by the library from any granheat.stream.Frame (its
+    tables copied in); a Frame unchanged is returned as it is"""
+    if isinstance(frame, Frame) and frame._c() is not None:
+        return frame
+    h = _Handle(_fnew())
+    for k, v in frame.meta.items():
+        if _mset(h.p, _b(k), _b(v)) < 0:
+            _fail()
+    for name, t in frame.tables.items():
+        ti = _tadd(h.p, _b(name), t.nrows)
+        if ti < 0:
+            _fail()
+        for cname, a in t.items():
+            a = np.asarray(a)
+            code = _CODES.get(a.dtype)
+            if code is None or a.ndim != 1 or len(a) != t.nrows:
+                raise ValueError("table %r column %r: a 1-D array of f64, f32, i64, "
+                                 "i32 or u8 with the table's %d rows, not %s %s"
+                                 % (name, cname, t.nrows, a.dtype, a.shape))
+            p = _cadd(h.p, ti, _b(cname), code)
+            if not p:
+                _fail()
+            src = np.ascontiguousarray(a, dtype=_DTYPES[code])
+            ctypes.memmove(p, src.ctypes.data, src.nbytes)
+    return Frame(h, getattr(frame, "number", 0))
+
+
+def _opts(**kw):
+    out = []
+    for k, v in kw.items():
+        if v is None or v is False:
+            continue
+        k = k.rstrip("_").replace("_", "-")
+        if v is True:
+            v = 1
+        elif isinstance(v, (list, tuple)):
+            v = ",".join(repr(float(x)) for x in v)
+        elif isinstance(v, float):
+            v = repr(v)
+        out.append("%s=%s" % (k, v))
+    return _argv(out)
+
+
+def _scene(scene):
+    """a scene: a dict of keys (gh-scene(5)), a scene file's path, or a list
+    of "key=value" / "@FILE" entries"""
+    if scene is None:
+        return None
+    if isinstance(scene, (str, os.PathLike)):
+        return _argv(["@" + os.fspath(scene)])
+    if isinstance(scene, dict):
+        items = []
+        for k, v in scene.items():
+            if isinstance(v, float):
+                v = repr(v)
+            items.append("%s=%s" % (k, v))
+        return _argv(items)
+    return _argv(list(scene))
+
+
+# ---- the stages ---------------------------------------------------------------
+def _paths(source):
+    if isinstance(source, (str, os.PathLike)):
+        source = [source]
+    out = []
+    for s in source:
+        s = os.fspath(s)
+        hits = sorted(_glob.glob(s)) if _glob.has_magic(s) else [s]
+        if not hits:
+            raise GranheatError("%s: no file matches" % s)
+        out.extend(hits)
+    return out
+
+
+def read(source, every=None, format=None, radius=None, periodic=None,
+         from_=None, to=None, first=False, last=False):
+    """the frames of dumps (LIGGGHTS/LAMMPS, xyzr, tsv): gh-read's.  source:
+    a path, a glob pattern, or a list of them (read in order as one
+    sequence); the options are gh-read's.  Yields Frame objects one at a
+    time."""
+    if periodic is not None and not isinstance(periodic, str):
+        periodic = "".join(a for a, p in zip("xyz", periodic) if p) or "none"
+    opts = _opts(format=format, radius=radius, periodic=periodic, every=every,
+                 from_=from_, to=to, first=first, last=last)
+    paths = _paths(source)
+    r = _open(_argv(paths), opts)
+    if not r:
+        _fail()
+    n = 0
+    try:
+        while True:
+            out = ctypes.c_void_p()
+            rc = _next(r, ctypes.byref(out))
+            if rc < 0:
+                _fail()
+            if rc == 0:
+                return
+            yield Frame(_Handle(out.value), n)
+            n += 1
+    finally:
+        _close(r)
+
+
+def _frame_in(frame):
+    f = to_frame(frame)
+    return f, f._handle.p
+
+
+def neighbors(frame, cutoff=None, contacts_only=False, periodic=None, scene=None):
+    """gh-neighbors: the frame with its edges table (contacts and
+    near-contacts); periodic: "xy", "none", or None (the dump's flags)"""
+    f, p = _frame_in(frame)
+    h = _call(_neighbors, p, _opts(cutoff=cutoff, contacts_only=contacts_only,
+                                   periodic=periodic), _scene(scene))
+    return Frame(h, f.number)
+
+
+def resist(frame, scene=None):
+    """gh-resist: the frame with every edge's resistance R under the scene"""
+    f, p = _frame_in(frame)
+    return Frame(_call(_resist, p, None, _scene(scene)), f.number)
+
+
+_AXIS = np.array(["x", "y", "z"])
+_SOLVER = {0: "auto", 1: "cholmod", 2: "cg"}
+_STATUS = {0: "ok", 1: "maxit", 2: "no-path"}
+
+
+class Result(dict):
+    """a stage's rows as a dict of column -> numpy array, in the tool's TSV
+    order (pandas.DataFrame(result)); .frame: the frame with the stage's
+    tables (temps=True, paths=True), else None"""
+    frame = None
+
+
+def _result(h, f, table, order):
+    out = Frame(h, f.number)
+    t = out.tables[table]
+    n = t.nrows
+    res = Result()
+    for col in order:
+        if col == "frame":
+            res[col] = np.full(n, f.index, dtype=np.int64)
+        elif col == "timestep":
+            res[col] = np.full(n, f.timestep if f.timestep is not None else 0,
+                               dtype=np.int64)
+        elif col == "source":
+            res[col] = np.array([f.meta.get("source", "-")] * n, dtype=object)
+        elif col == "axis":
+            res[col] = _AXIS[t["axis"]]
+        elif col == "solver":
+            res[col] = np.array([_SOLVER.get(int(v), "?") for v in t["solver"]])
+        elif col == "status":
+            res[col] = np.array([_STATUS.get(int(v), "?") for v in t["status"]])
+        elif col == "mode":
+            res[col] = np.array(["all" if v else "paired" for v in t["mode"]])
+        elif col == "method":
+            res[col] = np.array([out.meta.get("tensor.method", "")] * n)
+        else:
+            res[col] = np.array(t[col])
+    if len(out.tables) > 1:       # the frame of the tool's stream, without the rows
+        del out.tables[table]
+        res.frame = out
+    return res
+
+
+_SOLVE_COLS = ["frame", "timestep", "axis", "k_eff", "q_in", "q_out", "n_inlet",
+               "n_outlet", "n_removed", "length", "area", "solver", "residual",
+               "seconds", "iterations", "status", "k_bulk", "source"]
+_TENSOR_COLS = ["frame", "timestep", "method", "k_xx", "k_xy", "k_xz", "k_yy",
+                "k_yz", "k_zz", "k_1", "k_2", "k_3", "v1_x", "v1_y", "v1_z",
+                "v2_x", "v2_y", "v2_z", "v3_x", "v3_y", "v3_z", "anisotropy",
+                "asymmetry", "n_removed", "solver", "residual", "seconds",
+                "status", "source"]
+_DIRECTED_COLS = ["frame", "timestep", "axis", "R", "n_resistors", "n_inlet",
+                  "n_outlet", "n_unreached", "mean_hops", "seconds", "mode",
+                  "source"]
+
+
+def solve(frame, axes="xyz", tensor=False, boundary=None, box=None, length=None,
+          tin=None, tout=None, gradient=None, solver=None, tol=None, maxit=None,
+          ordering=None, mem_limit=None, periodic=None, walls=False, temps=False):
+    """gh-solve: k_eff along axes ("x", "xz", "xyz") between the plates, or
+    the tensor (tensor=True); the options are gh-solve's.  Returns a
+    Result, gh-solve's TSV columns as arrays (one row an axis);
+    temps=True: .frame has T_a, q_a and role_a."""
+    f, p = _frame_in(frame)
+    if tensor:
+        axes = None
+    h = _call(_solve, p, _opts(axes=axes, tensor=tensor, boundary=boundary, box=box,
+                               length=length, tin=tin, tout=tout, gradient=gradient,
+                               solver=solver, tol=tol, maxit=maxit, ordering=ordering,
+                               mem_limit=mem_limit, periodic=periodic, walls=walls,
+                               temps=temps))
+    if tensor:
+        return _result(h, f, "tensor", _TENSOR_COLS)
+    return _result(h, f, "solve", _SOLVE_COLS)
+
+
+def directed(frame, axes="xyz", mode=None, boundary=None, box=None, paths=False):
+    """gh-directed: the directed network thermal resistance R along axes;
+    returns a Result of gh-directed's columns; paths=True: .frame has the
+    tables paths and path_nodes"""
+    f, p = _frame_in(frame)
+    h = _call(_directed, p, _opts(axes=axes, mode=mode, boundary=boundary, box=box,
+                                  paths=paths))
+    return _result(h, f, "directed", _DIRECTED_COLS)

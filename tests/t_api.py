@@ -1,0 +1,263 @@
+"""The Python package over libgranheat.so (granheat(3), #26): every call
+against its tool on the bundled samples, bit for bit (the frames as
+streams byte for byte, the TSV rows as %.17g), errors as exceptions with
+the interpreter alive, memory flat over 200 frames, Ctrl-C in a solve."""
+import io
+import os
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import DATA, REAL, TMP, finish, need_numpy, ok, run  # noqa: E402
+
+np = need_numpy()
+top = os.environ.get("top") or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+bindir = os.path.dirname(subprocess.run("command -v gh-read", shell=True,
+                                        stdout=subprocess.PIPE).stdout.decode().strip())
+so = os.path.join(bindir, "libgranheat.so")
+if bindir.endswith("build-san") and not os.path.exists(so):
+    print("ok SKIP the Python API under the sanitizers (libgranheat.so is not "
+          "built there: python3 would need libasan preloaded)")
+    sys.exit(0)
+os.environ.setdefault("GRANHEAT_LIB", so)
+sys.path.insert(0, os.path.join(top, "python"))
+import granheat as gh  # noqa: E402
+
+ok("the package finds libgranheat.so", gh.have_library, gh.library_error)
+QUICK = os.path.join(top, "examples", "data", "quick_iso.dump.gz")
+
+
+def stream_bytes(frame):
+    o = io.BytesIO()
+    gh.write(frame, o)
+    return o.getvalue()
+
+
+def tool(cmd, data=None):
+    return run(cmd, data)[0]
+
+
+def tsv_rows(text):
+    lines = text.decode().splitlines()
+    head = lines[0].split("\t")
+    return [dict(zip(head, ln.split("\t"))) for ln in lines[1:]]
+
+
+def same_rows(name, res, text, cols):
+    """every row of the tool's TSV and the Result: the columns cols equal,
+    the numbers as the doubles %.17g gives back"""
+    rows = tsv_rows(text)
+    n = len(res[cols[0]])
+    bad = []
+    if len(rows) != n:
+        bad.append("%d rows, tool %d" % (n, len(rows)))
+    for k, row in enumerate(rows[:n]):
+        for c in cols:
+            got, want = res[c][k], row[c]
+            if isinstance(got, (float, np.floating)):
+                same = float(want) == float(got) or (np.isinf(got) and want == "inf")
+            else:
+                same = str(got) == want
+            if not same:
+                bad.append("row %d %s: %r, tool %s" % (k, c, got, want))
+    ok(name, not bad, "; ".join(bad[:4]))
+
+
+# ---- bit for bit: the frames as streams ----------------------------------------
+f = next(gh.read(REAL))
+r0 = tool("gh-read %s" % REAL)
+ok("read == gh-read, the stream byte for byte", stream_bytes(f) == r0)
+ok("frame: particle columns as numpy arrays without copies",
+   isinstance(f.particles["x"], np.ndarray) and not f.particles["x"].flags.owndata
+   and not f.particles["x"].flags.writeable)
+ok("frame: domain parsed", np.array_equal(f.domain, [-0.0012, 0.0162] * 3), f.domain)
+ok("frame: boundary flags parsed", f.boundary == ("ff", "ff", "ff")
+   and f.periodic == (False, False, False), (f.boundary, f.periodic))
+ok("frame: timestep parsed", f.timestep == 208911, f.timestep)
+
+n = gh.neighbors(f)
+n0 = tool("gh-neighbors", r0)
+ok("neighbors == gh-neighbors, byte for byte", stream_bytes(n) == n0)
+ids = n.edge_ids()
+pid = n.particles["id"]
+ok("edge_ids: the particle ids of the rows i, j",
+   np.array_equal(ids[0], pid[n.edges["i"]]) and np.array_equal(ids[1], pid[n.edges["j"]])
+   and not np.array_equal(ids[0], n.edges["i"]))
+nc = gh.neighbors(f, contacts_only=True)
+ok("neighbors contacts_only == gh-neighbors --contacts-only",
+   stream_bytes(nc) == tool("gh-neighbors --contacts-only", r0))
+ncut = gh.neighbors(f, cutoff=0.2)
+ok("neighbors cutoff == gh-neighbors --cutoff", stream_bytes(ncut) ==
+   tool("gh-neighbors --cutoff 0.2", r0))
+
+scenes = [({"gas": "air"}, "--set gas=air"),
+          ({"gas": "helium", "gas.pressure": 1000.0, "temperature": 800},
+           "--set gas=helium --set gas.pressure=1000.0 --set temperature=800"),
+          (None, "")]
+for sc, opt in scenes:
+    r = gh.resist(n, scene=sc)
+    rt = tool("gh-resist %s" % opt, n0)
+    ok("resist %s == gh-resist %s, byte for byte" % (sc, opt), stream_bytes(r) == rt)
+net = gh.resist(n, scene={"gas": "air"})
+net0 = tool("gh-resist --set gas=air", n0)
+ok("scene parsed into a dict", net.scene["gas"] == "air" and net.scene["solid.k"] == 3,
+   net.scene)
+scene_file = os.path.join(TMP, "api.scene")
+with open(scene_file, "w") as fp:
+    fp.write("gas = argon\ntemperature = 500\n")
+ok("resist scene FILE == gh-resist -s FILE",
+   stream_bytes(gh.resist(n, scene=scene_file)) == tool("gh-resist -s %s" % scene_file, n0))
+
+# ---- bit for bit: the tables --------------------------------------------------
+KCOLS = ["frame", "timestep", "axis", "k_eff", "q_in", "q_out", "n_inlet", "n_outlet",
+         "n_removed", "length", "area", "solver", "iterations", "status", "k_bulk"]
+for opts, kw in [("-a", {}), ("-z --solver cg --tol 1e-9", dict(axes="z", solver="cg",
+                                                               tol=1e-9)),
+                 ("-x --boundary layer:0.0015 --tin 300 --tout 290",
+                  dict(axes="x", boundary="layer:0.0015", tin=300, tout=290)),
+                 ("-y --length centres", dict(axes="y", length="centres"))]:
+    res = gh.solve(net, **kw)
+    same_rows("solve %s == gh-solve %s" % (kw, opts), res, tool("gh-solve " + opts, net0),
+              KCOLS)
+res = gh.solve(net, tensor=True)
+same_rows("solve tensor == gh-solve --tensor", res, tool("gh-solve --tensor", net0),
+          ["method", "k_xx", "k_xy", "k_xz", "k_yy", "k_yz", "k_zz", "k_1", "k_2", "k_3",
+           "v1_x", "v3_z", "anisotropy", "n_removed", "solver", "status"])
+tres = gh.solve(net, axes="xz", temps=True)
+t0 = tool("gh-solve -xz --temps -o /dev/null", net0)
+ok("solve temps: .frame == gh-solve --temps, byte for byte",
+   tres.frame is not None and stream_bytes(tres.frame) == t0)
+RCOLS = ["frame", "timestep", "axis", "R", "n_resistors", "n_inlet", "n_outlet",
+         "n_unreached", "mean_hops", "mode"]
+for opts, kw in [("-a", {}), ("-z --mode all", dict(axes="z", mode="all")),
+                 ("-y --boundary touch:1", dict(axes="y", boundary="touch:1"))]:
+    res = gh.directed(net, **kw)
+    same_rows("directed %s == gh-directed %s" % (kw, opts), res,
+              tool("gh-directed " + opts, net0), RCOLS)
+pres = gh.directed(net, axes="z", paths=True)
+ok("directed paths: .frame == gh-directed --paths, byte for byte",
+   pres.frame is not None and stream_bytes(pres.frame) == tool(
+       "gh-directed -z --paths -o /dev/null", net0))
+
+# a stream frame (granheat.stream) goes through the same stages
+sf = next(gh.read(io.BytesIO(net0)))
+ok("a stream frame is read by the stream module", type(sf) is gh.StreamFrame)
+res = gh.solve(sf, axes="z")
+same_rows("solve of a stream frame == gh-solve -z", res, tool("gh-solve -z", net0), KCOLS)
+# a frame changed in Python is the changed frame, not the library's copy
+ch = gh.read(REAL)
+cf = next(ch)
+cf.tables["particles"]["x"] = cf.particles["x"] * 2
+ok("a frame changed in Python: the stage sees the change",
+   stream_bytes(gh.neighbors(cf)) == tool("gh-neighbors", stream_bytes(cf)))
+
+# the reader's selection and several files: gh-read's
+pair = [QUICK, REAL]
+got = b"".join(stream_bytes(x) for x in gh.read(pair, every=3))
+ok("read [a, b] every=3 == gh-read --every 3 a b, byte for byte",
+   got == tool("gh-read --every 3 %s %s" % tuple(pair)))
+got = b"".join(stream_bytes(x) for x in gh.read(QUICK, last=True))
+ok("read last == gh-read --last", got == tool("gh-read --last %s" % QUICK))
+got = [x.index for x in gh.read(QUICK, from_=300000)]
+want = [int(r["frame"]) for r in tsv_rows(tool("gh-read --from 300000 %s | gh-neighbors | "
+                                               "gh-resist | gh-solve -z" % QUICK))]
+ok("read from_: frame numbers as the tools' frame column", got == want, (got, want))
+ok("read a glob pattern, sorted", [x.meta["source"] for x in gh.read(
+    os.path.join(top, "examples", "data", "k0_N1000_s*.dump.gz"), last=True)] ==
+   [os.path.join(top, "examples", "data", "k0_N1000_sB_K0_half.dump.gz")])
+
+# ---- errors: exceptions with the library's message, the interpreter alive -------
+hostile = os.path.join(TMP, "api_hostile.dump")
+with open(hostile, "w") as fp:
+    fp.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n"
+             "0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n"
+             "2 1 nan 0.5 0.5 0.1\n")
+_, want = run("gh-read %s" % hostile, check=False)
+
+
+def raises(name, fn, want_in):
+    try:
+        fn()
+    except gh.GranheatError as e:
+        ok(name, want_in in str(e), "message %r, want %r in it" % (str(e), want_in))
+        return
+    except Exception as e:  # noqa: BLE001
+        ok(name, False, "%s: %s" % (type(e).__name__, e))
+        return
+    ok(name, False, "no exception")
+
+
+raises("a hostile dump raises GranheatError with gh-read's message",
+       lambda: list(gh.read(hostile)), want.strip().split(": ", 1)[1])
+raises("a missing file raises", lambda: list(gh.read(os.path.join(TMP, "nope.dump"))),
+       "nope.dump")
+raises("a bad scene key raises", lambda: gh.resist(n, scene={"gas.nosuch": 1}),
+       "gas.nosuch")
+raises("a bad scene value raises", lambda: gh.resist(n, scene={"gas": "plasma"}), "plasma")
+raises("a bad option raises", lambda: gh.solve(net, axes="q"), "axes")
+raises("an unknown solver raises", lambda: gh.solve(net, solver="lu"), "solver")
+raises("solve without resistances raises", lambda: gh.solve(n), "R")
+ok("the interpreter survives: a solve after the errors",
+   gh.solve(net, axes="z")["k_eff"][0] > 0)
+
+# ---- memory: RSS flat over 200 frames ------------------------------------------------
+
+
+def rss_kb():
+    with open("/proc/self/status") as fp:
+        for ln in fp:
+            if ln.startswith("VmRSS:"):
+                return int(ln.split()[1])
+
+
+rss = []
+nframes = 0
+for fr in gh.read([QUICK] * 23):
+    w = gh.resist(gh.neighbors(fr), scene={"gas": "air"})
+    gh.solve(w, axes="z")
+    gh.directed(w, axes="z")
+    nframes += 1
+    rss.append(rss_kb())
+# a frame's edges are 0.7 MB: a leak of a tenth of that per frame would
+# add 7 MB over the last hundred frames; malloc's arenas move by about 1 MB
+grow = max(rss[150:]) - max(rss[50:100])
+ok("200 frames: RSS flat (%d frames; the largest of frames 50-100 %d kB, of "
+   "150-%d %d kB)" % (nframes, max(rss[50:100]), nframes, max(rss[150:])),
+   nframes >= 200 and grow < 4096, "grew %d kB" % grow)
+
+# ---- Ctrl-C: a long CG solve stops, the interpreter goes on ------------------------
+child = r"""
+import sys, time, os
+sys.path.insert(0, %r)
+import granheat as gh
+import numpy as np
+m = 50                       # a simple cubic lattice of m^3 overlapping spheres
+g = np.arange(m, dtype=float) * 1.98e-3
+x, y, z = [a.ravel().copy() for a in np.meshgrid(g, g, g, indexing="ij")]
+f = gh.StreamFrame({"timestep": "0"}, {"particles": {
+    "id": np.arange(1, m ** 3 + 1), "x": x, "y": y, "z": z, "r": np.full(m ** 3, 1e-3)}})
+net = gh.resist(gh.neighbors(f, contacts_only=True))
+print("ready", flush=True)
+t = time.time()
+try:
+    gh.solve(net, axes="z", solver="cg", tol=1e-300, maxit=10**9)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted %%.3f" %% (time.time() - t), flush=True)
+print("after", gh.solve(net, axes="z")["status"][0], flush=True)
+""" % os.path.join(top, "python")
+p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
+                     stderr=subprocess.PIPE, env=os.environ)
+line = p.stdout.readline().decode()
+time.sleep(1.0)
+t0 = time.time()
+p.send_signal(signal.SIGINT)
+out, err = p.communicate(timeout=120)
+lat = time.time() - t0
+out = line + out.decode()
+ok("Ctrl-C stops a long CG solve with KeyboardInterrupt (%.2f s)" % lat,
+   "interrupted" in out and lat < 5, out + err.decode())
+ok("after Ctrl-C the interpreter solves again", "after ok" in out, out)
+finish()
