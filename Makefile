@@ -28,9 +28,12 @@ GH_CFLAGS = $(CFLAGS) $(SS_CFLAGS) -Ilib -Itools
 
 TOOLS = gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk gh-transient
 CHOLMOD_TOOLS = gh-solve gh-transient
-LIBSRC = lib/util.c lib/stream.c lib/meta.c lib/dump.c lib/cells.c lib/physics.c \
+LIBSRC = lib/util.c lib/stream.c lib/meta.c lib/textread.c lib/textfield.c \
+	lib/dump.c lib/xyzr.c lib/tsvread.c lib/particles.c lib/cells.c \
+	lib/scene.c lib/resolve.c lib/scenemeta.c lib/edge.c lib/sample.c \
 	lib/plates.c lib/network.c lib/conduct.c lib/directed.c lib/solver.c \
-	lib/linalg.c lib/transient.c lib/vtk.c lib/csv.c
+	lib/linalg.c lib/transient.c lib/vtkparse.c lib/vtklegacy.c lib/xmllex.c \
+	lib/vtkxml.c lib/vtk.c lib/csv.c
 TOOLSRC = tools/tool.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1 man/gh-transient.1
@@ -48,7 +51,7 @@ all: tools lib
 # man/granheat.3) in one position-independent link, apart from the tools'
 # objects; only the API's symbols are exported
 SONAME = libgranheat.so.0
-LIBHDR = lib/gh.h lib/vtk.h lib/granheat.h
+LIBHDR = lib/gh.h lib/vtk.h lib/granheat.h lib/vtkparse.h lib/text.h lib/scene.h
 lib: $(B)/libgranheat.so
 $(B)/libgranheat.so: Makefile $(LIBSRC) lib/api.c $(LIBHDR)
 	@mkdir -p $(B)

@@ -3,16 +3,28 @@
  *   util.c      messages, checked allocation, number parsing, the last error
  *   stream.c    the binary frame stream (man/gh-format.5): read, write, tables
  *   meta.c      frame metadata: one encode/decode pair per key
- *   dump.c      text readers: LIGGGHTS/LAMMPS dumps, xyzr, the toolkit's tsv
+ *   textread.c  the text readers' source: lines, errors, the format
+ *   textfield.c fields and numbers of a text line
+ *   dump.c      LIGGGHTS/LAMMPS text dumps
+ *   xyzr.c      plain x y z r columns
+ *   tsvread.c   the toolkit's tsv view (gh-cat) read back
+ *   particles.c the particles table built and checked for the readers
  *   cells.c     cell list for neighbour search
  *   network.c   the network of a frame: checked views, neighbour search,
  *               union-find, the Dirichlet and periodic assembly
  *   conduct.c   k_eff along an axis and the conductivity tensor (solves)
  *   directed.c  the directed network: DAG, Dijkstra, paired forest, R
- *   physics.c   scenes, effects, every formula (man/gh-physics.7)
+ *   scene.c     scenes: keys, scene files, a tool's scene options
+ *   resolve.c   a scene resolved for a frame: effects, the gas table
+ *   scenemeta.c the scene's record in the stream
+ *   edge.c      the formulas of one edge and the network's answers
+ *   sample.c    the sample's geometry and the bounds (man/gh-physics.7)
  *   plates.c    sample box and inlet/outlet particles of an axis
  *   solver.c    sparse SPD solver: CHOLMOD wrapper and preconditioned CG
  *   linalg.c    symmetric 3x3 eigen-decomposition
+ *   transient.c the transient solver
+ *   vtk.c       VTK particle files (vtk.h; vtklegacy.c, vtkxml.c,
+ *               xmllex.c, vtkparse.c), csv.c CSV files
  *
  * Errors: functions that can fail on their input return a status (< 0
  * failed, the message in gh_error()); nothing in lib/ exits, except the
@@ -139,7 +151,7 @@ int gh_meta_neighbors(const gh_frame *, gh_nbinfo *);   /* 1, 0, -1 */
  * dump's boundary flags, else none */
 int gh_frame_periodic(const gh_frame *);
 
-/* ---- dump.c ---------------------------------------------------------- */
+/* ---- textread.c: the text readers (dump.c, xyzr.c, tsvread.c) --------- */
 enum gh_format { FMT_AUTO, FMT_DUMP, FMT_XYZR, FMT_TSV };
 typedef struct gh_text gh_text;   /* an open text source, gzip or plain */
 gh_text *gh_text_open(const char *path, int format); /* NULL: gh_error() */
@@ -173,7 +185,7 @@ int cells_key(const gh_cells *, double x, double y, double z, int64_t k[3]);
 size_t cells_find(const gh_cells *, const int64_t k[3], const size_t **idx);
 void cells_free(gh_cells *);
 
-/* ---- physics.c ------------------------------------------------------- */
+/* ---- scene.c, resolve.c, scenemeta.c: scenes -------------------------- */
 enum { RC_GEOMETRIC, RC_HERTZ };
 enum { EFF_GAS = 1, EFF_RAREFACTION = 2, EFF_RADIATION = 4 };
 /* edge models (scene key network): the paper's (gh-physics(7)), or
@@ -254,7 +266,7 @@ void scene_args_free(gh_scene_args *);
 int scene_for_frame(const gh_frame *, const gh_scene_args *, gh_scene *s,
     char *changed, size_t len);
 
-/* one edge */
+/* ---- edge.c: one edge ------------------------------------------------- */
 double pair_rij(double ri, double rj);
 double contact_radius_geom(double d, double ri, double rj);
 double contact_radius(const gh_physics *, double d, double h, double ri, double rj);
@@ -295,7 +307,7 @@ double directed_edge_resistance(double R, double cos_axis);
 double resist_local(double sum_in_conductance);     /* rho of a node, Eq. 4 */
 double resist_parallel(double sum_conductance);     /* R of the resistors */
 
-/* the sample */
+/* ---- sample.c: the sample ------------------------------------------------ */
 double sphere_cap_volume(double r, double c);
 double lens_volume(double r1, double r2, double d);
 double z_mech(size_t np, size_t ncontacts, size_t n0, size_t n1);
@@ -341,7 +353,7 @@ typedef struct {          /* typed, checked view of a frame's tables */
 /* 0, or -1 with "edge K: ..." or the missing table/column in gh_error() */
 int gh_net_view(gh_frame *, int need, gh_net *);
 void gh_net_free(gh_net *);
-/* the porosity of a box (physics.c): edges with NET_GEOM take the lenses
+/* the porosity of a box (sample.c): edges with NET_GEOM take the lenses
  * of the contacts off */
 double sample_porosity(const gh_net *, const double box[6]);
 

@@ -1,5 +1,5 @@
 /* Frame metadata: for each key, the one function that writes it and the
- * one that reads it back (the scene's pair is in physics.c, beside the
+ * one that reads it back (the scene's pair is in scenemeta.c, beside the
  * scene).  Values are the text of man/gh-format.5. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,6 +1,7 @@
 /* Particle files that are not LIGGGHTS text dumps, into a granheat frame:
  *
- *   vtk.c   LIGGGHTS/LAMMPS `dump custom/vtk` output: legacy .vtk (ASCII and
+ *   vtk.c   LIGGGHTS/LAMMPS `dump custom/vtk` output (with vtklegacy.c,
+ *           vtkxml.c, xmllex.c, vtkparse.c): legacy .vtk (ASCII and
  *           BINARY), XML .vtp (PolyData) and .vtu (UnstructuredGrid) with
  *           format ascii, binary (base64, zlib or not, UInt32 or UInt64
  *           headers) and appended (raw or base64); the domain from the
@@ -44,7 +45,8 @@ int gh_vtk_parse(const char *name, const unsigned char *buf, size_t n,
 int gh_csv_read(const char *path, const gh_pread_opts *, gh_frame *f,
     char *msg, size_t msglen);
 
-/* ---- shared by vtk.c and csv.c ------------------------------------------ */
+/* ---- particles.c: shared by vtk.c and csv.c ------------------------------ */
+#define GH_PCOLS_MAX 256        /* arrays or columns of one file */
 typedef struct {
 	const char *name;       /* the file's name of the array */
 	int ncomp;              /* components: 3 -> NAMEx NAMEy NAMEz */

@@ -1,4 +1,4 @@
-# gh-read on VTK files (lib/vtk.c): every flavour against the text dump it
+# gh-read on VTK files (lib/vtk.c and the files it calls): every flavour against the text dump it
 # mirrors, real LIGGGHTS 3.8 output against LIGGGHTS' text dump of the same
 # step, the bounding-box companion, timesteps from file names, --periodic,
 # the single-precision warning, and hostile files.

@@ -28,7 +28,7 @@ static const gh_option options[] = {
 	{ NULL, 0, NULL }
 };
 
-enum { F_VTK = 100, F_CSV };     /* beside dump.c's FMT_* */
+enum { F_VTK = 100, F_CSV };     /* beside gh.h's FMT_* */
 static int format = FMT_AUTO, first, last, periodic = -1;
 static long every = 1, shard_k, shard_n = 1;
 static long nread;           /* frames read, across files: the index */
@@ -74,7 +74,7 @@ ends_with(const char *s, const char *tail)
 }
 
 /* the format of a file in -f auto: VTK and CSV by name, then VTK by its
- * first bytes; the text formats are dump.c's to tell apart */
+ * first bytes; the text formats are textread.c's to tell apart */
 static int
 file_format(const char *path)
 {
@@ -93,7 +93,7 @@ file_format(const char *path)
 		if (ends_with(path, vtk[k]))
 			return F_VTK;
 	if (!strcmp(path, "-") || !(gz = gzopen(path, "rb")))
-		return FMT_AUTO;      /* dump.c says what is wrong */
+		return FMT_AUTO;      /* textread.c says what is wrong */
 	got = gzread(gz, head, sizeof head);
 	gzclose(gz);
 	return got > 0 && gh_vtk_sniff(head, (size_t)got) ? F_VTK : FMT_AUTO;

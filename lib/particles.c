@@ -1,0 +1,341 @@
+/* The particles table: built and checked from the named arrays of a VTK
+ * or CSV file (gh_particles_make), and checked once a text reader has
+ * built it (text_check_particles: radii positive, ids unique). */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+
+#include "vtk.h"
+#include "text.h"
+
+#define MAX_ARRAYS GH_PCOLS_MAX
+
+enum { R_OTHER, R_ID, R_TYPE, R_X, R_Y, R_Z, R_R, R_D, R_SKIP };
+
+static int
+role_of(const char *s)
+{
+	if (!strcmp(s, "id")) return R_ID;
+	if (!strcmp(s, "type")) return R_TYPE;
+	if (!strcmp(s, "x")) return R_X;
+	if (!strcmp(s, "y")) return R_Y;
+	if (!strcmp(s, "z")) return R_Z;
+	if (!strcmp(s, "radius") || !strcmp(s, "r")) return R_R;
+	if (!strcmp(s, "diameter")) return R_D;
+	return R_OTHER;
+}
+
+static const int64_t *sort_key;
+
+static int
+cmp_id(const void *a, const void *b)
+{
+	size_t i = *(const size_t *)a, j = *(const size_t *)b;
+
+	if (sort_key[i] != sort_key[j])
+		return (sort_key[i] > sort_key[j]) - (sort_key[i] < sort_key[j]);
+	return (i > j) - (i < j);
+}
+
+static void
+where(char *w, size_t len, const char *file, const long *rowline, size_t k)
+{
+	if (rowline)
+		snprintf(w, len, "%s:%ld", file, rowline[k]);
+	else
+		snprintf(w, len, "%s: point %zu", file, k);
+}
+
+/* a column name the stream accepts: no white space, at most 255 bytes */
+static void
+col_name(char *out, size_t cap, const char *base, const char *suffix)
+{
+	size_t k;
+
+	snprintf(out, cap, "%s%s", base, suffix);
+	for (k = 0; out[k]; k++)
+		if ((unsigned char)out[k] <= ' ')
+			out[k] = '_';
+}
+
+int
+gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
+    const gh_pcol *c, int nc, const char *step, const double *domain,
+    const gh_pread_opts *o, const long *rowline, char *msg, size_t msglen)
+{
+	int role[MAX_ARRAYS + 1], have[R_SKIP + 1] = { 0 }, k, a, m;
+	char w[300];
+	size_t i, *ord;
+	int64_t *ids = NULL;
+	char (*names)[260];
+	int nnames = 0;
+	gh_table *t;
+
+	if (nc > MAX_ARRAYS) {
+		snprintf(msg, msglen, "%s: more than %d columns", file, MAX_ARRAYS);
+		return GH_PREAD_ERR;
+	}
+	if (!n) {
+		snprintf(msg, msglen, "%s: a frame with no particles", file);
+		return GH_PREAD_ERR;
+	}
+	for (k = 0; k < nc; k++) {
+		role[k] = c[k].ncomp == 1 ? role_of(c[k].name) : R_OTHER;
+		if (xyz && role[k] >= R_X && role[k] <= R_Z) {
+			snprintf(msg, msglen, "%s: array '%.60s' clashes with the points",
+			    file, c[k].name);
+			return GH_PREAD_ERR;
+		}
+		if (role[k] != R_OTHER && have[role[k]]++) {
+			snprintf(msg, msglen, "%s: column '%.60s' given twice", file,
+			    c[k].name);
+			return GH_PREAD_ERR;
+		}
+	}
+	if (have[R_R] && have[R_D]) {
+		snprintf(msg, msglen, "%s: both radius and diameter columns", file);
+		return GH_PREAD_ERR;
+	}
+	if (!xyz)
+		for (a = R_X; a <= R_Z; a++)
+			if (!have[a]) {
+				snprintf(msg, msglen, "%s: no %c coordinate column", file,
+				    'x' + a - R_X);
+				return GH_PREAD_ERR;
+			}
+	if (!have[R_R] && !have[R_D] && !(o && o->radius > 0)) {
+		snprintf(msg, msglen, "%s: no radius or diameter %s (give gh-read "
+		    "--radius R)", file, xyz ? "array" : "column");
+		return GH_PREAD_ERR;
+	}
+	/* the names of the carried columns: unique, not the toolkit's */
+	for (k = 0, m = 0; k < nc; k++)
+		m += role[k] == R_OTHER ? c[k].ncomp : 0;
+	names = malloc(((size_t)m + 1) * sizeof *names);
+	if (!names) {
+		snprintf(msg, msglen, "%s: out of memory", file);
+		return GH_PREAD_ERR;
+	}
+	for (k = 0; k < nc; k++) {
+		if (role[k] != R_OTHER)
+			continue;
+		for (m = 0; m < c[k].ncomp; m++) {
+			char sfx[16];
+			int j;
+			if (c[k].ncomp == 1) sfx[0] = 0;
+			else if (c[k].ncomp == 3) snprintf(sfx, sizeof sfx, "%c", 'x' + m);
+			else snprintf(sfx, sizeof sfx, "[%d]", m + 1);
+			col_name(names[nnames], sizeof names[0], c[k].name, sfx);
+			if (strlen(names[nnames]) > 255) {
+				snprintf(msg, msglen, "%s: column name too long: '%.40s...'",
+				    file, names[nnames]);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+			for (j = 0; j < nnames; j++)
+				if (!strcmp(names[j], names[nnames]))
+					break;
+			if (j < nnames || role_of(names[nnames]) != R_OTHER ||
+			    !names[nnames][0]) {
+				snprintf(msg, msglen, "%s: column '%.60s' %s", file,
+				    names[nnames], names[nnames][0] ? (j < nnames ?
+				    "given twice" : "clashes with a toolkit column") :
+				    "has no name");
+				free(names);
+				return GH_PREAD_ERR;
+			}
+			nnames++;
+		}
+	}
+	/* the values: ids integral and unique, types in range, radii > 0 */
+	for (k = 0; k < nc; k++) {
+		for (i = 0; i < n * (size_t)c[k].ncomp; i++) {
+			double v = c[k].isint ? (double)c[k].i[i] : c[k].d[i];
+			where(w, sizeof w, file, rowline, i / (size_t)c[k].ncomp);
+			if (role[k] == R_ID && !c[k].isint && (v != floor(v) ||
+			    fabs(v) > 9e15)) {
+				snprintf(msg, msglen, "%s: id %.17g is not an integer", w, v);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+			if (role[k] == R_TYPE && ((!c[k].isint && v != floor(v)) ||
+			    v < INT32_MIN || v > INT32_MAX)) {
+				snprintf(msg, msglen, "%s: type %.17g is not a 32-bit integer",
+				    w, v);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+			if ((role[k] == R_R || role[k] == R_D) && !(v > 0)) {
+				snprintf(msg, msglen, "%s: radius must be positive, got %g", w,
+				    role[k] == R_D ? v / 2 : v);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+			if (!isfinite(v)) {
+				snprintf(msg, msglen, "%s: column '%.60s': not a finite "
+				    "number", w, c[k].name);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+		}
+	}
+	for (k = 0; k < nc; k++)
+		if (role[k] == R_ID) {
+			ids = malloc(n * sizeof *ids);
+			ord = malloc(n * sizeof *ord);
+			if (!ids || !ord) {
+				free(ids);
+				free(ord);
+				free(names);
+				snprintf(msg, msglen, "%s: out of memory", file);
+				return GH_PREAD_ERR;
+			}
+			for (i = 0; i < n; i++) {
+				ids[i] = c[k].isint ? c[k].i[i] : (int64_t)c[k].d[i];
+				ord[i] = i;
+			}
+			sort_key = ids;
+			qsort(ord, n, sizeof *ord, cmp_id);
+			for (i = 1; i < n; i++)
+				if (ids[ord[i]] == ids[ord[i - 1]]) {
+					where(w, sizeof w, file, rowline, ord[i]);
+					snprintf(msg, msglen, "%s: duplicate particle id %lld", w,
+					    (long long)ids[ord[i]]);
+					free(ids);
+					free(ord);
+					free(names);
+					return GH_PREAD_ERR;
+				}
+			free(ord);
+			free(ids);
+		}
+	if (domain)
+		for (a = 0; a < 3; a++)
+			if (!(domain[2 * a + 1] > domain[2 * a])) {
+				snprintf(msg, msglen, "%s: domain: %c hi must exceed lo", file,
+				    'x' + a);
+				free(names);
+				return GH_PREAD_ERR;
+			}
+
+	/* everything checked: build the frame */
+	{
+		int64_t *id;
+		int32_t *type;
+		double *x[3], *r;
+		char bnd[16];
+		int nn = 0;
+		t = gh_table_add(f, "particles", n);
+		id = gh_col_add(t, "id", GH_I64);
+		type = gh_col_add(t, "type", GH_I32);
+		x[0] = gh_col_add(t, "x", GH_F64);
+		x[1] = gh_col_add(t, "y", GH_F64);
+		x[2] = gh_col_add(t, "z", GH_F64);
+		r = gh_col_add(t, "r", GH_F64);
+		for (i = 0; i < n; i++) {
+			id[i] = (int64_t)i + 1;
+			type[i] = 1;
+			r[i] = o ? o->radius : 0;
+			if (xyz)
+				for (a = 0; a < 3; a++)
+					x[a][i] = xyz[3 * i + a];
+		}
+		for (k = 0; k < nc; k++) {
+			const gh_pcol *q = &c[k];
+#define VAL(j) (q->isint ? (double)q->i[j] : q->d[j])
+			switch (role[k]) {
+			case R_ID:
+				for (i = 0; i < n; i++)
+					id[i] = q->isint ? q->i[i] : (int64_t)q->d[i];
+				break;
+			case R_TYPE:
+				for (i = 0; i < n; i++)
+					type[i] = (int32_t)VAL(i);
+				break;
+			case R_X: case R_Y: case R_Z:
+				for (i = 0; i < n; i++)
+					x[role[k] - R_X][i] = VAL(i);
+				break;
+			case R_R:
+				for (i = 0; i < n; i++)
+					r[i] = VAL(i);
+				break;
+			case R_D:
+				for (i = 0; i < n; i++)
+					r[i] = 0.5 * VAL(i);
+				break;
+			default:
+				for (m = 0; m < q->ncomp; m++) {
+					double *d = gh_col_add(t, names[nn++], GH_F64);
+					for (i = 0; i < n; i++)
+						d[i] = VAL(i * q->ncomp + m);
+				}
+			}
+#undef VAL
+		}
+		gh_meta_set(f, "timestep", step);
+		if (domain)
+			gh_meta_setf(f, "domain", "%.17g %.17g %.17g %.17g %.17g %.17g",
+			    domain[0], domain[1], domain[2], domain[3], domain[4],
+			    domain[5]);
+		snprintf(bnd, sizeof bnd, "%s %s %s",
+		    o && o->periodic & 1 ? "pp" : "ff", o && o->periodic & 2 ? "pp" : "ff",
+		    o && o->periodic & 4 ? "pp" : "ff");
+		gh_meta_set(f, "boundary", bnd);
+		gh_meta_set(f, "source", file);
+	}
+	free(names);
+	return GH_PREAD_OK;
+}
+
+static const int64_t *id_key;
+
+static int
+cmp_by_id(const void *a, const void *b)
+{
+	size_t i = *(const size_t *)a, j = *(const size_t *)b;
+	int64_t x = id_key[i], y = id_key[j];
+
+	if (x != y)
+		return (x > y) - (x < y);
+	return (i > j) - (i < j);
+}
+
+/* radius > 0 and ids unique; errors name the row's line (line0 + row) */
+void
+text_check_particles(gh_text *t, gh_table *p, long line0)
+{
+	double *r = gh_f64(p, "r");
+	gh_col *idc = gh_col_get(p, "id");
+	size_t i, *ord;
+
+	if (!p->nrows)
+		text_fail(t, "a frame with no particles");
+	if (!r)
+		text_fail(t, "%s", gh_error());
+	for (i = 0; i < p->nrows; i++)
+		if (!(r[i] > 0)) {
+			t->lineno = line0 + (long)i;
+			text_fail(t, "radius must be positive, got %g", r[i]);
+		}
+	if (!idc || idc->type != GH_I64 || p->nrows < 2)
+		return;
+	ord = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *ord));
+	for (i = 0; i < p->nrows; i++)
+		ord[i] = i;
+	id_key = idc->data;
+	qsort(ord, p->nrows, sizeof *ord, cmp_by_id);
+	for (i = 1; i < p->nrows; i++)
+		if (id_key[ord[i]] == id_key[ord[i - 1]]) {
+			long long dup = id_key[ord[i]];
+			t->lineno = line0 + (long)ord[i];
+			text_fail(t, "duplicate particle id %lld", dup);
+		}
+	text_release(t, ord);
+}

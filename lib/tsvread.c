@@ -1,0 +1,160 @@
+/* The toolkit's tsv view (what gh-cat writes) read back: "# frame",
+ * "# key = value" metadata and "# table NAME" blocks with a header line, a
+ * types line and the rows, into the frame they came from. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+
+#include "text.h"
+
+static int
+tsv_meta_line(char *s, char **key, char **val)
+{
+	char *eq;
+
+	if (s[0] != '#' || s[1] != ' ' || !(eq = strstr(s + 2, " = ")))
+		return 0;
+	*key = s + 2;
+	*eq = 0;
+	*val = eq + 3;
+	return !strchr(*key, ' ') && **key;
+}
+
+static void
+tsv_table(gh_text *t, gh_frame *f, const char *name)
+{
+	char *fld[1024], *types[1024];
+	int ntypes = -1, nf, i, typ[1024];
+	char *tline = NULL;
+	size_t n = 0, cap = 0;
+	unsigned char **data;
+	gh_table *tab;
+
+	if (gh_table_get(f, name))
+		text_fail(t, "table '%s' given twice in one frame", name);
+	if (!text_line(t))
+		text_fail(t, "table '%s': missing header line", name);
+	if (!strncmp(t->line, "# types", 7)) {
+		tline = text_hold(t, estrdup(t->line + 7));
+		ntypes = text_split(tline, types, 1024);
+		if (!text_line(t))
+			text_fail(t, "table '%s': missing header line", name);
+	}
+	if (t->line[0] == '#')
+		text_fail(t, "table '%s': expected a header line of column names", name);
+	tab = text_table_add(t, f, name, 0);
+	nf = text_split(t->line, fld, 1024);
+	if (nf < 1 || nf > 1024)
+		text_fail(t, "table '%s': bad header line", name);
+	if (ntypes >= 0 && ntypes != nf)
+		text_fail(t, "table '%s': %d types for %d columns", name, ntypes, nf);
+	for (i = 0; i < nf; i++) {
+		typ[i] = ntypes >= 0 ? gh_type_parse(types[i]) : GH_F64;
+		if (!typ[i])
+			text_fail(t, "table '%s': unknown column type '%s'", name, types[i]);
+		if (gh_col_get(tab, fld[i]))
+			text_fail(t, "table '%s': duplicate column '%s'", name, fld[i]);
+		text_col_add(t, tab, fld[i], typ[i]);
+	}
+	text_release(t, tline);
+	if (!strcmp(name, "particles"))
+		t->prow0 = t->lineno + 1;
+	data = t->data = emalloc(nf * sizeof *data);
+	for (i = 0; i < nf; i++)
+		data[i] = NULL;
+	t->ndata = nf;
+	while (text_line(t)) {
+		if (t->line[0] == '#') {
+			t->pushed = 1;
+			break;
+		}
+		if (text_blank(t->line))
+			continue;
+		if (text_split(t->line, fld, nf) != nf)
+			text_fail(t, "table '%s': expected %d columns", name, nf);
+		if (n == cap) {
+			cap = cap ? 2 * cap : 1024;
+			for (i = 0; i < nf; i++)
+				data[i] = ereallocarray(data[i], cap, 8);
+		}
+		for (i = 0; i < nf; i++) {
+			const char *cn = tab->cols[i].name;
+			unsigned char *d = data[i] + n * gh_type_size(typ[i]);
+			double dv;
+			int64_t iv;
+			switch (typ[i]) {
+			case GH_F64:
+				if (!parse_double(fld[i], &dv) && strcmp(fld[i], "inf") &&
+				    strcmp(fld[i], "-inf"))
+					text_fail(t, "column '%s': not a number: '%.40s'", cn, fld[i]);
+				dv = strtod(fld[i], NULL);
+				memcpy(d, &dv, 8);
+				break;
+			case GH_F32: {
+				float fv;
+				if (!parse_double(fld[i], &dv))
+					text_fail(t, "column '%s': not a number: '%.40s'", cn, fld[i]);
+				fv = strtof(fld[i], NULL);
+				memcpy(d, &fv, 4);
+				break;
+			}
+			default:
+				iv = text_int(t, fld[i], cn);
+				if ((typ[i] == GH_I32 && (iv < INT32_MIN || iv > INT32_MAX)) ||
+				    (typ[i] == GH_U8 && (iv < 0 || iv > 255)))
+					text_fail(t, "column '%s': integer out of range", cn);
+				if (typ[i] == GH_I64) memcpy(d, &iv, 8);
+				else if (typ[i] == GH_I32) { int32_t v = (int32_t)iv; memcpy(d, &v, 4); }
+				else { uint8_t v = (uint8_t)iv; memcpy(d, &v, 1); }
+			}
+		}
+		n++;
+	}
+	tab->nrows = n;
+	for (i = 0; i < nf; i++) {
+		free(tab->cols[i].data);
+		tab->cols[i].data = data[i] ? data[i] : emalloc(1);
+	}
+	free(data);
+	t->data = NULL;
+	t->ndata = 0;
+}
+
+int
+text_tsv_frame(gh_text *t, gh_frame *f)
+{
+	char *key, *val;
+	int started = 0;
+
+	while (text_line(t)) {
+		if (text_blank(t->line))
+			continue;
+		if (!strncmp(t->line, "# frame", 7)) {
+			if (started) {
+				t->pushed = 1;
+				break;
+			}
+			started = 1;
+		} else if (!strncmp(t->line, "# table ", 8)) {
+			char *name = text_hold(t, estrdup(text_skipws(t->line + 8)));
+			started = 1;
+			tsv_table(t, f, name);
+			text_release(t, name);
+		} else if (tsv_meta_line(t->line, &key, &val)) {
+			started = 1;
+			gh_meta_set(f, key, val);
+		} else if (t->line[0] != '#') {
+			text_fail(t, "row outside a table (missing '# table NAME' line)");
+		}
+	}
+	if (!started)
+		return 0;
+	if (gh_table_get(f, GH_PARTICLES))
+		text_check_particles(t, gh_table_get(f, GH_PARTICLES), t->prow0);
+	return 1;
+}

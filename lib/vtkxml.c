@@ -1,0 +1,428 @@
+/* XML VTK (.vtp PolyData, .vtu UnstructuredGrid) as LIGGGHTS/LAMMPS
+ * write it: DataArrays in format ascii, binary (base64, zlib-compressed or
+ * not) and appended (raw or base64), either byte order; RectilinearGrid
+ * (.vtr), the bounding-box companion.  Tags and blocks from xmllex.c. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+
+#include "vtkparse.h"
+
+typedef struct {
+	const char *name;
+	const vtype *t;
+	int ncomp;
+	size_t ntup;
+	int fmt;                /* 0 ascii, 1 binary, 2 appended */
+	size_t c0, c1;          /* inline content */
+	size_t offset;          /* appended */
+	arr *dst;
+	double *pts;            /* for Points: into p->xyz */
+	int kind;               /* 0 point array, 1 points, 2 coordinates, 3 field */
+	int axis;
+} xarr;
+
+static void
+src_setup(P *p, src *s, const xarr *a, const unsigned char *app0,
+    const unsigned char *app1, int app_b64)
+{
+	memset(s, 0, sizeof *s);
+	s->p = p;
+	s->name = a->name;
+	if (a->fmt == 1) {
+		s->s = p->b + a->c0;
+		s->e = p->b + a->c1;
+		s->b64 = 1;
+	} else {
+		if (!app0)
+			vtk_fail(p, "array '%.60s': format appended, but no AppendedData",
+			    a->name);
+		if (a->offset > (size_t)(app1 - app0))
+			vtk_fail(p, "array '%.60s': offset %zu beyond the appended data",
+			    a->name, a->offset);
+		s->s = app0 + a->offset;
+		s->e = app1;
+		s->b64 = app_b64;
+	}
+}
+
+/* a bounding box's Coordinates array: its length from the text or from
+ * the block header (uncompressed size / value size) */
+static void
+coords_count(P *p, xarr *a, const xfile *x, const unsigned char *app0,
+    const unsigned char *app1, int app_b64)
+{
+	size_t cnt = 0, q = a->c0;
+
+	if (a->fmt == 0) {
+		while (q < a->c1) {
+			while (q < a->c1 && vtk_is_ws(p->b[q]))
+				q++;
+			if (q < a->c1)
+				cnt++;
+			while (q < a->c1 && !vtk_is_ws(p->b[q]))
+				q++;
+		}
+	} else {
+		src s;
+		uint64_t w0, w1, w2;
+		src_setup(p, &s, a, app0, app1, app_b64);
+		w0 = xml_src_word(&s, x);
+		if (x->zlib) {
+			w1 = xml_src_word(&s, x);
+			w2 = xml_src_word(&s, x);
+			w0 = w0 ? (w0 - 1) * w1 + (w2 ? w2 : w1) : 0;
+		}
+		if (w0 % a->t->size || w0 / a->t->size > 64)
+			vtk_fail(p, "bounding box: Coordinates block of %llu bytes",
+			    (unsigned long long)w0);
+		cnt = (size_t)(w0 / a->t->size);
+	}
+	if (!cnt)
+		vtk_fail(p, "bounding box: empty Coordinates array");
+	a->ntup = cnt;
+	a->dst = vtk_new_array(p, a->name, 1, cnt, a->t);
+}
+
+static void
+xdecode(P *p, xarr *a, const xfile *x, const unsigned char *app0,
+    const unsigned char *app1, int app_b64)
+{
+	size_t cnt;
+	double *d;
+	int64_t *iv;
+
+	if (a->kind == 2)
+		coords_count(p, a, x, app0, app1, app_b64);
+	cnt = a->ntup * (size_t)a->ncomp;
+	if (a->ntup && (size_t)a->ncomp > SIZE_MAX / 16 / a->ntup)
+		vtk_fail(p, "array '%.60s': bad size %d x %zu", a->name, a->ncomp, a->ntup);
+	/* can the values be in the file?  Checked before allocating them */
+	if (a->fmt == 0) {
+		if (cnt > (a->c1 - a->c0) / 2 + 1)
+			vtk_fail(p, "array '%.60s': %zu values expected, the text is "
+			    "shorter", a->name, cnt);
+	} else {
+		src s;
+		src_setup(p, &s, a, app0, app1, app_b64);
+		if ((!x->zlib && cnt * a->t->size > xml_src_left(&s)) ||
+		    cnt * a->t->size / ZLIB_MAX_RATIO > xml_src_left(&s))
+			vtk_fail(p, "truncated: array '%.60s': %zu values cannot be in the "
+			    "file", a->name, cnt);
+	}
+	if (a->kind == 0)
+		a->dst = vtk_new_array(p, a->name, a->ncomp, a->ntup, a->t);
+	else if (a->kind == 1)
+		a->pts = p->xyz = vtk_alloc_n(p, p->np, 3 * sizeof *p->xyz);
+	d = a->dst ? a->dst->d : a->pts;
+	iv = a->dst ? a->dst->i : NULL;
+
+	if (a->fmt == 0) {
+		size_t k = 0, q = a->c0;
+		char tok[128];
+		if (cnt > (a->c1 - a->c0) / 2 + 1)
+			vtk_fail(p, "array '%.60s': %zu values expected, the text is "
+			    "shorter", a->name, cnt);
+		for (;;) {
+			size_t L = 0;
+			while (q < a->c1 && vtk_is_ws(p->b[q]))
+				q++;
+			if (q >= a->c1)
+				break;
+			while (q < a->c1 && !vtk_is_ws(p->b[q])) {
+				if (L + 1 >= sizeof tok)
+					vtk_fail(p, "array '%.60s': token too long", a->name);
+				tok[L++] = (char)p->b[q++];
+			}
+			tok[L] = 0;
+			if (k >= cnt)
+				vtk_fail(p, "array '%.60s': more than %zu values", a->name, cnt);
+			vtk_token(p, a->t, tok, k++, d, iv, a->name);
+		}
+		if (k < cnt)
+			vtk_fail(p, "array '%.60s': %zu values, %zu expected (%zu tuples x %d)",
+			    a->name, k, cnt, a->ntup, a->ncomp);
+		return;
+	} else {
+		src s;
+		unsigned char *raw;
+		src_setup(p, &s, a, app0, app1, app_b64);
+		if (cnt > SIZE_MAX / 8 || (!x->zlib && cnt * a->t->size > xml_src_left(&s)) ||
+		    cnt * a->t->size / ZLIB_MAX_RATIO > xml_src_left(&s))
+			vtk_fail(p, "truncated: array '%.60s': %zu values cannot be in the "
+			    "file", a->name, cnt);
+		raw = xml_block(&s, x, cnt * a->t->size);
+		if (a->fmt == 1) {
+			/* inline: nothing but white space may follow */
+			while (s.ipend < s.npend || s.s < s.e) {
+				if (s.ipend < s.npend || !vtk_is_ws(*s.s))
+					vtk_fail(p, "array '%.60s': data after the block", a->name);
+				s.s++;
+			}
+		}
+		vtk_convert(p, a->t, raw, x->big, cnt, d, iv, a->name);
+	}
+}
+
+void
+vtk_parse_xml(P *p)
+{
+	xtag t;
+	xfile x = { 0 };
+	enum { S_NONE, S_POINTDATA, S_POINTS, S_COORDS, S_FIELD, S_OTHER } sec = S_NONE;
+	xarr xa[MAX_ARRAYS + 8];
+	int nxa = 0, pieces = 0, dataset = 0, npts_set = 0, k, ncoords = 0;
+	const unsigned char *app0 = NULL, *app1 = NULL;
+	int app_b64 = 0;
+	const char *v;
+
+	if (!xml_next(p, &t) || strcmp(t.name, "VTKFile") || t.end)
+		vtk_fail(p, "not a VTK XML file (no <VTKFile>)");
+	if (!(v = xml_attr(&t, "type")))
+		vtk_fail(p, "<VTKFile> without a type");
+	if (!strcmp(v, "RectilinearGrid"))
+		p->isbox = 1;
+	else if (strcmp(v, "PolyData") && strcmp(v, "UnstructuredGrid"))
+		vtk_fail(p, "VTKFile type %.40s: not particles (PolyData or "
+		    "UnstructuredGrid expected)", v);
+	v = xml_attr(&t, "byte_order");
+	if (v && strcmp(v, "LittleEndian") && strcmp(v, "BigEndian"))
+		vtk_fail(p, "unknown byte_order '%.30s'", v);
+	x.big = v && !strcmp(v, "BigEndian");
+	v = xml_attr(&t, "header_type");
+	if (v && strcmp(v, "UInt32") && strcmp(v, "UInt64"))
+		vtk_fail(p, "header_type %.30s not supported (UInt32 or UInt64)", v);
+	x.hdr64 = v && !strcmp(v, "UInt64");
+	v = xml_attr(&t, "compressor");
+	if (v && *v && strcmp(v, "vtkZLibDataCompressor"))
+		vtk_fail(p, "compressor %.40s not supported (only vtkZLibDataCompressor)", v);
+	x.zlib = v && *v;
+	while (xml_next(p, &t)) {
+		if (t.end) {
+			if (!strcmp(t.name, "PointData") || !strcmp(t.name, "Points") ||
+			    !strcmp(t.name, "Coordinates") || !strcmp(t.name, "FieldData") ||
+			    !strcmp(t.name, "CellData") || !strcmp(t.name, "Verts") ||
+			    !strcmp(t.name, "Cells") || !strcmp(t.name, "Lines") ||
+			    !strcmp(t.name, "Strips") || !strcmp(t.name, "Polys"))
+				sec = S_NONE;
+			continue;
+		}
+		if (!strcmp(t.name, "PolyData") || !strcmp(t.name, "UnstructuredGrid") ||
+		    !strcmp(t.name, "RectilinearGrid")) {
+			dataset = 1;
+		} else if (!strcmp(t.name, "Piece")) {
+			if (!dataset)
+				vtk_fail(p, "<Piece> outside the dataset");
+			if (++pieces > 1)
+				vtk_fail(p, "several <Piece>s: not supported (one per file)");
+			if (!p->isbox) {
+				char *end;
+				unsigned long long n;
+				if (!(v = xml_attr(&t, "NumberOfPoints")))
+					vtk_fail(p, "<Piece> without NumberOfPoints");
+				errno = 0;
+				n = strtoull(v, &end, 10);
+				if (end == v || *end || errno || *v == '-' || n > SIZE_MAX / 64)
+					vtk_fail(p, "NumberOfPoints: not a count: '%.30s'", v);
+				p->np = (size_t)n;
+				npts_set = 1;
+			}
+		} else if (!strcmp(t.name, "PointData")) {
+			sec = t.selfclose ? S_NONE : S_POINTDATA;
+		} else if (!strcmp(t.name, "Points")) {
+			sec = t.selfclose ? S_NONE : S_POINTS;
+		} else if (!strcmp(t.name, "Coordinates")) {
+			sec = t.selfclose ? S_NONE : S_COORDS;
+		} else if (!strcmp(t.name, "FieldData")) {
+			sec = t.selfclose ? S_NONE : pieces ? S_OTHER : S_FIELD;
+		} else if (!strcmp(t.name, "CellData") || !strcmp(t.name, "Verts") ||
+		    !strcmp(t.name, "Cells") || !strcmp(t.name, "Lines") ||
+		    !strcmp(t.name, "Strips") || !strcmp(t.name, "Polys")) {
+			sec = t.selfclose ? S_NONE : S_OTHER;
+		} else if (!strcmp(t.name, "DataArray")) {
+			xarr *a;
+			const char *f, *nc, *name;
+			char *end;
+			long ncomp = 1;
+			xtag st = t;        /* the start tag: t is reused below */
+			if (!t.selfclose) {
+				/* the content: text up to the first child or end tag */
+				size_t c0 = p->pos;
+				const unsigned char *e = xml_find(p, c0, "</DataArray");
+				const unsigned char *lt;
+				if (!e)
+					vtk_fail(p, "truncated: <DataArray> without </DataArray>");
+				lt = memchr(p->b + c0, '<', (size_t)(e - p->b) - c0 + 1);
+				p->pos = (size_t)(e - p->b);
+				xml_next(p, &t);   /* the end tag */
+				if (sec == S_NONE || sec == S_OTHER)
+					continue;
+				a = &xa[nxa];
+				memset(a, 0, sizeof *a);
+				a->c0 = c0;
+				a->c1 = (size_t)(lt - p->b);
+			} else {
+				if (sec == S_NONE || sec == S_OTHER)
+					continue;
+				a = &xa[nxa];
+				memset(a, 0, sizeof *a);
+			}
+			t = st;
+			if (nxa >= MAX_ARRAYS)
+				vtk_fail(p, "more than %d arrays", MAX_ARRAYS);
+			name = xml_attr(&t, "Name");
+			if (!(v = xml_attr(&t, "type")))
+				vtk_fail(p, "<DataArray> without a type");
+			a->name = name ? name : sec == S_POINTS ? "Points" : "?";
+			if (sec == S_POINTDATA && !name)
+				vtk_fail(p, "a point <DataArray> without a Name");
+			a->t = vtk_type_xml(p, v, a->name);
+			if ((nc = xml_attr(&t, "NumberOfComponents"))) {
+				ncomp = strtol(nc, &end, 10);
+				if (end == nc || *end || ncomp < 1 || ncomp > 1024)
+					vtk_fail(p, "array '%.60s': bad NumberOfComponents '%.20s'",
+					    a->name, nc);
+			}
+			a->ncomp = (int)ncomp;
+			f = xml_attr(&t, "format");
+			if (!f || !strcmp(f, "ascii"))
+				a->fmt = 0;
+			else if (!strcmp(f, "binary"))
+				a->fmt = 1;
+			else if (!strcmp(f, "appended"))
+				a->fmt = 2;
+			else
+				vtk_fail(p, "array '%.60s': unknown format '%.20s'", a->name, f);
+			if (t.selfclose && a->fmt != 2)
+				vtk_fail(p, "array '%.60s': no data", a->name);
+			if (a->fmt == 2) {
+				unsigned long long o;
+				if (!(v = xml_attr(&t, "offset")))
+					vtk_fail(p, "array '%.60s': appended without an offset", a->name);
+				errno = 0;
+				o = strtoull(v, &end, 10);
+				if (end == v || *end || errno || *v == '-')
+					vtk_fail(p, "array '%.60s': bad offset '%.30s'", a->name, v);
+				a->offset = (size_t)o;
+			}
+			if (sec == S_FIELD) {
+				const char *nm = name ? name : "";
+				if (strcmp(nm, "CYCLE") && strcmp(nm, "TimeStep") &&
+				    strcmp(nm, "TIMESTEP") && strcmp(nm, "timestep"))
+					continue;
+				if ((v = xml_attr(&t, "NumberOfTuples")))
+					a->ntup = strtoul(v, NULL, 10);
+				else
+					a->ntup = 1;
+				if (a->ntup * a->ncomp != 1)
+					continue;
+				a->kind = 3;
+				a->dst = vtk_new_array(p, a->name, 1, 1, a->t);
+			} else if (sec == S_POINTDATA) {
+				if (!npts_set)
+					vtk_fail(p, "point data before <Piece>");
+				a->ntup = p->np;
+				a->kind = 0;
+			} else if (sec == S_POINTS) {
+				if (p->have_points)
+					vtk_fail(p, "two Points arrays");
+				if (a->ncomp != 3)
+					vtk_fail(p, "Points with %d components, 3 expected", a->ncomp);
+				if (a->t->kind != T_FLOAT)
+					vtk_fail(p, "Points must be Float32 or Float64");
+				if (!npts_set)
+					vtk_fail(p, "<Points> before <Piece>");
+				p->single = a->t->size == 4;
+				a->ntup = p->np;
+				a->kind = 1;
+				p->have_points = 1;
+			} else if (sec == S_COORDS) {
+				if (ncoords >= 3)
+					vtk_fail(p, "more than three Coordinates arrays");
+				if (a->ncomp != 1)
+					vtk_fail(p, "Coordinates with %d components", a->ncomp);
+				a->kind = 2;
+				a->axis = ncoords++;
+			}
+			nxa++;
+		} else if (!strcmp(t.name, "AppendedData")) {
+			const unsigned char *u;
+			v = xml_attr(&t, "encoding");
+			if (!v || !strcmp(v, "raw"))
+				app_b64 = 0;
+			else if (!strcmp(v, "base64"))
+				app_b64 = 1;
+			else
+				vtk_fail(p, "AppendedData encoding '%.20s' unknown", v);
+			u = memchr(p->b + p->pos, '_', p->n - p->pos);
+			if (!u)
+				vtk_fail(p, "truncated: AppendedData without its '_' mark");
+			for (const unsigned char *w = p->b + p->pos; w < u; w++)
+				if (!vtk_is_ws(*w))
+					vtk_fail(p, "text before the '_' of AppendedData");
+			app0 = u + 1;
+			/* the end: the last </AppendedData> of the file */
+			app1 = p->b + p->n;
+			{
+				size_t q = p->n;
+				while (q > (size_t)(app0 - p->b) + 14) {
+					q--;
+					if (p->b[q] == '<' && p->n - q >= 15 &&
+					    !memcmp(p->b + q, "</AppendedData", 14)) {
+						app1 = p->b + q;
+						break;
+					}
+				}
+				if (app1 == p->b + p->n)
+					vtk_fail(p, "truncated: AppendedData without "
+					    "</AppendedData>");
+			}
+			break;
+		}
+	}
+	if (!dataset || !pieces)
+		vtk_fail(p, "no dataset <Piece>");
+	for (k = 0; k < nxa; k++)
+		xdecode(p, &xa[k], &x, app0, app1, app_b64);
+	for (k = 0; k < nxa; k++) {
+		arr *a = xa[k].dst;
+		if (xa[k].kind == 3) {
+			p->step = a->isint ? a->i[0] : (long long)a->d[0];
+			p->have_step = 1;
+		} else if (xa[k].kind == 2) {
+			int ax = xa[k].axis;
+			size_t q;
+			p->box[2 * ax] = p->box[2 * ax + 1] = a->isint ? (double)a->i[0] :
+			    a->d[0];
+			for (q = 0; q < a->ntup; q++) {
+				double w = a->isint ? (double)a->i[q] : a->d[q];
+				if (w < p->box[2 * ax]) p->box[2 * ax] = w;
+				if (w > p->box[2 * ax + 1]) p->box[2 * ax + 1] = w;
+			}
+		}
+	}
+	/* keep the point arrays only, in the file's order */
+	{
+		arr *keep = vtk_alloc_n(p, MAX_ARRAYS, sizeof *keep);
+		int w = 0;
+		for (k = 0; k < nxa; k++)
+			if (xa[k].kind == 0)
+				keep[w++] = *xa[k].dst;
+		memcpy(p->a, keep, (size_t)w * sizeof *keep);
+		p->na = w;
+	}
+	if (p->isbox) {
+		if (ncoords != 3)
+			vtk_fail(p, "bounding box: three Coordinates arrays needed");
+		p->have_box = 1;
+		return;
+	}
+	if (!p->have_points)
+		vtk_fail(p, "no <Points>");
+}
