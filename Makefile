@@ -93,18 +93,11 @@ $(B)/rules.mk: Makefile $(LIBSRC) $(TOOLSRC)
 	  echo "	@\$$(CC) \$$(GH_CFLAGS) tests/unit.c $(B)/tool.o $(B)/libgh.a \$$(SS_LIBS) \$$(LDLIBS) -o \$$@"; \
 	} > $(B)/rules.mk
 
-# Install the build dependencies on Debian when their headers are missing;
-# OpenBLAS (CHOLMOD's supernodal kernels) when no optimised BLAS is there.
+# Install on Debian (apt-get) what the build, the tests, the demo, the
+# README's commands and the examples use, when missing (tests/deps.sh lists
+# them); what it cannot install stops it with one line naming the package.
 deps:
-	@if [ ! -f /usr/include/suitesparse/cholmod.h ] && [ ! -f /usr/include/cholmod.h ] \
-	  || [ ! -f /usr/include/zlib.h ]; then \
-	  echo "granheat: installing libsuitesparse-dev zlib1g-dev"; \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
-	  apt-get install -y -qq libsuitesparse-dev zlib1g-dev >/dev/null; fi
-	@if command -v apt-get >/dev/null && ! ls /usr/lib/*/libopenblas.so.0 >/dev/null 2>&1; then \
-	  echo "granheat: installing libopenblas0-pthread"; \
-	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libopenblas0-pthread >/dev/null \
-	  || echo "granheat: no OpenBLAS: CHOLMOD runs on the reference BLAS"; fi
+	@sh tests/deps.sh
 
 test: deps
 	@$(MAKE) tools SANITIZE=$(SANITIZE)

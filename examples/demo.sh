@@ -16,11 +16,16 @@ gh-solve -a < "$tmp/net.gh" > "$tmp/k.tsv"
 gh-directed -a < "$tmp/net.gh" > "$tmp/R.tsv"
 gh-stats --sample --coord --bounds -o "$tmp/st" < "$tmp/net.gh"
 echo
-awk -F'\t' 'NR == FNR { if (FNR > 1) R[$3] = $4; next }
-	FNR == 1 { printf "%-4s  %-10s  %-10s  %-8s  %s\n", "axis", "k_eff", "R", "k_eff*R", "solve s"; next }
-	{ printf "%-4s  %-10.5g  %-10.5g  %-8.4g  %.3f\n", $3, $4, R[$3], $4 * R[$3], $14 }' \
+# columns by name (the header line), never by position: a column added to
+# a tool's output must not change what is printed here
+H='FNR == 1 { delete c; for (i = 1; i <= NF; i++) c[$i] = i; next }
+function v(name) { if (!(name in c)) { print "demo: no column " name " in " FILENAME > "/dev/stderr"; exit 1 } return $c[name] }'
+awk -F'\t' "$H"'
+	NR == FNR { R[v("axis")] = v("R"); next }
+	FNR == 2 { printf "%-4s  %-10s  %-10s  %-8s  %s\n", "axis", "k_eff", "R", "k_eff*R", "solve s" }
+	{ printf "%-4s  %-10.5g  %-10.5g  %-8.4g  %.3f\n", v("axis"), v("k_eff"), R[v("axis")], v("k_eff") * R[v("axis")], v("seconds") }' \
 	"$tmp/R.tsv" "$tmp/k.tsv"
 echo
-awk -F'\t' 'FNR == 2 { printf "porosity %.4f (tight box), ", $NF }' "$tmp/st.sample.tsv"
-awk -F'\t' 'FNR == 2 { printf "z_contact %.3f, z_mech %.3f, rattlers %d\n", $6, $8, $9 }' "$tmp/st.coord.tsv"
-awk -F'\t' 'FNR == 2 { printf "bounds (W/(m K)): series %.4g  HS lower %.4g  geometric %.4g  self-consistent %.4g  HS upper %.4g  parallel %.4g\n", $6, $10, $8, $11, $9, $7 }' "$tmp/st.bounds.tsv"
+awk -F'\t' "$H"'FNR == 2 { printf "porosity %.4f (tight box), ", v("porosity") }' "$tmp/st.sample.tsv"
+awk -F'\t' "$H"'FNR == 2 { printf "z_contact %.3f, z_mech %.3f, rattlers %d\n", v("z_contact"), v("z_mech"), v("n_rattlers") }' "$tmp/st.coord.tsv"
+awk -F'\t' "$H"'FNR == 2 { printf "bounds (W/(m K)): series %.4g  HS lower %.4g  geometric %.4g  self-consistent %.4g  HS upper %.4g  parallel %.4g\n", v("series"), v("hs_lower"), v("geometric"), v("self_consistent"), v("hs_upper"), v("parallel") }' "$tmp/st.bounds.tsv"

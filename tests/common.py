@@ -12,22 +12,33 @@ REAL = os.path.join(DATA, "iso_N6000_s3_iso1500kPa.dump.gz")
 failed = 0
 
 
-def need_numpy(skip=None):
-    """numpy, else this test again under /usr/bin/python3 (the runner's
-    python3 may lack numpy: the system one has it); where neither has it,
-    print `ok SKIP` and exit if skip is given, else raise."""
+def need_module(name, package):
+    """import name (a dotted module), else this test again under
+    /usr/bin/python3 (the runner's python3 may be another interpreter:
+    Debian's modules are seen by the system one); where neither has it,
+    one FAIL naming the package and exit: `make test` installs it first
+    (make deps), so a missing module is a failure, never a skip."""
+    import importlib
     try:
-        import numpy
-        return numpy
+        return importlib.import_module(name)
     except ImportError:
         if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3" \
                 and not os.environ.get("GH_REEXEC"):
             os.environ["GH_REEXEC"] = "1"
             os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-        if skip is None:
-            raise
-        print("ok " + skip)
-        sys.exit(0)
+        print("FAIL %s: expected Python module %s, got none: run `make deps` (apt-get install %s)"
+              % (os.path.basename(sys.argv[0]), name, package))
+        sys.exit(1)
+
+
+def need_numpy():
+    return need_module("numpy", "python3-numpy")
+
+
+def skip(name, why):
+    """a check not run, counted as a skip by tests/run.sh: why names what
+    is missing and how to get it"""
+    print("skip %s: %s" % (name, why))
 
 
 def ok(name, cond, why="", want=None):

@@ -1,6 +1,8 @@
 # Helpers for the shell tests: each check prints "ok NAME" or "FAIL NAME: why".
 D=$top/tests/data
 ok() { echo "ok $1"; }
+# skip NAME WHY: a check not run, counted as a skip; WHY names the fix
+skip() { echo "skip $1: $2"; }
 # fail NAME WHAT: WHAT says what came; unless it says both, the check's
 # name stands for what was expected
 fail() {
@@ -29,3 +31,8 @@ expect_error() {
 	elif [ -s "$T/out" ]; then fail "$n" "expected nothing on stdout, got $(wc -c < "$T/out") bytes"
 	else ok "$n"; fi
 }
+
+# the tools, from the Makefile's TOOLS (so a new tool is checked by every
+# test that loops over them)
+TOOLS=$(sed -n 's/^TOOLS *= *//p' "$top/Makefile")
+[ -n "$TOOLS" ] || { echo "FAIL lib.sh: expected TOOLS in $top/Makefile, got none"; exit 1; }

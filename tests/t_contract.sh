@@ -1,6 +1,6 @@
 # The contract every tool keeps: -h, -V, unknown options, garbage input.
 . "$top/tests/lib.sh"
-for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk; do
+for t in $TOOLS; do
 	"$t" -h > "$T/out" 2>&1; rc=$?
 	if [ $rc -eq 0 ] && grep -q "^usage: $t" "$T/out"; then ok "$t -h"; else fail "$t -h" "exit $rc"; fi
 	"$t" -V > "$T/out" 2>&1; rc=$?
@@ -11,7 +11,8 @@ done
 # garbage on stdin: every stream reader refuses it with a message
 head -c 3000 /dev/urandom > "$T/garbage"
 printf '\211granheat\r\n\032\nXXXXgarbage' > "$T/badsig"
-for t in gh-cat gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats --sample" "gh-vtk -o $T/v"; do
+for t in gh-cat gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats --sample" "gh-vtk -o $T/v" \
+    "gh-transient --times 1 -z"; do
 	expect_error "$t rejects garbage" 1 "<stdin>: frame 0" $t < "$T/garbage"
 	expect_error "$t rejects a bad header" 1 "<stdin>: frame 0" $t < "$T/badsig"
 done

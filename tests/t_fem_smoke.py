@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Smoke test of the finite-element reference (bench/fem), seconds on a
-coarse mesh. Skips when Debian's gmsh and dolfinx are not importable.
+coarse mesh. A counted skip when Debian's gmsh and dolfinx are not
+importable (`make deps` does not install them: `make fem` does).
 
 1. patch test: a simple cubic octant cell (r_c/r = 0.1) with k_f = k_s = 3
    conducts exactly k_s (the linear field is in the P2 space): |k - 3| < 1e-9.
@@ -19,7 +20,7 @@ except Exception:
     # the runner's python3 may not see Debian's modules: try Debian's own
     if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
         os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    print("ok fem smoke skipped (no dolfinx)")
+    print("skip fem smoke: no gmsh/dolfinx (apt-get install python3-gmsh python3-dolfinx, or make fem)")
     sys.exit(0)
 
 os.environ["OMP_NUM_THREADS"] = "1"

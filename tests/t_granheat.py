@@ -11,7 +11,7 @@ import sys
 
 from common import REAL, TMP, ok, finish, need_numpy
 
-np = need_numpy("granheat.py: skipped, no python3 with numpy (/usr/bin/python3 lacks it too)")
+np = need_numpy()
 HERE = os.path.dirname(os.path.abspath(__file__))
 LIB = os.path.join(HERE, "..", "lib")
 sys.path.insert(0, LIB)

@@ -100,7 +100,7 @@ refused "6: tsv: a 3000-char extra field is an error on its line" 1 "long.tsv:11
 
 # ============================================================================
 # 9. the smaller ones
-for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk; do
+for t in $TOOLS; do
 	for o in -h -V; do
 		$TO $t $o > /dev/full 2> "$T/err"; rc=$?
 		[ $rc -ne 0 ] && [ $rc -ne 124 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && ok "9: $t $o > /dev/full fails with a message" \

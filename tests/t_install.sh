@@ -3,7 +3,7 @@
 B=$(dirname "$(command -v gh-read)")
 make -s -C "$top" install B="$B" PREFIX=/opt/gh DESTDIR="$T/inst" > "$T/out" 2>&1
 missing=""
-for t in gh-read gh-cat gh-neighbors gh-resist gh-solve gh-directed gh-stats gh-vtk; do
+for t in $TOOLS; do
 	[ -x "$T/inst/opt/gh/bin/$t" ] || missing="$missing bin/$t"
 	[ -f "$T/inst/opt/gh/share/man/man1/$t.1" ] || missing="$missing man1/$t.1"
 done

@@ -25,7 +25,8 @@ run_shards() {
 joined() { cat "$T"/out.* | sort -s -n -k1,1; }
 
 runners=xargs
-if parallel --version 2>/dev/null | grep -q 'GNU parallel'; then runners="parallel xargs"; fi
+if parallel --version 2>/dev/null | grep -q 'GNU parallel'; then runners="parallel xargs"
+else skip "GNU parallel runner" "no GNU parallel (make deps, or apt-get install parallel): xargs -P only"; fi
 
 # gh-stats: --coord and --fabric, every frame; then every 2nd frame of the
 # timesteps from 90001 on (the selection, then the shards of it)
