@@ -109,9 +109,12 @@ void gh_frame_init(gh_frame *);
 /* The stage loop: every frame of stdin to process(frame, number, ctx),
  * written on to stdout when pass_on, the report flushed after each.
  * Returns 0 at the end of input, process's status if it returned non-zero,
- * -1 on bad input or a write error (gh_error()). */
+ * -1 on bad input or a write error (gh_error()).  gh_filter_from reads
+ * in, called name in messages, instead of stdin. */
 typedef int gh_process(gh_frame *, long frameno, void *ctx);
 int gh_filter(gh_process *, void *ctx, int pass_on, FILE *report);
+int gh_filter_from(FILE *in, const char *name, gh_process *, void *ctx,
+    int pass_on, FILE *report);
 
 const char *gh_meta_get(const gh_frame *, const char *key);
 void gh_meta_set(gh_frame *, const char *key, const char *val);

@@ -240,6 +240,22 @@ rfail(rctx *c, const char *what)
 	longjmp(c->fail, 1);
 }
 
+/* what a file that is not a stream looks like, and the fix: the files
+ * people feed a stage by mistake are the ones gh-read reads */
+static const char *
+not_stream(const unsigned char *b, size_t n)
+{
+	if (n >= 2 && b[0] == 0x1f && b[1] == 0x8b)
+		return "not a granheat stream but gzip (a dump?): pipe it "
+		    "through gh-read (gh-read FILE | ...)";
+	if (n >= 5 && (!memcmp(b, "ITEM:", 5) || !memcmp(b, "# vtk", 5) ||
+	    !memcmp(b, "<?xml", 5) || !memcmp(b, "<VTKF", 5)))
+		return "not a granheat stream but a dump or VTK file: pipe it "
+		    "through gh-read (gh-read FILE | ...)";
+	return "not a granheat stream (bad signature): dumps, VTK, CSV and "
+	    "tsv go through gh-read first (gh-read FILE | ...)";
+}
+
 static void
 rbytes(rctx *c, void *p, size_t n)
 {
@@ -408,7 +424,7 @@ gh_frame_read(gh_reader *r, gh_frame *f)
 	}
 	if (got < sizeof sig || memcmp(sig, magic, sizeof magic))
 		rfail(&c, got < sizeof sig && !memcmp(sig, magic, got) ?
-		    "truncated" : "not a granheat stream (bad signature)");
+		    "truncated" : not_stream(sig, got));
 	c.crc = crc32(c.crc, sig, sizeof sig);
 	if (ruint(&c, 1) != GH_FORMAT_VERSION)
 		rfail(&c, "unsupported stream version");
@@ -548,8 +564,10 @@ gh_table_need(gh_frame *f, const char *name)
 	gh_table *t = gh_table_get(f, name);
 
 	if (!t)
-		gh_fail("frame has no '%s' table (is a stage missing "
-		    "from the pipeline?)", name);
+		gh_fail("frame has no '%s' table: %s", name,
+		    !strcmp(name, "edges") ? "run gh-neighbors before this "
+		    "stage (gh-read FILE | gh-neighbors | ...)" :
+		    "is a stage missing from the pipeline?");
 	return t;
 }
 
@@ -625,7 +643,10 @@ col_typed(gh_table *t, const char *name, int type)
 	gh_col *c = gh_col_get(t, name);
 
 	if (!c) {
-		gh_fail("table '%s' has no column '%s'", t->name, name);
+		gh_fail("table '%s' has no column '%s'%s", t->name, name,
+		    !strcmp(t->name, "edges") && !strcmp(name, "R") ?
+		    ": run gh-resist before this stage (... | gh-neighbors | "
+		    "gh-resist | ...)" : "");
 		return NULL;
 	}
 	if (c->type != type) {
@@ -677,11 +698,18 @@ gh_table_keep_rows(gh_table *t, const unsigned char *keep)
 int
 gh_filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 {
+	return gh_filter_from(stdin, "<stdin>", process, ctx, pass_on, report);
+}
+
+int
+gh_filter_from(FILE *in, const char *name, gh_process *process, void *ctx,
+    int pass_on, FILE *report)
+{
 	gh_reader rd;
 	gh_frame f;
 	int rc, st = 0;
 
-	gh_reader_open(&rd, stdin, "<stdin>");
+	gh_reader_open(&rd, in, name);
 	while ((rc = gh_frame_read(&rd, &f)) > 0) {
 		st = process(&f, rd.frameno - 1, ctx);
 		if (!st && pass_on)

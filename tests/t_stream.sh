@@ -62,9 +62,39 @@ expect_error "negative resistance" 1 "edge 0: resistance must be positive" gh-so
 tsvf | gh-read -f tsv | gh-neighbors | gh-cat | sed 's/^# types i32 i32 f64 f64 f64 f64 f64 f64 u8$/# types f64 i32 f64 f64 f64 f64 f64 f64 u8/' | gh-read -f tsv > "$T/ftype.gh"
 expect_error "edge column of the wrong type" 1 "column 'i' is f64, expected i32" gh-resist < "$T/ftype.gh"
 tsvf | gh-read -f tsv > "$T/noedges.gh"
-expect_error "a stage missing upstream" 1 "frame has no 'edges' table" gh-solve -x < "$T/noedges.gh"
+# a missing stage: the message names the stage to run
+for t in "gh-solve -x" "gh-directed -x" "gh-resist" "gh-stats --coord" "gh-transient --times 1 -z"; do
+	expect_error "$t: a missing gh-neighbors is named" 1 "frame has no 'edges' table: run gh-neighbors" $t < "$T/noedges.gh"
+done
 tsvf | gh-read -f tsv | gh-neighbors > "$T/noR.gh"
-expect_error "no R column (gh-resist missing)" 1 "table 'edges' has no column 'R'" gh-solve -x < "$T/noR.gh"
+for t in "gh-solve -x" "gh-directed -x" "gh-transient --times 1 -z"; do
+	expect_error "$t: a missing gh-resist is named" 1 "table 'edges' has no column 'R': run gh-resist" $t < "$T/noR.gh"
+done
+# a dump fed to a stream tool: pipe it through gh-read
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n' > "$T/a.dump"
+gzip -c "$T/a.dump" > "$T/a.dump.gz"
+for t in gh-cat "gh-solve -x" gh-neighbors "gh-stats --coord"; do
+	expect_error "$t < dump: pipe it through gh-read" 1 "not a granheat stream but a dump.*pipe it through gh-read" $t < "$T/a.dump"
+	expect_error "$t < dump.gz: pipe it through gh-read" 1 "not a granheat stream but gzip.*pipe it through gh-read" $t < "$T/a.dump.gz"
+done
+expect_error "gh-solve FILE (a dump): pipe it through gh-read" 1 "a.dump: frame 0: not a granheat stream but a dump.*gh-read" gh-solve -x "$T/a.dump"
+# every filter takes an optional FILE, like cat: the same bytes as stdin
+tsvf | gh-read -f tsv | gh-neighbors | gh-resist > "$T/net1.gh"
+for t in gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats --coord" \
+    "gh-transient --times 1 -x --tout 283" "gh-cat" "gh-vtk -o $T/vf"; do
+	$t < "$T/net1.gh" > "$T/f.stdin" 2> "$T/e1"; r1=$?
+	$t "$T/net1.gh" > "$T/f.file" 2> "$T/e2"; r2=$?
+	$t - < "$T/net1.gh" > "$T/f.dash" 2> "$T/e3"; r3=$?
+	for f in stdin file dash; do   # the wall time, by name
+		awk -F'\t' -v OFS='\t' 'FNR == 1 { s = 0; for (i = 1; i <= NF; i++) if ($i == "seconds") s = i }
+		    s { $s = "" } { print }' "$T/f.$f" > "$T/f.x" && mv "$T/f.x" "$T/f.$f"
+	done
+	if [ $r1$r2$r3 = 000 ] && [ -s "$T/f.stdin" ] && cmp -s "$T/f.stdin" "$T/f.file" && cmp -s "$T/f.stdin" "$T/f.dash"; then
+		ok "$t FILE and $t - read what $t < FILE reads"
+	else fail "$t FILE and $t - read what $t < FILE reads" "exits $r1 $r2 $r3, $(head -c 200 "$T/e2")"; fi
+done
+expect_error "gh-resist FILE FILE: one input at most" 2 "one input FILE at most" gh-resist "$T/net1.gh" "$T/net1.gh"
+expect_error "gh-resist NOFILE: cannot open" 1 "nofile.gh: cannot open" gh-resist "$T/nofile.gh"
 printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n' > "$T/zero.tsv"
 expect_error "zero-particle frame (tsv)" 1 "zero.tsv:.*a frame with no particles" gh-read -f tsv "$T/zero.tsv"
 printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n' > "$T/zero.dump"

@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "-x | -y | -z | -a [--mode paired|all] [--boundary touch:SKIN|layer:DEPTH]\n"
-    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE]";
+    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE] [FILE]";
 
 enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
 static const gh_option options[] = {
@@ -169,6 +169,7 @@ main(int argc, char **argv)
 		case O_PLATES: opt_plates(&a, &c.plates); break;
 		case O_PATHS: c.paths = 1; break;
 		case O_OUT: ofile = a.arg; break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
 	if (!any)

@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "[--cutoff C] [--contacts-only] [--periodic AXES|none] [-s scene] "
-    "[--set key=value] ...";
+    "[--set key=value] ... [FILE]";
 
 enum { O_CUTOFF = 1, O_CONTACTS, O_PERIODIC, O_SCENE };
 static const gh_option options[] = {
@@ -115,6 +115,7 @@ main(int argc, char **argv)
 				usage_error("--periodic: axes from xyz, or none");
 			break;
 		case O_SCENE: opt_scene(&a, &c.scene); break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
 	if (cutoff) {             /* --cutoff wins over any scene's cutoff */

@@ -5,7 +5,7 @@
 
 #include "tool.h"
 
-static const char usage[] = "[-v] [-s scene] [--set key=value] ...";
+static const char usage[] = "[-v] [-s scene] [--set key=value] ... [FILE]";
 
 enum { O_VERBOSE = 1, O_SCENE };
 static const gh_option options[] = {
@@ -109,6 +109,7 @@ main(int argc, char **argv)
 		switch (o) {
 		case O_VERBOSE: c.verbose = 1; break;
 		case O_SCENE: opt_scene(&a, &c.scene); break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
 	refuse_tty_stdout();

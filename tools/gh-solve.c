@@ -11,7 +11,7 @@ static const char usage[] =
     "       [--solver auto|cholmod|cg] [--tol T] [--maxit N]\n"
     "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--warm] [--temps]\n"
     "       [-H] [-o FILE]\n"
-    "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE]";
+    "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE] [FILE]";
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
@@ -492,6 +492,7 @@ main(int argc, char **argv)
 			break;
 		case O_WALLS: c.periodic = 0; break;
 		case O_OUT: ofile = a.arg; break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
 	if (!any && !c.tensor)

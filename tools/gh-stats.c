@@ -8,7 +8,7 @@
 static const char usage[] =
     "[--sample] [--coord] [--orient] [--fabric] [--bounds] [--heat] [--all]\n"
     "       [--bin DEG] [--box xlo,...,zhi] [-s scene] [--set key=value] [-o PREFIX]\n"
-    "       [-H]";
+    "       [-H] [FILE]";
 
 enum { T_SAMPLE, T_COORD, T_ORIENT, T_FABRIC, T_BOUNDS, T_HEAT, NTAB };
 static const char *tname[NTAB] = { "sample", "coord", "orient", "fabric", "bounds", "heat" };
@@ -430,6 +430,7 @@ main(int argc, char **argv)
 		case O_BOX: opt_plates(&a, &c.plates); break;
 		case O_OUT: c.prefix = a.arg; break;
 		case O_SCENE: opt_scene(&a, &c.scene); break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default:
 			if (o >= O_TABLE && o < O_TABLE + NTAB)
 				c.want[o - O_TABLE] = 1;

@@ -16,7 +16,7 @@ static const char usage[] =
     "       [--scheme bdf2|cn|be] [--dt STEP | --tol TOL] [--solver auto|cholmod|cg]\n"
     "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-H] [-o FILE]\n"
     "       --times LIST -x|-y|-z [--boundary touch:SKIN|layer:DEPTH] [--box ...]\n"
-    "       [--tin T] [--tout T | --gradient G] [--t0 T] [...]";
+    "       [--tin T] [--tout T | --gradient G] [--t0 T] [...] [FILE]";
 
 enum { O_TIMES = 1, O_T0, O_HOLD, O_SCHEME, O_DT, O_TOL, O_SOLVER, O_CGTOL,
 	O_SCENE, O_AXIS, O_PLATES, O_TIN, O_TOUT, O_GRADIENT, O_VERBOSE, O_OUT };
@@ -373,6 +373,7 @@ main(int argc, char **argv)
 		case O_GRADIENT: c.gradient = opt_double(&a); break;
 		case O_VERBOSE: c.verbose = 1; break;
 		case O_OUT: ofile = a.arg; break;
+		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
 	if (!c.nt)

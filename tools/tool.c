@@ -156,6 +156,17 @@ opt_next(gh_args *a)
 	usage_error("unknown option '%s'", s);
 }
 
+static const char *input;      /* opt_input's FILE, NULL: stdin */
+
+void
+opt_input(const gh_args *a)
+{
+	if (input)
+		usage_error("one input FILE at most, got '%s' and '%s'", input,
+		    a->arg);
+	input = a->arg;
+}
+
 double
 opt_double(const gh_args *a)
 {
@@ -276,7 +287,16 @@ report_close(FILE *fp, const char *path)
 void
 filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 {
-	if (gh_filter(process, ctx, pass_on, report))
+	FILE *in = stdin;
+	int rc;
+
+	if (input && strcmp(input, "-") && !(in = fopen(input, "rb")))
+		eprintf("%s: cannot open:", input);
+	rc = gh_filter_from(in, in == stdin ? "<stdin>" : input, process, ctx,
+	    pass_on, report);
+	if (in != stdin)
+		fclose(in);
+	if (rc)
 		eprintf("%s", gh_error());
 }
 

@@ -35,6 +35,9 @@ void opt_init(gh_args *, int argc, char **argv, const gh_option *, const char *u
 /* the next option's id (its argument in ->arg: the next word whatever it
  * is, or after '=' in --name=value), OPT_OPERAND (->arg), or OPT_END */
 int opt_next(gh_args *);
+/* a filter's optional FILE operand, like cat's (none or "-": stdin), for
+ * filter(): `case OPT_OPERAND: opt_input(&a); break;` */
+void opt_input(const gh_args *);
 double opt_double(const gh_args *);          /* ->arg as a number */
 long opt_long(const gh_args *, long min);
 _Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
