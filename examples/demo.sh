@@ -22,8 +22,8 @@ H='FNR == 1 { delete c; for (i = 1; i <= NF; i++) c[$i] = i; next }
 function v(name) { if (!(name in c)) { print "demo: no column " name " in " FILENAME > "/dev/stderr"; exit 1 } return $c[name] }'
 awk -F'\t' "$H"'
 	NR == FNR { R[v("axis")] = v("R"); next }
-	FNR == 2 { printf "%-4s  %-10s  %-10s  %-8s  %s\n", "axis", "k_eff", "R", "k_eff*R", "solve s" }
-	{ printf "%-4s  %-10.5g  %-10.5g  %-8.4g  %.3f\n", v("axis"), v("k_eff"), R[v("axis")], v("k_eff") * R[v("axis")], v("seconds") }' \
+	FNR == 2 { printf "%-4s  %-10s  %-10s  %s\n", "axis", "k_eff", "R", "k_eff*R" }
+	{ printf "%-4s  %-10.5g  %-10.5g  %.4g\n", v("axis"), v("k_eff"), R[v("axis")], v("k_eff") * R[v("axis")] }' \
 	"$tmp/R.tsv" "$tmp/k.tsv"
 echo
 awk -F'\t' "$H"'FNR == 2 { printf "porosity %.4f (tight box), ", v("porosity") }' "$tmp/st.sample.tsv"
