@@ -5,7 +5,7 @@ build/) for every model with scene keys, checked on every run against a
 small Python network solver on the tool's own edges (every edge's R and
 k to 1e-10), and that solver alone for a variant without a scene key.
 
-Models (R_ij = R_p(i) + R_m + R_p(j), physics.md section 2; model_keys):
+Models (R_ij = R_p(i) + R_m + R_p(j), gh-physics(7), THE RESISTANCE OF ONE EDGE; model_keys):
   paper     chi = 0.5 everywhere (the toolkit's default)
   chi0.71   chi = 0.71 everywhere (scene key chi=0.71)
   rp0       R_p = 0 (scene key particle.model=none)
@@ -141,7 +141,7 @@ def edges_of(net):
     return parts, e
 
 
-# ---- physics.md section 2, in Python (the model variants) ---------------
+# ---- gh-physics(7), THE RESISTANCE OF ONE EDGE, in Python (the model variants) ---------------
 def g_contact(kf, ks, rc, rij, blend="linear"):
     """blend linear: the paper's asymptotes joined linearly in beta on
     [1, 100] (the toolkit); blend log: dlambda_g joined linearly in ln beta
@@ -200,7 +200,7 @@ def model_R(parts, e, ks, kf, model):
 
 
 def periodic_kxx(parts, e, R, V):
-    """K_xx of a periodic cell (physics.md section 7), G = e_x."""
+    """K_xx of a periodic cell (gh-physics(7), THE THERMAL NETWORK MODEL: periodic cells), G = e_x."""
     import scipy.sparse as sp
     import scipy.sparse.linalg as spl
     n = len(parts["r"])
