@@ -6,7 +6,7 @@
 # its peak RSS is the peak until it was stopped).
 #
 #   sh bench/adversarial.sh [BUILD]     # BUILD: the tools' directory (default build)
-#   ADV_SIZES="10000 100000" ADV_TIMEOUT=60 sh bench/adversarial.sh /work/ref/build
+#   ADV_SIZES="10000 100000" ADV_TIMEOUT=60 sh bench/adversarial.sh ../ref/build
 #
 # Layouts (spheres of radius 0.5 unless said; random ones overlap freely):
 #   uniform    N random centres in a cube of side (1.5 N)^(1/3)

@@ -26,3 +26,18 @@ for tc in "gh-solve -x --tol" "gh-read -f" "gh-cat -t" "gh-neighbors --cutoff" \
 	expect_error "$tc: missing argument" 2 "needs an argument" $tc
 done
 expect_error "gh-solve --tol=x: one message for a bad number" 2 "\-\-tol: not a number: 'x'" gh-solve -x --tol=x
+
+# nothing in the tree defaults to a folder of the machine it was written on
+# (the pattern is split so that this file does not match itself), and the
+# man pages cite the physics by gh-physics(7), which ships, not physics.md
+pat='/wor''k/'
+if git -C "$top" rev-parse --git-dir > /dev/null 2>&1; then
+	hits=$(cd "$top" && git ls-files -z | xargs -0 grep -lI -e "$pat" 2>/dev/null)
+else
+	hits=$(grep -rlI --exclude-dir='build*' -e "$pat" "$top" 2>/dev/null)
+fi
+[ -z "$hits" ] && ok "no path of the authors' machine in the tree" \
+	|| fail "no path of the authors' machine in the tree" "$(echo $hits)"
+hits=$(grep -l 'physics\.md' "$top"/man/* 2>/dev/null)
+[ -z "$hits" ] && ok "man pages cite gh-physics(7), not physics.md" \
+	|| fail "man pages cite gh-physics(7), not physics.md" "$(echo $hits)"

@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 B=${GH_BIN:-$top/build}
 out=${1:-$top/bench/results/fem_findings.tsv}
-chip=$(sed -n 's/.*"chi_p": \([0-9.e+-]*\).*/\1/p' "${FEMTMP:-/work/femtmp}/pchi_fit.json" 2>/dev/null)
+chip=$(sed -n 's/.*"chi_p": \([0-9.e+-]*\).*/\1/p' "${FEMTMP:-${TMPDIR:-/tmp}/granheat-fem}/pchi_fit.json" 2>/dev/null)
 [ -n "$chip" ] || chip=$(awk -F'\t' 'NR > 1 && $6 == "pchi" { sub(/.*particle.chi=/, "", $19); sub(/ .*/, "", $19); print $19; exit }' "$top/bench/results/fem.tsv")
 [ -n "$chip" ] || { echo "findings.sh: no fitted chi_p (fem.tsv has no pchi row)" >&2; exit 1; }
 tmp=${TMPDIR:-/tmp}/gh-findings.$$

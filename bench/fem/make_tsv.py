@@ -18,7 +18,7 @@ sys.path.insert(0, HERE)
 import network as nw  # noqa: E402
 from lattice import BASIS  # noqa: E402
 
-FEMTMP = os.environ.get("FEMTMP", "/work/femtmp")
+FEMTMP = os.environ.get("FEMTMP") or os.path.join(os.environ.get("TMPDIR", "/tmp"), "granheat-fem")
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results", "fem.tsv")
 COLS = ("lattice case value k_s k_f model k_fem k_fem_err k_tnm ratio fem_s tnm_s "
         "elements k_fem_bulk k_tnm_bulk k_fem_bulk_err sample particles source").split()

@@ -209,8 +209,9 @@ def main():
     models = dict(nw.MODELS)
     if a.models:
         models.update(json.loads(a.models))
-    net = network_side(S, X0, X1, lo, hi, a.kf, a.ks, models, "/work/femtmp"
-                       if os.path.isdir("/work/femtmp") else "/tmp")
+    femtmp = os.environ.get("FEMTMP") or os.path.join(os.environ.get("TMPDIR", "/tmp"), "granheat-fem")
+    os.makedirs(femtmp, exist_ok=True)
+    net = network_side(S, X0, X1, lo, hi, a.kf, a.ks, models, femtmp)
     print(json.dumps(dict(kind="network", name=a.name, models=net)), flush=True)
     if a.network_only:
         return
@@ -219,7 +220,7 @@ def main():
     t0 = time.time()
     # levels done already (the mesh is deterministic: same parameters, same mesh)
     done = {}
-    jl = os.path.join(os.environ.get("FEMTMP", "/work/femtmp"), "random.jsonl")
+    jl = os.path.join(femtmp, "random.jsonl")
     if os.path.exists(jl):
         for line in open(jl):
             if line.startswith("{"):

@@ -4,7 +4,7 @@
 # apt-get when /usr/bin/python3 cannot import gmsh and dolfinx, runs every
 # case of cases.txt (one FEM process at a time, nice 10, OMP_NUM_THREADS=1),
 # appending JSON lines to $FEMTMP/lattice.jsonl and $FEMTMP/random.jsonl
-# (meshes and logs stay in $FEMTMP, default /work/femtmp or /tmp/granheat-fem),
+# (meshes and logs stay in $FEMTMP, default $TMPDIR/granheat-fem or /tmp/granheat-fem),
 # and rewrites bench/results/fem.tsv and fem_checks.tsv, the model rows of
 # accuracy.tsv (accuracy_rows.py) and fem_findings.tsv (findings.sh). A case whose result is in the JSON
 # files already is not run again: delete them (or FEM_REDO=1) to redo all.
@@ -20,9 +20,7 @@ if ! $PY -c 'import gmsh, dolfinx' 2>/dev/null; then
 		python3-gmsh python3-dolfinx-real python3-meshio python3-scipy >/dev/null
 	$PY -c 'import gmsh, dolfinx' || { echo "fem: gmsh/dolfinx still missing" >&2; exit 1; }
 fi
-if [ -z "$FEMTMP" ]; then
-	if [ -d /work ] && [ -w /work ]; then FEMTMP=/work/femtmp; else FEMTMP=/tmp/granheat-fem; fi
-fi
+FEMTMP=${FEMTMP:-${TMPDIR:-/tmp}/granheat-fem}
 export FEMTMP OMP_NUM_THREADS=1
 mkdir -p "$FEMTMP"
 [ "${FEM_REDO:-0}" = 1 ] && rm -f "$FEMTMP/lattice.jsonl" "$FEMTMP/random.jsonl" "$FEMTMP/checks.jsonl"

@@ -1,13 +1,13 @@
 #!/bin/sh
 # cost.sh [DEM]: the DEM cost per job from the run state in $DEM (default
-# /work/dem): TSV job, particles, steps (from the restart files: the last
+# $HOME/granheat-dem): TSV job, particles, steps (from the restart files: the last
 # stage's step minus the starting state's), logged_steps and loop_s (the sum
 # of the LIGGGHTS "Loop time" lines: wall seconds of the time stepping, on
 # whatever share of a core the run got; a stage resumed from a mid-stage
 # restart logs only its last piece, so logged_steps < steps there), and
 # steps_per_s (logged_steps / loop_s).
 #   sh liggghts/cost.sh > figures/dem_cost.tsv
-D=${1:-${DEM:-/work/dem}}
+D=${1:-${DEM:-$HOME/granheat-dem}}
 LC_ALL=C
 export LC_ALL
 printf 'job\tparticles\tsteps\tlogged_steps\tloop_s\tsteps_per_s\n'

@@ -2,7 +2,7 @@
 # make -C examples dem: the paper's six experiments at the paper's scale with
 # Debian's LIGGGHTS 3.8.0 (scripts in paper/, choices in ../README.md).
 # Idempotent: every experiment is a chain of stages in $DEM/NAME/ (default
-# /work/dem, outside the git tree); a finished stage leaves NAME.done, a
+# $HOME/granheat-dem, outside the git tree); a finished stage leaves NAME.done, a
 # running one a restart every 20000 steps (NAME.mid.restart), so re-running
 # this script skips finished stages and resumes the others from their newest
 # restart.  Finished experiments are assembled into ../data/paper_*.
@@ -13,7 +13,7 @@
 # The state of an unfinished job is also kept in state/JOB.restart.gz (its
 # newest finished stage), so a fresh clone or an empty $DEM resumes there.
 here=$(cd "$(dirname "$0")" && pwd)
-D=${DEM:-/work/dem}
+D=${DEM:-$HOME/granheat-dem}
 S=$D/scripts
 NICE=${NICE:-15}
 DT=${DT:-5e-7}   # time step, s: 19 % of the Rayleigh time of the smallest sphere

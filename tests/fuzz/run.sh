@@ -16,7 +16,7 @@
 # which t_fuzz.sh replays (keep only minimised, small ones: afl-tmin).
 #
 #   FUZZ_SECONDS=600 FUZZ_JOBS=2 make fuzz          # the full campaign
-#   FUZZ_TARGETS="stream solve" FUZZ_SRC=/work/fuzzref sh tests/fuzz/run.sh
+#   FUZZ_TARGETS="stream solve" FUZZ_SRC=../fuzzref sh tests/fuzz/run.sh
 # Environment: FUZZ_SECONDS, FUZZ_JOBS (parallel targets, default 2),
 # FUZZ_TARGETS, FUZZ_SRC (source tree to build, default this one), FUZZ_OUT,
 # FUZZ_GEN (generated mutants per target, default 300), FUZZ_NICE (default 10).
