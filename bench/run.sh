@@ -69,12 +69,16 @@ timed() {   # timed OUT STAGE N CMD... : wall, user, sys, peak RSS
 	printf '%s\t%s\t%s\n' "$n" "$stage" "$(cat "$W/time")" >> "$out"
 }
 
+# awk prologue: a tool's columns by header name, never by position
+HDR='FNR == 1 { delete c; for (i = 1; i <= NF; i++) c[$i] = i; next }
+function col(n) { if (!(n in c)) { printf "bench: %s: no column %s\n", FILENAME, n > "/dev/stderr"; exit 1 } return $c[n] }'
+
 # ---- per stage, at every size --------------------------------------------
 S=$R/stages.tsv
 printf 'n\tstage\twall_s\tuser_s\tsys_s\tmaxrss_kb\n' > "$S"
 for n in $sizes; do
 	f=$W/p$n.gh
-	gh-cat "$f" | awk -F'\t' '/^# table/{t=$0} t ~ /particles/ && NF >= 6 && $1 != "id" && $1 !~ /^#/ {print $3, $4, $5, $6}' > "$W/p$n.xyzr"
+	gh-cat -t particles "$f" | awk -F'\t' "$HDR"'{ print col("x"), col("y"), col("z"), col("r") }' > "$W/p$n.xyzr"
 	timed "$S" read "$n" "gh-read -f xyzr $W/p$n.xyzr > $W/r.gh"
 	timed "$S" neighbors "$n" "gh-neighbors < $f > $W/n.gh"
 	timed "$S" resist "$n" "gh-resist < $W/n.gh > $W/e$n.gh"
@@ -115,8 +119,8 @@ for n in $sizes; do
 		t1=$(date +%s.%N)
 		$PY "$top/bench/baseline.py" "$W/p$n.xyzr" --solver $solver > "$W/b.tsv"
 		t2=$(date +%s.%N)
-		kg=$(awk -F'\t' '$3=="x"{print $4}' "$W/g.tsv")
-		kb=$(awk -F'\t' '$1=="x"{print $2}' "$W/b.tsv")
+		kg=$(awk -F'\t' "$HDR"'col("axis") == "x" { print col("k_eff") }' "$W/g.tsv")
+		kb=$(awk -F'\t' "$HDR"'col("axis") == "x" { print col("k_eff") }' "$W/b.tsv")
 		awk -v n=$n -v s=$solver -v a=$t0 -v b=$t1 -v c=$t2 -v kg=$kg -v kb=$kb 'BEGIN {
 			printf "%d\t%s\t%.3f\t%.3f\t%.2f\t%.12g\t%.12g\t%.2e\n", n, s, b-a, c-b, (c-b)/(b-a), kg, kb,
 			(kg-kb)/kb < 0 ? (kb-kg)/kb : (kg-kb)/kb }' >> "$BL"
@@ -129,7 +133,7 @@ printf 'n\tknob\tsetting\tseconds\tk_z\trel_error\treference\n' > "$A"
 acc() {   # N KNOB SETTING REFK REFNAME CMD
 	n=$1 knob=$2 set=$3 ref=$4 refname=$5; shift 5
 	t0=$(date +%s.%N)
-	k=$(sh -c "$*" | awk -F'\t' '$3=="z"{print $4}')
+	k=$(sh -c "$*" | awk -F'\t' "$HDR"'col("axis") == "z" { print col("k_eff") }')
 	t1=$(date +%s.%N)
 	awk -v n=$n -v kn="$knob" -v s="$set" -v a=$t0 -v b=$t1 -v k=$k -v r=$ref -v rn="$refname" 'BEGIN {
 		e = r != 0 ? (k - r) / r : 0; if (e < 0) e = -e;
@@ -141,23 +145,23 @@ for n in $sizes; do
 	e=$W/e$n.gh
 	# the solver: reference = CHOLMOD where it fits, else CG at 1e-12
 	if [ "$n" -le 100000 ]; then
-		ref=$(gh-solve -z --solver cholmod < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cholmod
+		ref=$(gh-solve -z --solver cholmod < "$e" | awk -F'\t' "$HDR"'col("axis") == "z" { print col("k_eff") }'); refname=cholmod
 		acc $n solver cholmod "$ref" $refname "gh-solve -z --solver cholmod < $e"
 	else
-		ref=$(gh-solve -z --solver cg --tol 1e-12 < "$e" | awk -F'\t' '$3=="z"{print $4}'); refname=cg_1e-12
+		ref=$(gh-solve -z --solver cg --tol 1e-12 < "$e" | awk -F'\t' "$HDR"'col("axis") == "z" { print col("k_eff") }'); refname=cg_1e-12
 	fi
 	for tol in 1e-2 1e-3 1e-4 1e-6 1e-8 1e-10 1e-12; do
 		acc $n solver "cg_$tol" "$ref" $refname "gh-solve -z --solver cg --tol $tol < $e"
 	done
 	# the near-contact cutoff: reference = the widest, 1.0 r_ij
-	cref=$(gh-neighbors --cutoff 1.0 < "$W/p$n.gh" | gh-resist | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' '$3=="z"{print $4}')
+	cref=$(gh-neighbors --cutoff 1.0 < "$W/p$n.gh" | gh-resist | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' "$HDR"'col("axis") == "z" { print col("k_eff") }')
 	for c in 0 0.25 0.5 1.0; do
 		acc $n cutoff "$c" "$cref" cutoff_1.0 "gh-neighbors --cutoff $c < $W/p$n.gh | gh-resist | gh-solve -z --solver cg --tol 1e-12"
 	done
 	# effects, each on a scene where it matters: reference = included
 	for spec in "gas|" "rarefaction|--set gas=helium --set gas.pressure=1000" "radiation|--set temperature=1000"; do
 		eff=${spec%%|*} sc=${spec#*|}
-		r1=$(gh-neighbors $sc < "$W/p$n.gh" | gh-resist $sc --set effects=+$eff | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' '$3=="z"{print $4}')
+		r1=$(gh-neighbors $sc < "$W/p$n.gh" | gh-resist $sc --set effects=+$eff | gh-solve -z --solver cg --tol 1e-12 | awk -F'\t' "$HDR"'col("axis") == "z" { print col("k_eff") }')
 		acc $n effects "with_$eff" "$r1" "with_$eff" "gh-neighbors $sc < $W/p$n.gh | gh-resist $sc --set effects=+$eff | gh-solve -z --solver cg --tol 1e-12"
 		acc $n effects "without_$eff" "$r1" "with_$eff" "gh-neighbors $sc --set effects=-$eff < $W/p$n.gh | gh-resist $sc --set effects=-$eff | gh-solve -z --solver cg --tol 1e-12"
 	done
@@ -171,11 +175,11 @@ M=$R/modes.tsv
 printf 'sample\tk_x\tk_z\tR_all_x\tR_all_z\tR_paired_x\tR_paired_z\tt_all_s\tt_paired_s\n' > "$M"
 for d in "$top"/examples/data/*.dump.gz; do
 	gh-read "$d" | gh-neighbors | gh-resist > "$W/m.gh"
-	k=$(gh-solve -xz < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	k=$(gh-solve -xz < "$W/m.gh" | awk -F'\t' "$HDR"'{ printf "%s\t", col("k_eff") }')
 	t0=$(date +%s.%N)
-	ra=$(gh-directed -xz --mode all < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	ra=$(gh-directed -xz --mode all < "$W/m.gh" | awk -F'\t' "$HDR"'{ printf "%s\t", col("R") }')
 	t1=$(date +%s.%N)
-	rp=$(gh-directed -xz --mode paired < "$W/m.gh" | awk -F'\t' 'NR>1{printf "%s\t", $4}')
+	rp=$(gh-directed -xz --mode paired < "$W/m.gh" | awk -F'\t' "$HDR"'{ printf "%s\t", col("R") }')
 	t2=$(date +%s.%N)
 	printf '%s\t%s%s%s%.4f\t%.4f\n' "$(basename "$d" .dump.gz)" "$k" "$ra" "$rp" \
 		"$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" >> "$M"

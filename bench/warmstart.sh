@@ -34,7 +34,7 @@ for d in paper_triax_dense paper_iso quick_triax_dense quick_iso; do
 		nice -n 10 "$B/gh-solve" -a --solver cg --tol 1e-8 --warm < "$T/s.gh" > "$T/rows" 2>/dev/null; cp "$T/rows" "$T/warm"
 		w=$(sums)
 		dk=$(paste "$T/cold" "$T/warm" | awk -F'\t' -v n=$(head -1 "$T/cold" | awk -F'\t' '{print NF}') \
-		    'NR>1{d=$4-$(n+4); if(d<0)d=-d; d/=$4; if(d>m)m=d} END{printf "%.2g", m}')
+		    'NR==1{for(i=1;i<=n;i++) if($i=="k_eff") k=i; next} {d=$k-$(n+k); if(d<0)d=-d; d/=$k; if(d>m)m=d} END{printf "%.2g", m}')
 		# wall times, cold and warm alternated twice, the lesser of each (the
 		# machine is shared: a single pair is noisy)
 		cw=1e9; ww=1e9
@@ -45,7 +45,7 @@ for d in paper_triax_dense paper_iso quick_triax_dense quick_iso; do
 			ww=$(echo "$t $ww" | awk '{print ($1 < $2) ? $1 : $2}')
 		done
 		dkc=$(paste "$T/cold" "$T/warm" | awk -F'\t' -v n=$(head -1 "$T/cold" | awk -F'\t' '{print NF}') \
-		    'NR>1{d=$4-$(n+4); if(d<0)d=-d; d/=$4; if(d>m)m=d} END{printf "%.2g", m}')
+		    'NR==1{for(i=1;i<=n;i++) if($i=="k_eff") k=i; next} {d=$k-$(n+k); if(d<0)d=-d; d/=$k; if(d>m)m=d} END{printf "%.2g", m}')
 		echo "$c $w $cw $ww" | awk -v d=$d -v np=$np -v e=$every -v nf=$nfr -v dk=$dk -v dkc=$dkc \
 		    '{printf "%s\t%s\t%d\t%d\t%d\t%d\t%.3f\t%.3f\t%.3f\t%.3f\t%s\t%.3f\t%.3f\t%.3f\t%s\n", d, np, e, nf,
 		      $1, $3, ($1 ? $3 / $1 : 1), $2, $4, ($2 > 0 ? $4 / $2 : 1), dk, $5, $6, ($5 > 0 ? $6 / $5 : 1), dkc}' >> "$out"

@@ -12,8 +12,10 @@ PARTS = periodic temps vtk
 
 all: combine
 
+# make deps first (gnuplot for the figures, and what the build needs): what
+# it cannot install stops the run here, with one line, not at the figures
 tools:
-	@$(MAKE) -C .. tools
+	@$(MAKE) -C .. deps tools
 
 $(EXPS): tools
 	@B=$(B) sh study.sh exp $@

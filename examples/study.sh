@@ -196,14 +196,16 @@ combine() {
 		{ IFS= read -r h; echo "$h"; sort; } > "$O/fit.tsv"
 	# the paper's claims beside the paper-scale results
 	sh "$here/findings.sh" "$O"
-	if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/dev/null 2>&1; then
+	# the figures: gnuplot, or one line saying how to get it (make deps)
+	sh "$here/../tests/deps.sh" gnuplot-nox || exit 1
+	{
 		# the Pearson r of the one-curve figure's panels
 		F=$(awk -F'\t' 'function g(f, q) { return (f SUBSEP q in r) ? r[f, q] : "nan" }
 			{ r[$1, $2] = $4 } END { printf "RPE=\"%s\"; RPB=\"%s\"; RQE=\"%s\"; RQB=\"%s\"",
 			g("paper_* six experiments", "R A/L paired against 1/k"), g("paper_* six experiments", "R A/L paired against 1/k_bulk"),
 			g("all quick_*", "R A/L paired against 1/k"), g("all quick_*", "R A/L paired against 1/k_bulk") }' "$O/fit.tsv")
 		gnuplot -e "O='$O'; P='$(echo $EXPS)'; $F" "$here/plots.gp"
-	fi
+	}
 	column -t -s "$(printf '\t')" "$S" | cut -c1-200
 	cat "$O/fit.tsv"
 	awk -F'\t' 'NR > 1 && $8 == "no"' "$O/inertial.tsv" | head -20

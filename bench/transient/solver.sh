@@ -30,7 +30,8 @@ for s in examples/data/k0_N1000_s2_iso100kPa.dump.gz tests/data/iso_N6000_s3_iso
 		awk '{print $1}' "$w/times" | med > "$w/wall.$solver"
 		awk '{print $2 + $3}' "$w/times" | med > "$w/cpu.$solver"
 		sed -n 's/.* \([0-9]*\) CG iterations.*/\1/p' "$w/v" > "$w/it.$solver"
-		awk -F'\t' 'NR == 2 {print $8 "\t" $10}' "$w/rows.tsv" > "$w/st.$solver"
+		awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+		    NR == 2 { print $c["steps"] "\t" $c["factorisations"] }' "$w/rows.tsv" > "$w/st.$solver"
 		gh-cat -t particles "$w/out.gh" | awk -F'\t' 'NR == 1 {for (k = 1; k <= NF; k++)
 		    if ($k == "T") c = k; next} {print $c}' > "$w/T.$solver"
 	done
