@@ -38,7 +38,7 @@ gh-transient --hold "$hold" --t0 293 --times 0:600:61 -o "$O/rows.tsv" -v \
 gh-vtk -o "$O/heat" < "$O/heat.gh"
 # slab means: output frame q is time q of rows.tsv
 gh-cat -t particles "$O/heat.gh" | awk -F'\t' -v zlo="$zlo" -v zhi="$zhi" '
-    FNR == NR { if (FNR > 1) t[FNR - 2] = $3; next }
+    FNR == NR { if (FNR == 1) for (k = 1; k <= NF; k++) h[$k] = k; else t[FNR - 2] = $h["time"]; next }
     FNR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
     { f = $c["frame"]; s = int(5 * ($c["z"] - zlo) / (zhi - zlo)); if (s > 4) s = 4
       w = $c["r"] ^ 3; W[f, s] += w; WT[f, s] += w * $c["T"]; if (f > nf) nf = f }
@@ -86,7 +86,6 @@ awk -v k="$keff" -v n="$poro" -v rc="$RHOCP" -v L="$L" -v H="$H" -v la="$lam_a" 
 }' > "$O/diffusivity.tsv"
 rm -f "$O/net.gh" "$O/heat.gh"
 cat "$O/diffusivity.tsv"
-if command -v gnuplot > /dev/null 2>&1; then
-	(cd "$here" && gnuplot -c heating.gp)
-fi
+sh "$top/tests/deps.sh" gnuplot-nox || exit 1   # or one line: how to get it
+(cd "$here" && gnuplot -c heating.gp)
 echo "examples/heat: results in $O, figure $here/heating.png"
