@@ -125,7 +125,7 @@ fem: deps
 
 valgrind: deps
 	@$(MAKE) tools
-	@command -v valgrind >/dev/null || apt-get install -y -qq valgrind >/dev/null
+	@sh tests/deps.sh valgrind
 	@sh tests/valgrind.sh $(B)
 
 # AFL++ on every reader, FUZZ_SECONDS each (default 60)

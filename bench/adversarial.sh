@@ -29,7 +29,7 @@ limit=${ADV_TIMEOUT:-60}
 layouts=${ADV_LAYOUTS:-uniform outlier outliers3 line plane radii1000}
 out=${ADV_OUT:-$top/bench/results/adversarial.tsv}
 export LC_ALL=C
-[ -x /usr/bin/time ] || { echo "adversarial: needs /usr/bin/time (apt-get install time)" >&2; exit 1; }
+sh "$(dirname "$0")/../tests/deps.sh" time || exit 1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT INT TERM
 mkdir -p "$(dirname "$out")"

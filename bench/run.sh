@@ -25,10 +25,7 @@ LIBS="$top/$B/tool.o $top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || e
 cc $CFLAGS "$top/bench/tile.c" $LIBS -o "$W/tile"
 cc $CFLAGS "$top/bench/passthru.c" $LIBS -o "$W/passthru"
 PY=/usr/bin/python3
-$PY -c 'import scipy' 2>/dev/null || {
-	echo "bench: installing python3-scipy for the baseline"
-	apt-get install -y -qq python3-scipy >/dev/null
-}
+sh "$top/tests/deps.sh" python3-scipy gnuplot-nox || exit 1   # the baseline, the plots
 
 # ---- the machine --------------------------------------------------------
 {
@@ -277,8 +274,6 @@ if [ -n "$BENCH_HUGE" ]; then
 fi
 
 # ---- plots ----------------------------------------------------------------
-if command -v gnuplot >/dev/null 2>&1 || apt-get install -y -qq gnuplot-nox >/dev/null 2>&1; then
-	gnuplot -e "R='$R'" "$top/bench/plots.gp"
-fi
+gnuplot -e "R='$R'" "$top/bench/plots.gp"
 sh "$top/bench/report.sh" "$R" > "$R/report.md"
 cat "$R/report.md"

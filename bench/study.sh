@@ -30,10 +30,7 @@ trap 'rm -rf "$W"' EXIT INT TERM
 mkdir -p "$W/bin"
 cp "$B"/gh-* "$W/bin/"                # a rebuild during the run cannot touch them
 PATH=$W/bin:$PATH
-command -v parallel >/dev/null 2>&1 || {
-	echo "study: installing parallel"
-	apt-get install -y -qq parallel >/dev/null
-}
+sh "$top/tests/deps.sh" parallel || exit 1
 now() { date +%s.%N; }
 load() { cut -d' ' -f1 /proc/loadavg; }
 

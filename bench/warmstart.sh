@@ -52,7 +52,8 @@ for d in paper_triax_dense paper_iso quick_triax_dense quick_iso; do
 		tail -1 "$out"
 	done
 done
-command -v gnuplot >/dev/null && gnuplot <<GP
+sh "$top/tests/deps.sh" gnuplot-nox || exit 1
+gnuplot <<GP
 set terminal pngcairo size 800,500 noenhanced
 set output "$top/bench/results/warmstart.png"
 set title "gh-solve --warm: CG iterations, warm / cold (frames after the first)"

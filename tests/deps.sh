@@ -19,6 +19,11 @@ probe() {
 	python3-vtk9) $PY -c 'import vtkmodules.vtkIOXML' 2> /dev/null ;;
 	gnuplot-nox) command -v gnuplot > /dev/null 2>&1 ;;
 	parallel) parallel --version 2> /dev/null | grep -q 'GNU parallel' ;;
+	# only for the targets that name them (make valgrind, fuzz, dem, bench)
+	valgrind) command -v valgrind > /dev/null 2>&1 ;;
+	afl++) command -v afl-fuzz > /dev/null 2>&1 ;;
+	liggghts) command -v liggghts > /dev/null 2>&1 ;;
+	time) [ -x /usr/bin/time ] ;;
 	*) echo "deps: unknown package $1 (tests/deps.sh)" >&2; exit 2 ;;
 	esac
 }

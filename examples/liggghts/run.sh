@@ -19,10 +19,7 @@ NICE=${NICE:-15}
 DT=${DT:-5e-7}   # time step, s: 19 % of the Rayleigh time of the smallest sphere
 mkdir -p "$S"
 cp "$here"/paper/*.in "$here"/paper/walls.sh "$S"/
-command -v liggghts >/dev/null 2>&1 || {
-	echo "dem: installing liggghts"
-	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts >/dev/null
-}
+sh "$here/../../tests/deps.sh" liggghts || exit 1
 log() { echo "$(date -u +%FT%TZ) $*" >> "$D/progress.log"; }
 
 # stage DIR NAME SCRIPT PREV_RESTART VARS...: run one stage unless done

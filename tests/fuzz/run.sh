@@ -27,10 +27,7 @@ jobs=${FUZZ_JOBS:-2}
 src=${FUZZ_SRC:-$top}
 ngen=${FUZZ_GEN:-300}
 nice=${FUZZ_NICE:-10}
-command -v afl-fuzz >/dev/null 2>&1 || {
-	echo "fuzz: installing afl++"
-	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq afl++ >/dev/null
-}
+sh "$(dirname "$0")/../deps.sh" afl++ || exit 1
 (cd "$src" && AFL_USE_ASAN=1 AFL_USE_UBSAN=1 nice -n "$nice" make -s tools B=build-fuzz \
 	CC=afl-clang-fast OPT="-O1 -g" >/dev/null)
 F=$src/build-fuzz

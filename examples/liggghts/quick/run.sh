@@ -8,10 +8,7 @@ set -e
 here=$(cd "$(dirname "$0")" && pwd)
 N=${N:-1000}
 JOBS=${JOBS:-2}
-command -v liggghts >/dev/null 2>&1 || {
-	echo "dem: installing liggghts"
-	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts >/dev/null
-}
+sh "$here/../../../tests/deps.sh" liggghts || exit 1
 W=$(mktemp -d "${TMPDIR:-/tmp}/ghdem.XXXXXX")
 trap 'rm -rf "$W"' EXIT INT TERM
 cp "$here"/*.in "$here"/../paper/walls.sh "$W"/   # one STL writer for both sets
