@@ -17,7 +17,10 @@ PATH=$B:$PATH
 export LC_ALL=C
 O=$here/out
 mkdir -p "$O"
-S=$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz
+# the sample by its path in the tree, so that the rows' source column is
+# the same on every machine
+cd "$top"
+S=tests/data/iso_N6000_s3_iso1500kPa.dump.gz
 MAT="--set solid.rho=2500 --set solid.cp=800"
 RHOCP=2000000
 
