@@ -20,7 +20,7 @@ except Exception:
     # the runner's python3 may not see Debian's modules: try Debian's own
     if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
         os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    print("skip fem smoke: no gmsh/dolfinx (apt-get install python3-gmsh python3-dolfinx, or make fem)")
+    print("skip fem smoke: no gmsh/dolfinx (apt-get install python3-gmsh python3-dolfinx-real, or make fem)")
     sys.exit(0)
 
 os.environ["OMP_NUM_THREADS"] = "1"
