@@ -40,9 +40,9 @@ MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 MAN5 = man/gh-format.5 man/gh-scene.5
 MAN7 = man/gh-physics.7
 MAN3 = man/granheat.3
-# the Python module (lib/granheat.py): Debian's site directory for
-# /usr/local; elsewhere give PYDIR, e.g. PYDIR=`python3 -c 'import
-# sysconfig; print(sysconfig.get_path("purelib"))'`
+# the Python package (python/granheat, granheat(3)) for `make install`:
+# Debian's site directory for /usr/local; `make install-python` puts it in
+# PYTHON's own site-packages
 PYDIR = $(PREFIX)/lib/python3/dist-packages
 
 all: tools lib
@@ -132,14 +132,14 @@ valgrind: deps
 fuzz:
 	@sh tests/fuzz/run.sh
 
-install: tools
+install: tools lib
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 \
 	  $(DESTDIR)$(MANDIR)/man3 $(DESTDIR)$(MANDIR)/man5 \
 	  $(DESTDIR)$(MANDIR)/man7 $(DESTDIR)$(PYDIR)
 	for t in $(TOOLS); do cp $(B)/$$t $(DESTDIR)$(PREFIX)/bin/; done
 	cp $(MAN1) $(DESTDIR)$(MANDIR)/man1/
 	cp $(MAN3) $(DESTDIR)$(MANDIR)/man3/
-	cp lib/granheat.py $(DESTDIR)$(PYDIR)/
+	$(MAKE) -s install-lib install-python PURELIB="$(PYDIR)"
 	cp $(MAN5) $(DESTDIR)$(MANDIR)/man5/
 	cp $(MAN7) $(DESTDIR)$(MANDIR)/man7/
 
@@ -147,11 +147,40 @@ uninstall:
 	for t in $(TOOLS); do rm -f $(DESTDIR)$(PREFIX)/bin/$$t; done
 	for m in $(MAN1); do rm -f $(DESTDIR)$(MANDIR)/man1/`basename $$m`; done
 	for m in $(MAN3); do rm -f $(DESTDIR)$(MANDIR)/man3/`basename $$m`; done
-	rm -f $(DESTDIR)$(PYDIR)/granheat.py
+	$(MAKE) -s uninstall-lib uninstall-python PURELIB="$(PYDIR)"
 	for m in $(MAN5); do rm -f $(DESTDIR)$(MANDIR)/man5/`basename $$m`; done
 	for m in $(MAN7); do rm -f $(DESTDIR)$(MANDIR)/man7/`basename $$m`; done
+
+# libgranheat.so.0 and granheat.h for C programs (cc prog.c -lgranheat)
+LIBDIR = $(PREFIX)/lib
+INCDIR = $(PREFIX)/include
+install-lib: lib
+	mkdir -p $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR)
+	cp $(B)/libgranheat.so $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libgranheat.so
+	cp lib/granheat.h $(DESTDIR)$(INCDIR)/
+
+uninstall-lib:
+	rm -f $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libgranheat.so \
+	  $(DESTDIR)$(INCDIR)/granheat.h
+
+# the Python package (python/granheat, its stream module lib/granheat.py,
+# a copy of libgranheat.so) into PYTHON's own site-packages: a venv's, a
+# pyenv's, Debian's /usr/local one; or `pip install .` (pyproject.toml)
+PYTHON = python3
+PURELIB = `$(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("purelib"))'`
+install-python: lib
+	d=$(DESTDIR)$(PURELIB)/granheat; mkdir -p $$d && \
+	  cp python/granheat/__init__.py python/granheat/_core.py $$d/ && \
+	  cp lib/granheat.py $$d/stream.py && cp $(B)/libgranheat.so $$d/
+	rm -f $(DESTDIR)$(PURELIB)/granheat.py
+
+uninstall-python:
+	d=$(DESTDIR)$(PURELIB)/granheat; rm -rf $$d/__pycache__ && \
+	  rm -f $$d/__init__.py $$d/_core.py $$d/stream.py $$d/libgranheat.so && \
+	  { [ ! -d $$d ] || rmdir $$d; }
 
 clean:
 	rm -rf build build-san build-fuzz
 
-.PHONY: all tools lib deps test test-san demo bench fem fuzz valgrind install uninstall clean
+.PHONY: all tools lib install-lib uninstall-lib install-python uninstall-python deps test test-san demo bench fem fuzz valgrind install uninstall clean

@@ -1,0 +1,55 @@
+# The Python package installed the way Python users install it (#26): a
+# fresh venv, `pip install .` (the in-tree backend: nothing from an index),
+# the same k as gh-solve; `make install-python` into a venv's own
+# site-packages; the stream module without the shared library.
+. "$top/tests/lib.sh"
+B=$(dirname "$(command -v gh-read)")
+case $B in *build-san) ok "SKIP pip install . under the sanitizers"; exit 0 ;; esac
+PY=/usr/bin/python3
+if ! $PY -c 'import numpy, venv, ensurepip' 2>/dev/null; then
+	ok "SKIP pip install .: /usr/bin/python3 lacks numpy or venv (python3-numpy python3-venv)"
+	exit 0
+fi
+want=$(gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist | gh-solve -z -H | cut -f4)
+probe='import granheat as gh, sys
+f = next(gh.read(sys.argv[1]))
+print("%.17g" % gh.solve(gh.resist(gh.neighbors(f)), axes="z")["k_eff"][0], gh.library()[0])'
+
+# pip install . in a fresh venv, from another directory
+$PY -m venv --system-site-packages "$T/venv" > "$T/out" 2>&1 || fail "venv" "$(cat "$T/out")"
+(cd "$T" && env -u GRANHEAT_LIB PIP_NO_INDEX=1 "$T/venv/bin/pip" install -q "$top") > "$T/out" 2>&1
+rc=$?
+[ $rc -eq 0 ] && ok "pip install . in a fresh venv, offline" || fail "pip install . in a fresh venv, offline" "exit $rc: $(tail -5 "$T/out")"
+got=$(cd "$T" && env -u GRANHEAT_LIB "$T/venv/bin/python" -c "$probe" "$D/iso_N6000_s3_iso1500kPa.dump.gz" 2>&1)
+case $got in
+"$want $T/venv/"*/site-packages/granheat/libgranheat.so) ok "the venv's granheat: its own libgranheat.so, k_eff of gh-solve -z bit for bit" ;;
+*) fail "the venv's granheat: its own libgranheat.so, k_eff of gh-solve -z bit for bit" "expected $want from the venv's copy, got '$got'" ;;
+esac
+"$T/venv/bin/pip" uninstall -y -q granheat > "$T/out" 2>&1
+left=$(find "$T/venv" -path '*site-packages/granheat*' | head -3)
+[ -z "$left" ] && ok "pip uninstall granheat removes it" || fail "pip uninstall granheat removes it" "left $left"
+
+# make install-python into the venv's own site-packages
+make -s -C "$top" install-python B="$B" PYTHON="$T/venv/bin/python" > "$T/out" 2>&1
+got=$(cd "$T" && env -u GRANHEAT_LIB "$T/venv/bin/python" -c "$probe" "$D/iso_N6000_s3_iso1500kPa.dump.gz" 2>&1)
+case $got in
+"$want $T/venv/"*/site-packages/granheat/libgranheat.so) ok "make install-python PYTHON=venv: that interpreter imports it" ;;
+*) fail "make install-python PYTHON=venv: that interpreter imports it" "expected $want, got '$got' $(cat "$T/out")" ;;
+esac
+make -s -C "$top" uninstall-python B="$B" PYTHON="$T/venv/bin/python" > "$T/out" 2>&1
+left=$(find "$T/venv" -path '*site-packages/granheat*' | head -3)
+[ -z "$left" ] && ok "make uninstall-python removes it" || fail "make uninstall-python removes it" "left $left"
+
+# the stream module without the shared library
+gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" > "$T/r.gh"
+got=$(cd "$T" && GRANHEAT_LIB=/nonexistent/libgranheat.so PYTHONPATH="$top/python" $PY -c '
+import granheat as gh, sys
+fs = list(gh.read(sys.argv[1]))
+try:
+    gh.neighbors(fs[0])
+    print("no error")
+except gh.GranheatError as e:
+    print(gh.have_library, len(fs), fs[0].tables["particles"].nrows, "libgranheat.so not found" in str(e))
+' "$T/r.gh" 2>&1)
+[ "$got" = "False 1 6000 True" ] && ok "without libgranheat.so: the stream module reads, the stages raise GranheatError" \
+	|| fail "without libgranheat.so: the stream module reads, the stages raise GranheatError" "'$got'"
