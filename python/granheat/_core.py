@@ -366,7 +366,11 @@ def _opts(**kw):
         k = k.rstrip("_").replace("_", "-")
         if v is True:
             v = 1
-        elif isinstance(v, (list, tuple)):
+        elif isinstance(v, (list, tuple)) and k in ("axes", "periodic"):
+            # ("x", "z"), or (True, False, True) per axis
+            v = "".join(a if isinstance(a, str) else "xyz"[i] if a else ""
+                        for i, a in enumerate(v)) or "none"
+        elif isinstance(v, (list, tuple, np.ndarray)):
             v = ",".join(repr(float(x)) for x in v)
         elif isinstance(v, float):
             v = repr(v)
@@ -411,8 +415,6 @@ def read(source, every=None, format=None, radius=None, periodic=None,
     a path, a glob pattern, or a list of them (read in order as one
     sequence); the options are gh-read's.  Yields Frame objects one at a
     time."""
-    if periodic is not None and not isinstance(periodic, str):
-        periodic = "".join(a for a, p in zip("xyz", periodic) if p) or "none"
     opts = _opts(format=format, radius=radius, periodic=periodic, every=every,
                  from_=from_, to=to, first=first, last=last)
     paths = _paths(source)
