@@ -58,6 +58,7 @@ $(B)/libgranheat.so: Makefile $(LIBSRC) lib/api.c $(LIBHDR)
 	@echo cc -shared -o $@
 	@$(CC) $(GH_CFLAGS) -fPIC -fvisibility=hidden -shared -Wl,-soname,$(SONAME) \
 	  $(LIBSRC) lib/api.c -o $@ $(SS_LIBS) $(LDLIBS)
+	@ln -sf libgranheat.so $(B)/$(SONAME)
 
 # the rules of $(B), from the lists above; remade when this file changes
 tools: $(B)/rules.mk
