@@ -202,6 +202,33 @@ raises("solve without resistances raises", lambda: gh.solve(n), "R")
 ok("the interpreter survives: a solve after the errors",
    gh.solve(net, axes="z")["k_eff"][0] > 0)
 
+# ---- threads: the GIL released, the errors per thread ------------------------------
+import threading  # noqa: E402
+
+want_k = gh.solve(net, axes="xyz")["k_eff"]
+got, errs = {}, {}
+
+
+def worker(i):
+    try:
+        if i % 2:
+            gh.resist(n, scene={"gas.nosuch%d" % i: 1})
+        else:
+            got[i] = gh.solve(net, axes="xyz")["k_eff"]
+    except gh.GranheatError as e:
+        errs[i] = str(e)
+
+
+ths = [threading.Thread(target=worker, args=(i,)) for i in range(6)]
+for t in ths:
+    t.start()
+for t in ths:
+    t.join()
+ok("threads: solves in three threads at once give the same k_eff",
+   len(got) == 3 and all(np.array_equal(v, want_k) for v in got.values()), got)
+ok("threads: each failing thread gets its own message",
+   len(errs) == 3 and all("gas.nosuch%d" % i in m for i, m in errs.items()), errs)
+
 # ---- memory: RSS flat over 200 frames ------------------------------------------------
 
 
