@@ -11,7 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <zlib.h>
+
 #include "gh.h"
+#include "vtk.h"
 #define GRANHEAT_BUILD
 #include "granheat.h"
 
@@ -383,7 +386,8 @@ granheat_col_add(granheat_frame *g, int t, const char *name, int type)
 	return gh_col_add(&g->f.tables[t], name, type);
 }
 
-/* ---- reading: gh-read's frame_out over the text formats ------------------- */
+/* ---- reading: gh-read's file_format and frame_out ------------------------ */
+enum { F_VTK = 100, F_CSV };     /* beside dump.c's FMT_*, as in gh-read */
 struct granheat_reader {
 	char **paths;
 	int npaths, cur;
@@ -423,8 +427,10 @@ granheat_open(const char *const *paths, const char *const *opts)
 		else if (!strcmp(s, "dump")) r->format = FMT_DUMP;
 		else if (!strcmp(s, "xyzr")) r->format = FMT_XYZR;
 		else if (!strcmp(s, "tsv")) r->format = FMT_TSV;
+		else if (!strcmp(s, "vtk")) r->format = F_VTK;
+		else if (!strcmp(s, "csv")) r->format = F_CSV;
 		else {
-			gh_fail("format: auto, dump, xyzr or tsv, not '%s'", s);
+			gh_fail("format: auto, dump, vtk, csv, xyzr or tsv, not '%s'", s);
 			goto bad;
 		}
 	}
@@ -498,6 +504,59 @@ set_periodic(const granheat_reader *r, gh_frame *f, const char *path)
 	return 0;
 }
 
+static int
+ends_with(const char *s, const char *tail)
+{
+	size_t n = strlen(s), m = strlen(tail);
+
+	return n >= m && !strcmp(s + n - m, tail);
+}
+
+/* gh-read's file_format: VTK and CSV by name, then VTK by its first bytes */
+static int
+file_format(int format, const char *path)
+{
+	static const char *vtk[] = { ".vtk", ".vtp", ".vtu", ".vtr", ".vtk.gz",
+	    ".vtp.gz", ".vtu.gz", ".vtr.gz" };
+	unsigned char head[64];
+	size_t k;
+	gzFile gz;
+	int got;
+
+	if (format != FMT_AUTO)
+		return format;
+	if (ends_with(path, ".csv") || ends_with(path, ".csv.gz"))
+		return F_CSV;
+	for (k = 0; k < sizeof vtk / sizeof *vtk; k++)
+		if (ends_with(path, vtk[k]))
+			return F_VTK;
+	if (!strcmp(path, "-") || !(gz = gzopen(path, "rb")))
+		return FMT_AUTO;
+	got = gzread(gz, head, sizeof head);
+	gzclose(gz);
+	return got > 0 && gh_vtk_sniff(head, (size_t)got) ? F_VTK : FMT_AUTO;
+}
+
+/* gh-read's read_particles: one VTK or CSV file, 1 a frame, 0 none (a
+ * bounding box), -1 */
+static int
+read_particles(const granheat_reader *r, const char *path, int fmt, gh_frame *f)
+{
+	gh_pread_opts po;
+	char msg[1024];
+	int flags = 0, rc;
+
+	memset(&po, 0, sizeof po);
+	po.periodic = r->periodic > 0 ? r->periodic : 0;
+	po.radius = r->radius;
+	gh_frame_init(f);
+	rc = fmt == F_CSV ? gh_csv_read(path, &po, f, msg, sizeof msg) :
+	    gh_vtk_read(path, &po, f, &flags, msg, sizeof msg);
+	if (rc == GH_PREAD_ERR)
+		return gh_fail("%s", msg);
+	return rc != GH_PREAD_SKIP;
+}
+
 /* the next frame of the files, before selection: 1, 0 the end, -1 */
 static int
 next_raw(granheat_reader *r, gh_frame *f, const char **path)
@@ -506,9 +565,17 @@ next_raw(granheat_reader *r, gh_frame *f, const char **path)
 
 	for (;;) {
 		if (!r->t) {
+			int fmt;
 			if (r->cur >= r->npaths)
 				return 0;
-			if (!(r->t = gh_text_open(r->paths[r->cur], r->format)))
+			*path = r->paths[r->cur];
+			if ((fmt = file_format(r->format, *path)) == F_VTK || fmt == F_CSV) {
+				r->cur++;
+				if ((rc = read_particles(r, *path, fmt, f)))
+					return rc;
+				continue;
+			}
+			if (!(r->t = gh_text_open(r->paths[r->cur], fmt)))
 				return -1;
 			gh_text_set_radius(r->t, r->radius);
 		}
@@ -549,7 +616,7 @@ granheat_next(granheat_reader *r, granheat_frame **out)
 		if (index != (r->last ? 0 : r->nout))
 			gh_meta_setf(&f, "index", "%ld", index);
 		r->nout++;
-		if (r->format != FMT_TSV && !gh_meta_get(&f, "history"))
+		if ((r->format != FMT_TSV || !r->t) && !gh_meta_get(&f, "history"))
 			gh_history_add(&f, "%s", path);
 		if (!held)
 			held = ecalloc(1, sizeof *held);

@@ -44,9 +44,9 @@ GRANHEAT_API const char *granheat_error(void);     /* this thread's last */
 GRANHEAT_API void granheat_interrupt(void);        /* async-signal-safe */
 GRANHEAT_API void granheat_clear_interrupt(void);
 
-/* ---- reading: gh-read's text formats (dump, xyzr, tsv) ----------------
+/* ---- reading: gh-read's formats (dump, VTK, CSV, xyzr, tsv) --------------
  * paths: NULL-terminated, read in order as one sequence.  Options:
- * format=auto|dump|xyzr|tsv, radius=R, periodic=AXES|none, every=N,
+ * format=auto|dump|vtk|csv|xyzr|tsv, radius=R, periodic=AXES|none, every=N,
  * from=STEP, to=STEP, first=1, last=1.  next: 1 a frame in *out (the
  * caller frees it), 0 the end, -1 an error (the reader is then done). */
 GRANHEAT_API granheat_reader *granheat_open(const char *const *paths,

@@ -168,6 +168,22 @@ ok("read a glob pattern, sorted", [x.meta["source"] for x in gh.read(
     os.path.join(top, "examples", "data", "k0_N1000_s*.dump.gz"), last=True)] ==
    [os.path.join(top, "examples", "data", "k0_N1000_sB_K0_half.dump.gz")])
 
+# VTK (legacy, XML, the bounding box beside), CSV: gh-read's frames
+V = os.path.join(DATA, "vtk")
+for name in ("liggghts/pack_208911.vtk", "liggghts/pack_208911.vtp",
+             "liggghts/packbin_208911.vtk", "csv/yade_208911.csv"):
+    path = os.path.join(V, name)
+    ok("read %s == gh-read, byte for byte" % name, b"".join(
+        stream_bytes(x) for x in gh.read(path)) == tool("gh-read %s 2>/dev/null" % path))
+pattern = os.path.join(V, "liggghts", "pack*")
+got = b"".join(stream_bytes(x) for x in gh.read(pattern))
+ok("read a glob of VTK files with their bounding boxes == gh-read of those files",
+   got == tool("gh-read %s 2>/dev/null" % " ".join(gh._core._paths(pattern))))
+ok("glob order: the numbers in names by value",
+   gh._core._paths(os.path.join(V, "nosuch", "x")) == [os.path.join(V, "nosuch", "x")]
+   and sorted(["d_1000.vtk", "d_200.vtk", "d_30.vtk"], key=gh._core._natural) ==
+   ["d_30.vtk", "d_200.vtk", "d_1000.vtk"])
+
 # ---- errors: exceptions with the library's message, the interpreter alive -------
 hostile = os.path.join(TMP, "api_hostile.dump")
 with open(hostile, "w") as fp:

@@ -11,6 +11,7 @@ in a worker thread with the GIL released, and Ctrl-C stops a CG solve
 import ctypes
 import glob as _glob
 import os
+import re
 import threading
 
 import numpy as np
@@ -396,13 +397,19 @@ def _scene(scene):
 
 
 # ---- the stages ---------------------------------------------------------------
+def _natural(path):
+    """dump_200.vtk before dump_1000.vtk (the numbers by value, as ls -v)"""
+    return [(0, int(t), "") if t.isdigit() else (1, 0, t)
+            for t in re.split(r"(\d+)", path)]
+
+
 def _paths(source):
     if isinstance(source, (str, os.PathLike)):
         source = [source]
     out = []
     for s in source:
         s = os.fspath(s)
-        hits = sorted(_glob.glob(s)) if _glob.has_magic(s) else [s]
+        hits = sorted(_glob.glob(s), key=_natural) if _glob.has_magic(s) else [s]
         if not hits:
             raise GranheatError("%s: no file matches" % s)
         out.extend(hits)
@@ -411,8 +418,9 @@ def _paths(source):
 
 def read(source, every=None, format=None, radius=None, periodic=None,
          from_=None, to=None, first=False, last=False):
-    """the frames of dumps (LIGGGHTS/LAMMPS, xyzr, tsv): gh-read's.  source:
-    a path, a glob pattern, or a list of them (read in order as one
+    """the frames of dumps (LIGGGHTS/LAMMPS text or VTK, CSV, xyzr, tsv):
+    gh-read's.  source: a path, a glob pattern (sorted with the numbers in the
+    names by value, as ls -v), or a list of them (read in order as one
     sequence); the options are gh-read's.  Yields Frame objects one at a
     time."""
     opts = _opts(format=format, radius=radius, periodic=periodic, every=every,
