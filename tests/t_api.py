@@ -289,7 +289,9 @@ try:
     print("finished", flush=True)
 except KeyboardInterrupt:
     print("interrupted %%.3f" %% (time.time() - t), flush=True)
-print("after", gh.solve(net, axes="z")["status"][0], flush=True)
+small = gh.resist(gh.neighbors(gh.StreamFrame({}, {"particles": {
+    "x": x[:1000], "y": y[:1000], "z": z[:1000], "r": np.full(1000, 1e-3)}})))
+print("after", gh.solve(small, axes="z")["status"][0], flush=True)
 """ % os.path.join(top, "python")
 p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
                      stderr=subprocess.PIPE, env=os.environ)
@@ -297,10 +299,13 @@ line = p.stdout.readline().decode()
 time.sleep(1.0)
 t0 = time.time()
 p.send_signal(signal.SIGINT)
-out, err = p.communicate(timeout=120)
+line2 = p.stdout.readline().decode()       # "interrupted" (or "finished")
 lat = time.time() - t0
-out = line + out.decode()
-ok("Ctrl-C stops a long CG solve with KeyboardInterrupt (%.2f s)" % lat,
-   "interrupted" in out and lat < 5, out + err.decode())
+out, err = p.communicate(timeout=300)
+out = line + line2 + out.decode()
+# the flag is read once per CG iteration (milliseconds here); the bound is
+# for a loaded machine
+ok("Ctrl-C stops a long CG solve with KeyboardInterrupt (after %.3f s)" % lat,
+   line2.startswith("interrupted") and lat < 10, out + err.decode())
 ok("after Ctrl-C the interpreter solves again", "after ok" in out, out)
 finish()
