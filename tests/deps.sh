@@ -32,10 +32,23 @@ probe() {
 # the figures of bench/ and examples/ (gnuplot); the SciPy baseline
 ALL="libsuitesparse-dev zlib1g-dev libopenblas0-pthread python3 python3-numpy
 python3-scipy python3-pandas python3-vtk9 gnuplot-nox parallel"
+# what only speeds things up: a note, not a stop, when it cannot be had
+OPTIONAL="libopenblas0-pthread"
+optional() { case " $OPTIONAL " in *" $1 "*) return 0 ;; esac; return 1; }
 want=${*:-$ALL}
 missing=
 for p in $want; do probe "$p" || missing="$missing $p"; done
 [ -z "$missing" ] && exit 0
+if ! command -v apt-get > /dev/null 2>&1 || [ "$(id -u)" != 0 ]; then
+	m=
+	for p in $missing; do
+		if optional "$p"; then
+			echo "granheat: no $p (CHOLMOD runs on the reference BLAS; Debian: apt-get install $p)" >&2
+		else m="$m $p"; fi
+	done
+	missing=${m# }
+	[ -z "$missing" ] && exit 0
+fi
 missing=${missing# }
 how="apt-get install$(printf ' %s' $missing)"
 if ! command -v apt-get > /dev/null 2>&1; then
@@ -52,7 +65,11 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get $lock update -qq > /dev/null 2>&1
 apt-get $lock install -y -qq --no-install-recommends $missing > "${TMPDIR:-/tmp}/granheat-deps.log" 2>&1
 left=
-for p in $missing; do probe "$p" || left="$left $p"; done
+for p in $missing; do
+	if probe "$p"; then :
+	elif optional "$p"; then echo "granheat: no $p (CHOLMOD runs on the reference BLAS)" >&2
+	else left="$left $p"; fi
+done
 if [ -n "$left" ]; then
 	echo "granheat: apt-get could not install$left (see ${TMPDIR:-/tmp}/granheat-deps.log): install them by hand, \`apt-get install$left\`" >&2
 	exit 1
