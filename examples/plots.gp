@@ -2,6 +2,8 @@
 # figures; P lists the experiments present in summary.tsv (the others are skipped)
 set terminal pngcairo size 900,650 noenhanced
 set datafile separator "\t"
+# every table has a header line: the tools' columns are read by name
+set datafile columnheaders
 set key outside right
 set grid
 S = O."/summary.tsv"
@@ -15,12 +17,12 @@ set title "k_eff (network, mean of x y z) against porosity, with the theoretical
 set xlabel "porosity"
 set ylabel "k (W/(m K))"
 set logscale y
-plot Bd using 5:8 with linespoints title "series", \
-     Bd using 5:9 with linespoints title "parallel", \
-     Bd using 5:10 with linespoints title "geometric", \
-     Bd using 5:11 with linespoints title "HS upper", \
-     Bd using 5:12 with linespoints title "HS lower", \
-     Bd using 5:13 with linespoints title "self-consistent", \
+plot Bd using (column("porosity")):(column("series")) with linespoints title "series", \
+     Bd using (column("porosity")):(column("parallel")) with linespoints title "parallel", \
+     Bd using (column("porosity")):(column("geometric")) with linespoints title "geometric", \
+     Bd using (column("porosity")):(column("hs_upper")) with linespoints title "HS upper", \
+     Bd using (column("porosity")):(column("hs_lower")) with linespoints title "HS lower", \
+     Bd using (column("porosity")):(column("self_consistent")) with linespoints title "self-consistent", \
      S using 4:(($12+$13+$14)/3) with points pt 7 ps 1.5 title "network (TNM)"
 unset logscale y
 
@@ -95,16 +97,16 @@ set yrange [-1.6:1.6]
 set rrange [0:1.6]
 Or = O."/orient.tsv"
 dens(f, lo, hi) = f / (cos(lo) - cos(hi))
-pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol(8) eq "contact" && strcol(5) eq ax
+pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol("kind") eq "contact" && strcol("axis") eq ax
 RO = "iso_N6000:s1_compacted iso_N6000:s3_iso1500kPa k0_N1000:s2_iso100kPa k0_N1000:sB_K0_end"
 if (here("paper_iso") && here("paper_k0")) { RO = "paper_iso:s1 paper_iso:s9 paper_k0:s1 paper_k0:s9" }
 do for [st in RO] {
 	e = st[1:strstrt(st, ":")-1]; s = st[strstrt(st, ":")+1:]
 	set title e." ".s
-	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
-	     for [q in "0 180"] Or using (pick(e, s, "x") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 notitle, \
-	     for [q in "90 270"] Or using (pick(e, s, "z") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 title (q eq "90" ? "from z" : ""), \
-	     for [q in "90 270"] Or using (pick(e, s, "z") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 notitle, \
+	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
+	     for [q in "0 180"] Or using (pick(e, s, "x") ? q - (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 1 notitle, \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q + (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 2 title (q eq "90" ? "from z" : ""), \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q - (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 2 notitle, \
 	     1 with lines dt 2 lc rgb "gray" title "isotropic"
 }
 unset multiplot
@@ -126,16 +128,16 @@ set yrange [-1.6:1.6]
 set rrange [0:1.6]
 Or = O."/orient.tsv"
 dens(f, lo, hi) = f / (cos(lo) - cos(hi))
-pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol(8) eq "contact" && strcol(5) eq ax
+pick(e, s, ax) = strcol(1) eq e && strcol(2) eq s && strcol("kind") eq "contact" && strcol("axis") eq ax
 RO = "quick_triax_dense:e30 quick_triax_loose:e30 quick_latext:e30 quick_latcomp:e30"
 if (here("paper_triax_dense")) { RO = "paper_triax_dense:s0 paper_triax_dense:e30 paper_triax_loose:e30 paper_latext:e30" }
 do for [st in RO] {
 	e = st[1:strstrt(st, ":")-1]; s = st[strstrt(st, ":")+1:]
 	set title e." ".s
-	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
-	     for [q in "0 180"] Or using (pick(e, s, "x") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 1 notitle, \
-	     for [q in "90 270"] Or using (pick(e, s, "z") ? q + ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 title (q eq "90" ? "from z" : ""), \
-	     for [q in "90 270"] Or using (pick(e, s, "z") ? q - ($6+$7)/2 : 1/0):(dens($10, $6, $7)) with lines lw 2 lc 2 notitle, \
+	plot for [q in "0 180"] Or using (pick(e, s, "x") ? q + (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 1 title (q eq "0" ? "from x" : ""), \
+	     for [q in "0 180"] Or using (pick(e, s, "x") ? q - (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 1 notitle, \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q + (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 2 title (q eq "90" ? "from z" : ""), \
+	     for [q in "90 270"] Or using (pick(e, s, "z") ? q - (column("theta_lo")+column("theta_hi"))/2 : 1/0):(dens(column("fraction"), column("theta_lo"), column("theta_hi"))) with lines lw 2 lc 2 notitle, \
 	     1 with lines dt 2 lc rgb "gray" title "isotropic"
 }
 unset multiplot
@@ -203,4 +205,4 @@ set view 65, 30
 set palette rgbformulae 22,13,-31
 set cblabel "T (K)"
 T = O."/temps.tsv"
-splot T using ($4*1000):($5*1000):($6*1000):14 with points pt 7 ps 0.4 palette notitle
+splot T using (column("x")*1000):(column("y")*1000):(column("z")*1000):(column("T_z")) with points pt 7 ps 0.4 palette notitle

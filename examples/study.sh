@@ -96,8 +96,11 @@ exp() {
 		# the directed paths: R = (mean hops x mean resistor resistance) / paths
 		awk -F'\t' -v e="$ex" -v st="$stage" "$HDR"'{ h = col("mean_hops"); np = col("n_resistors")
 			printf "%s\t%s\t%s\t%.6g\t%d\t%.4f\t%.6g\n", e, st, col("axis"), col("R"), np, h, (h > 0) ? col("R") * np / h : 0 }' "$T/R.tsv" >> "$T/paths.tsv"
-		awk -F'\t' -v e="$ex" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$T/st.bounds.tsv" >> "$T/bounds.tsv"
-		awk -F'\t' -v e="$ex" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$T/st.orient.tsv" >> "$T/orient.tsv"
+		# gh-stats' rows with its header (plots.gp reads them by name)
+		for f in bounds orient; do
+			[ -s "$T/$f.tsv" ] || { printf 'experiment\tstage\t'; head -1 "$T/st.$f.tsv"; } > "$T/$f.tsv"
+			awk -F'\t' -v e="$ex" -v st="$stage" 'FNR > 1 { print e "\t" st "\t" $0 }' "$T/st.$f.tsv" >> "$T/$f.tsv"
+		done
 	done < "$T/rows.txt"
 	for f in summary paths bounds orient; do mv "$T/$f.tsv" "$O/exp/$ex.$f.tsv"; done
 	mv "$T/walls.tsv" "$O/walls/${ex}_walls.tsv"
@@ -147,8 +150,10 @@ combine() {
 	  for e in $EXPS; do cat "$O/exp/$e.summary.tsv"; done; } > "$S"
 	{ printf 'experiment\tstage\taxis\tR\tn_paths\tmean_hops\tr_per_resistor\n'
 	  for e in $EXPS; do cat "$O/exp/$e.paths.tsv"; done; } > "$O/paths.tsv"
-	for e in $EXPS; do cat "$O/exp/$e.bounds.tsv"; done > "$O/bounds.tsv"
-	for e in $EXPS; do cat "$O/exp/$e.orient.tsv"; done > "$O/orient.tsv"
+	for f in bounds orient; do
+		{ head -1 "$O/exp/$(echo $EXPS | cut -d' ' -f1).$f.tsv"
+		  for e in $EXPS; do tail -n +2 "$O/exp/$e.$f.tsv"; done; } > "$O/$f.tsv"
+	done
 
 	# the inertial number of every loading interval, from the wall tables with a
 	# time column: I = strain rate x d x sqrt(rho / p), the strain rate the
