@@ -19,8 +19,9 @@ probe() {
 	python3-vtk9) $PY -c 'import vtkmodules.vtkIOXML' 2> /dev/null ;;
 	gnuplot-nox) command -v gnuplot > /dev/null 2>&1 ;;
 	parallel) parallel --version 2> /dev/null | grep -q 'GNU parallel' ;;
+	python3-venv) $PY -c 'import venv, ensurepip' 2> /dev/null ;;
 	# only for the targets that name them (make valgrind, fuzz, dem, bench)
-	valgrind) command -v valgrind > /dev/null 2>&1 ;;
+	valgrind) command -v valgrind > /dev/null 2>&1 ;;   # also the C API test
 	afl++) command -v afl-fuzz > /dev/null 2>&1 ;;
 	liggghts) command -v liggghts > /dev/null 2>&1 ;;
 	time) [ -x /usr/bin/time ] ;;
@@ -28,10 +29,12 @@ probe() {
 	esac
 }
 # the build; the tests (numpy: the Python tests, vtk9: VTK read back by
-# VTK, parallel: the shards); the README's commands (pandas, parallel);
-# the figures of bench/ and examples/ (gnuplot); the SciPy baseline
+# VTK, parallel: the shards, venv: pip install of the Python package,
+# valgrind: the C API); the README's commands (pandas, parallel); the
+# figures of bench/ and examples/ (gnuplot); the SciPy baseline
 ALL="libsuitesparse-dev zlib1g-dev libopenblas0-pthread python3 python3-numpy
-python3-scipy python3-pandas python3-vtk9 gnuplot-nox parallel"
+python3-scipy python3-pandas python3-vtk9 python3-venv valgrind gnuplot-nox
+parallel"
 # what only speeds things up: a note, not a stop, when it cannot be had
 OPTIONAL="libopenblas0-pthread"
 optional() { case " $OPTIONAL " in *" $1 "*) return 0 ;; esac; return 1; }

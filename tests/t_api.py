@@ -18,8 +18,8 @@ bindir = os.path.dirname(subprocess.run("command -v gh-read", shell=True,
                                         stdout=subprocess.PIPE).stdout.decode().strip())
 so = os.path.join(bindir, "libgranheat.so")
 if bindir.endswith("build-san") and not os.path.exists(so):
-    print("ok SKIP the Python API under the sanitizers (libgranheat.so is not "
-          "built there: python3 would need libasan preloaded)")
+    print("skip the Python API under the sanitizers: libgranheat.so is not "
+          "built there (python3 would need libasan preloaded); make test runs it")
     sys.exit(0)
 os.environ.setdefault("GRANHEAT_LIB", so)
 sys.path.insert(0, os.path.join(top, "python"))

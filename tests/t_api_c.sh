@@ -45,7 +45,7 @@ want=$(gh-read "$T/short.dump" 2>&1 > /dev/null | sed 's/^gh-read: //')
 	ok "C API: a truncated dump is -1 with gh-read's message" ||
 	fail "C API: a truncated dump is -1 with gh-read's message" "exit $rc: '$(cat "$T/err")', gh-read: '$want'"
 if ! command -v valgrind > /dev/null; then
-	ok "SKIP valgrind (not installed)"
+	skip "C API under valgrind" "no valgrind (make deps, or apt-get install valgrind)"
 	exit 0
 fi
 for run in "lattice:$T/lattice.dump --" "bad scene:$T/lattice.dump -- gas=plasma" "hostile:$T/short.dump"; do

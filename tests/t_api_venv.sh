@@ -4,10 +4,10 @@
 # site-packages; the stream module without the shared library.
 . "$top/tests/lib.sh"
 B=$(dirname "$(command -v gh-read)")
-case $B in *build-san) ok "SKIP pip install . under the sanitizers"; exit 0 ;; esac
+case $B in *build-san) skip "pip install ." "not under the sanitizers (make test runs it)"; exit 0 ;; esac
 PY=/usr/bin/python3
 if ! $PY -c 'import numpy, venv, ensurepip' 2>/dev/null; then
-	ok "SKIP pip install .: /usr/bin/python3 lacks numpy or venv (python3-numpy python3-venv)"
+	skip "pip install ." "/usr/bin/python3 lacks numpy or venv (make deps, or apt-get install python3-numpy python3-venv)"
 	exit 0
 fi
 want=$(gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist | gh-solve -z -H | cut -f4)
