@@ -10,7 +10,8 @@ if ! $PY -c 'import numpy, venv, ensurepip' 2>/dev/null; then
 	skip "pip install ." "/usr/bin/python3 lacks numpy or venv (make deps, or apt-get install python3-numpy python3-venv)"
 	exit 0
 fi
-want=$(gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist | gh-solve -z -H | cut -f4)
+want=$(gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist | gh-solve -z |
+	awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "k_eff") c = i; next } { print $c }')
 probe='import granheat as gh, sys
 f = next(gh.read(sys.argv[1]))
 print("%.17g" % gh.solve(gh.resist(gh.neighbors(f)), axes="z")["k_eff"][0], gh.library()[0])'
