@@ -14,7 +14,8 @@
  *               union-find, the Dirichlet and periodic assembly
  *   conduct.c   k_eff along an axis and the conductivity tensor (solves)
  *   directed.c  the directed network: DAG, Dijkstra, paired forest, R
- *   scene.c     scenes: keys, scene files, a tool's scene options
+ *   scene.c     the scene's keys as one table: parse, print, defaults
+ *   scenefile.c scene files, a tool's scene options
  *   resolve.c   a scene resolved for a frame: effects, the gas table
  *   scenemeta.c the scene's record in the stream
  *   edge.c      the formulas of one edge and the network's answers

@@ -1,52 +1,328 @@
-/* Scenes (gh-scene(5)): the defaults, one key=value into a scene with its
- * value checked, scene files, and a tool's scene options (--scene FILE,
- * --set key=value) kept to be applied to each frame's scene. */
+/* The scene's keys (gh-scene(5)) as one table: for each key its name, its
+ * kind and field, the range of its value, its default, how it is parsed
+ * and printed, and whether the stream's record carries it.  scene_default,
+ * scene_set, scene_value and the record (scenemeta.c) all read the table;
+ * none of them names a key. */
 #define _POSIX_C_SOURCE 200809L
-#include <errno.h>
-#include <stdint.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "scene.h"
+
+const char *scene_effect_names[3] = { "gas", "rarefaction", "radiation" };
+static const char *const network_words[] = { "paper", "liggghts", NULL };
+static const char *const rc_words[] = { "geometric", "hertz", NULL };
+static const char *const particle_words[] = { "batchelor", "none", NULL };
+
+static int parse_gas(gh_scene *, const gh_scene_key *, const char *, char *,
+    size_t);
+static int parse_effects(gh_scene *, const gh_scene_key *, const char *,
+    char *, size_t);
+static void print_gas_k(const gh_scene *, const gh_scene_key *, double,
+    char *, size_t);
+static void print_effects(const gh_scene *, const gh_scene_key *, double,
+    char *, size_t);
+
+#define F(field) offsetof(gh_scene, field)
+#define M(field) offsetof(gh_material, field)
+/* The keys, in the order of the record (gh-format(5), "scene").
+ *
+ * To add a key: a field in gh_scene (gh.h) and one row here.  A number is
+ * SK_REAL with its range (SR_GE: >= lo, and <= hi unless hi is 0; SR_POS:
+ * > 0; SR_IN: [lo, hi], or (lo, hi] with SR_OPEN) and its default; a choice of words is SK_WORD, an
+ * int field holding the index in its NULL-terminated list (the default
+ * an index too); a value per particle type (KEY.TYPE) is SK_TYPED, a
+ * double of gh_material.  The generic parser and printer do the rest; a
+ * key they do not fit gets its own parse or print function in the row.
+ * unset: what scene_value prints while the value is not given (not > 0),
+ * and what the record's reader takes for the default; NULL: the number.
+ * REC_ALWAYS: the record always carries it; REC_CHANGED: only when its
+ * value differs from the default (so that a scene without the key is
+ * recorded as it was before the key existed); REC_NEVER: not at all.
+ * Then use the field where it acts (resolve.c, edge.c) and document the
+ * key in gh-scene(5).  Example, a length in (0, 1] of r_ij, default 0.1,
+ * recorded when given:
+ *	{ "element.gap", SK_REAL, F(element_gap), SR_IN | SR_OPEN, 0, 1, 0.1,
+ *	    .record = REC_CHANGED },
+ * The fields are those of gh_scene_key (scene.h), in its order. */
+const gh_scene_key scene_keys[] = {
+	{ "solid.k", SK_REAL, F(ks), SR_GE, 1e-300, 0, 3, .record = REC_ALWAYS },
+	{ "gas", SK_OTHER, F(gas), .parse = parse_gas, .record = REC_ALWAYS },
+	{ "gas.k", SK_REAL, F(kf), SR_GE, 0, 0, -1, "(gas table)",
+	    .print = print_gas_k, .record = REC_ALWAYS },
+	{ "gas.pressure", SK_REAL, F(pressure), SR_GE, 1e-300, 0, 101325,
+	    .record = REC_ALWAYS },
+	{ "temperature", SK_REAL, F(temperature), SR_GE, 1e-300, 0, 293,
+	    .record = REC_ALWAYS },
+	{ "emissivity", SK_REAL, F(emissivity), SR_IN, 0, 1, 0.9,
+	    .record = REC_ALWAYS },
+	{ "chi", SK_REAL, F(chi), SR_IN | SR_OPEN, 0, 1, 0.5, .record = REC_ALWAYS },
+	{ "cutoff", SK_REAL, F(cutoff), SR_GE, 0, 0, 0.5, .record = REC_ALWAYS },
+	{ "contact.radius", SK_WORD, F(rc_model), .dflt = RC_GEOMETRIC,
+	    .words = rc_words, .record = REC_ALWAYS },
+	{ "young.sim", SK_REAL, F(young_sim), SR_GE, 1e-300, 0, 0, "0",
+	    .record = REC_ALWAYS },
+	{ "young.real", SK_REAL, F(young_real), SR_GE, 1e-300, 0, 0, "0",
+	    .record = REC_ALWAYS },
+	{ "gas.accommodation", SK_REAL, F(accommodation), SR_GE, 1e-6, 1, -1,
+	    "(gas table)", .record = REC_CHANGED },
+	{ "effects", SK_OTHER, .parse = parse_effects, .print = print_effects,
+	    .record = REC_CHANGED },
+	{ "effects.tol", SK_REAL, F(tol), SR_GE, 0, 0, 0.01, .record = REC_CHANGED },
+	{ "network", SK_WORD, F(network), .dflt = NETWORK_PAPER,
+	    .words = network_words, .record = REC_CHANGED },
+	{ "particle.model", SK_WORD, F(particle_model), .dflt = PARTICLE_BATCHELOR,
+	    .words = particle_words, .record = REC_CHANGED },
+	{ "particle.chi", SK_REAL, F(particle_chi), SR_IN | SR_OPEN, 0, 100, 0,
+	    "(chi)", .record = REC_CHANGED },
+	{ "solid.rho", SK_REAL, F(rho), SR_POS, 0, 0, 2500, .record = REC_CHANGED },
+	{ "solid.cp", SK_REAL, F(cp), SR_POS, 0, 0, 800, .record = REC_CHANGED },
+	/* per type: recorded for each type that gives them, after the rest */
+	{ "solid.k", SK_TYPED, M(k), SR_POS, 0, 0, 0, "(solid.k)",
+	    .record = REC_CHANGED },
+	{ "solid.rho", SK_TYPED, M(rho), SR_POS, 0, 0, 0, "(solid.rho)",
+	    .record = REC_CHANGED },
+	{ "solid.cp", SK_TYPED, M(cp), SR_POS, 0, 0, 0, "(solid.cp)",
+	    .record = REC_CHANGED },
+};
+const size_t scene_nkeys = sizeof scene_keys / sizeof *scene_keys;
+#undef F
+#undef M
+
+static double *
+real_field(gh_scene *s, const gh_scene_key *k)
+{
+	return (double *)((char *)s + k->off);
+}
+
+static double
+real_value(const gh_scene *s, const gh_scene_key *k)
+{
+	return *(const double *)((const char *)s + k->off);
+}
+
+static int *
+word_field(gh_scene *s, const gh_scene_key *k)
+{
+	return (int *)((char *)s + k->off);
+}
+
+/* the row of a key; for KEY.TYPE the SK_TYPED row with *type the type
+ * text after the dot.  NULL: no such key. */
+const gh_scene_key *
+scene_key(const char *key, const char **type)
+{
+	size_t k, L;
+
+	for (k = 0; k < scene_nkeys; k++)
+		if (scene_keys[k].kind != SK_TYPED && !strcmp(key, scene_keys[k].name))
+			return &scene_keys[k];
+	for (k = 0; k < scene_nkeys; k++) {
+		L = strlen(scene_keys[k].name);
+		if (scene_keys[k].kind == SK_TYPED &&
+		    !strncmp(key, scene_keys[k].name, L) && key[L] == '.') {
+			if (type)
+				*type = key + L + 1;
+			return &scene_keys[k];
+		}
+	}
+	return NULL;
+}
 
 void
 scene_default(gh_scene *s)
 {
+	size_t k;
+
 	memset(s, 0, sizeof *s);
-	s->ks = 3;
 	strcpy(s->gas, "air");
-	s->kf = -1;               /* from the table: 0.025 at 293 K */
-	s->pressure = 101325;
-	s->temperature = 293;
-	s->emissivity = 0.9;
-	s->chi = 0.5;
-	s->cutoff = 0.5;
-	s->rc_model = RC_GEOMETRIC;
-	s->accommodation = -1;
-	s->tol = 0.01;
-	s->network = NETWORK_PAPER;
-	s->rho = 2500;
-	s->cp = 800;
+	for (k = 0; k < scene_nkeys; k++)
+		if (scene_keys[k].kind == SK_REAL)
+			*real_field(s, &scene_keys[k]) = scene_keys[k].dflt;
+		else if (scene_keys[k].kind == SK_WORD)
+			*word_field(s, &scene_keys[k]) = (int)scene_keys[k].dflt;
 }
 
-static const char *const network_names[] = { "paper", "liggghts" };
+/* a number within the row's range into *out; 1, or 0 with a message */
+static int
+parse_real(const gh_scene_key *k, const char *val, double *out, char *err,
+    size_t n)
+{
+	double v;
+	int ok = parse_double(val, &v);
+
+	switch (k->range & ~SR_OPEN) {
+	case SR_GE:
+		if (!ok || v < k->lo) {
+			snprintf(err, n, "%s: expected a number >= %g, got '%s'",
+			    k->name, k->lo, val);
+			return 0;
+		}
+		if (k->hi && !(v <= k->hi)) {
+			snprintf(err, n, "%s: at most %g", k->name, k->hi);
+			return 0;
+		}
+		break;
+	case SR_POS:
+		if (!ok || !(v > 0)) {
+			snprintf(err, n, "%s: expected a number > 0, got '%s'",
+			    k->name, val);
+			return 0;
+		}
+		break;
+	default:
+		if (!ok || (k->range & SR_OPEN ? !(v > k->lo) : !(v >= k->lo)) ||
+		    !(v <= k->hi)) {
+			snprintf(err, n, "%s: expected a number in %c%g, %g], got '%s'",
+			    k->name, k->range & SR_OPEN ? '(' : '[', k->lo, k->hi, val);
+			return 0;
+		}
+	}
+	*out = v;
+	return 1;
+}
+
+/* one of the row's words: "KEY: a, b or c, not 'VAL'" when not */
+static int
+parse_word(gh_scene *s, const gh_scene_key *k, const char *val, char *err,
+    size_t n)
+{
+	size_t w, m;
+
+	for (w = 0; k->words[w]; w++)
+		if (!strcmp(val, k->words[w])) {
+			*word_field(s, k) = (int)w;
+			return 1;
+		}
+	m = (size_t)snprintf(err, n, "%s: ", k->name);
+	for (w = 0; k->words[w] && m < n; w++)
+		m += (size_t)snprintf(err + m, n - m, "%s%s", w ? (k->words[w + 1] ?
+		    ", " : " or ") : "", k->words[w]);
+	if (m < n)
+		snprintf(err + m, n - m, ", not '%s'", val);
+	return 0;
+}
+
+/* KEY.TYPE: the type an integer (the dump's type column), the value > 0 */
+static int
+parse_typed(gh_scene *s, const gh_scene_key *k, const char *key,
+    const char *type, const char *val, char *err, size_t n)
+{
+	gh_material *m;
+	long t;
+	double v;
+
+	if (!parse_long(type, &t) || t < INT32_MIN || t > INT32_MAX) {
+		snprintf(err, n, "%s: the type after '%s.' must be an integer (the "
+		    "dump's type column), got '%s'", key, k->name, type);
+		return 0;
+	}
+	if (!parse_real(&(gh_scene_key){ key, SK_REAL, 0, k->range, k->lo, k->hi,
+	    0, NULL, NULL, NULL, NULL, 0 }, val, &v, err, n))
+		return 0;
+	if (!(m = scene_material(s->mat, &s->nmat, (int32_t)t, 1))) {
+		snprintf(err, n, "%s: at most %d particle types in a scene", key,
+		    GH_MAX_TYPES);
+		return 0;
+	}
+	*(double *)((char *)m + k->off) = v;
+	return 1;
+}
+
+/* Set one key; 1 ok, 0 with a message in err. */
+int
+scene_set(gh_scene *s, const char *key, const char *val, char *err, size_t n)
+{
+	const char *type = NULL;
+	const gh_scene_key *k = scene_key(key, &type);
+
+	if (!k) {
+		snprintf(err, n, "unknown scene key '%s'", key);
+		return 0;
+	}
+	if (k->parse)
+		return k->parse(s, k, val, err, n);
+	if (k->kind == SK_TYPED)
+		return parse_typed(s, k, key, type, val, err, n);
+	if (k->kind == SK_WORD)
+		return parse_word(s, k, val, err, n);
+	return parse_real(k, val, real_field(s, k), err, n);
+}
+
+/* the value of one key, as written in the stream; kf the conductivity in
+ * use (gas.k), or < 0 for the scene's own; "?" for no such key */
+void
+scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
+{
+	const char *type = NULL;
+	const gh_scene_key *k = scene_key(key, &type);
+
+	if (!k)
+		snprintf(v, n, "?");
+	else if (k->print)
+		k->print(s, k, kf, v, n);
+	else if (k->kind == SK_TYPED) {
+		const gh_material *m = NULL;
+		gh_scene c = *s;
+		long t;
+		double x = 0;
+		if (parse_long(type, &t) && t >= INT32_MIN && t <= INT32_MAX)
+			m = scene_material(c.mat, &c.nmat, (int32_t)t, 0);
+		if (m)
+			x = *(const double *)((const char *)m + k->off);
+		if (x > 0) snprintf(v, n, "%.17g", x);
+		else snprintf(v, n, "%s", k->unset);
+	} else if (k->kind == SK_WORD)
+		snprintf(v, n, "%s", k->words[*(const int *)((const char *)s + k->off)]);
+	else if (k->kind == SK_OTHER)   /* gas: its name */
+		snprintf(v, n, "%s", (const char *)s + k->off);
+	else if (k->unset && !(real_value(s, k) > 0))
+		snprintf(v, n, "%s", k->unset);
+	else
+		snprintf(v, n, "%.17g", real_value(s, k));
+}
 
 const char *
 network_name(int network)
 {
-	return network == NETWORK_LIGGGHTS ? network_names[1] : network_names[0];
+	return network == NETWORK_LIGGGHTS ? network_words[1] : network_words[0];
 }
 
-const char *scene_effect_names[3] = { "gas", "rarefaction", "radiation" };
-
+/* gas: a name of the gas table; its conductivity from the table again */
 static int
-parse_effects(gh_scene *s, const char *val, char *err, size_t errlen)
+parse_gas(gh_scene *s, const gh_scene_key *k, const char *val, char *err,
+    size_t n)
+{
+	(void)k;
+	if (!scene_gas(val)) {
+		snprintf(err, n, "gas: unknown gas '%s' (air, helium, nitrogen, "
+		    "argon, vacuum, custom)", val);
+		return 0;
+	}
+	snprintf(s->gas, sizeof s->gas, "%s", val);
+	s->kf = -1;
+	return 1;
+}
+
+/* gas.k: the conductivity in use when the record gives one */
+static void
+print_gas_k(const gh_scene *s, const gh_scene_key *k, double kf, char *v,
+    size_t n)
+{
+	if (kf >= 0 || s->kf >= 0) snprintf(v, n, "%.17g", kf >= 0 ? kf : s->kf);
+	else snprintf(v, n, "%s", k->unset);
+}
+
+/* effects: "auto", or a list of +EFFECT and -EFFECT (contact, auto ignored) */
+static int
+parse_effects(gh_scene *s, const gh_scene_key *key, const char *val,
+    char *err, size_t errlen)
 {
 	char *copy = estrdup(val), *tok, *save = NULL;
 	int on = 0, off = 0, k, bit;
 
+	(void)key;
 	for (tok = strtok_r(copy, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
 		int minus = *tok == '-';
 		const char *n = tok + (*tok == '-' || *tok == '+');
@@ -69,44 +345,23 @@ parse_effects(gh_scene *s, const char *val, char *err, size_t errlen)
 	return 1;
 }
 
-static int
-num(const char *val, double *out, double min, char *err, size_t errlen, const char *key)
+static void
+print_effects(const gh_scene *s, const gh_scene_key *key, double kf, char *v,
+    size_t n)
 {
-	if (!parse_double(val, out) || *out < min) {
-		snprintf(err, errlen, "%s: expected a number >= %g, got '%s'", key, min, val);
-		return 0;
-	}
-	return 1;
-}
+	size_t k, m = 0;
 
-/* a number in (lo, hi] (open_lo) or [lo, hi] */
-static int
-num_in(const char *val, double *out, double lo, int open_lo, double hi, char *err,
-    size_t errlen, const char *key)
-{
-	double v;
-
-	if (!parse_double(val, &v) || (open_lo ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
-		snprintf(err, errlen, "%s: expected a number in %c%g, %g], got '%s'", key,
-		    open_lo ? '(' : '[', lo, hi, val);
-		return 0;
-	}
-	*out = v;
-	return 1;
-}
-
-/* a number > 0 */
-static int
-positive(const char *val, double *out, char *err, size_t errlen, const char *key)
-{
-	double v;
-
-	if (!parse_double(val, &v) || !(v > 0)) {
-		snprintf(err, errlen, "%s: expected a number > 0, got '%s'", key, val);
-		return 0;
-	}
-	*out = v;
-	return 1;
+	(void)key;
+	(void)kf;
+	v[0] = 0;
+	for (k = 0; k < 3; k++)
+		if ((s->force_on | s->force_off) & (1 << k)) {
+			snprintf(v + m, n - m, "%s%c%s", m ? "," : "",
+			    s->force_off & (1 << k) ? '-' : '+', scene_effect_names[k]);
+			m = strlen(v);
+		}
+	if (!m)
+		snprintf(v, n, "auto");
 }
 
 /* the material entry of a type, created (kept sorted by type) when asked */
@@ -127,254 +382,4 @@ scene_material(gh_material *mat, int *nmat, int32_t type, int create)
 	mat[k].type = type;
 	(*nmat)++;
 	return &mat[k];
-}
-
-/* "solid.k.TYPE", "solid.rho.TYPE", "solid.cp.TYPE": 1 set, 0 error, -1
- * not such a key */
-static int
-scene_set_type(gh_scene *s, const char *key, const char *val, char *err, size_t n)
-{
-	static const char *const base[] = { "solid.k.", "solid.rho.", "solid.cp." };
-	const char *t = NULL;
-	gh_material *m;
-	long type;
-	double v;
-	int q;
-
-	for (q = 0; q < 3; q++)
-		if (!strncmp(key, base[q], strlen(base[q]))) {
-			t = key + strlen(base[q]);
-			break;
-		}
-	if (!t)
-		return -1;
-	if (!parse_long(t, &type) || type < INT32_MIN || type > INT32_MAX) {
-		snprintf(err, n, "%s: the type after '%s' must be an integer (the dump's "
-		    "type column), got '%s'", key, base[q], t);
-		return 0;
-	}
-	if (!positive(val, &v, err, n, key))
-		return 0;
-	if (!(m = scene_material(s->mat, &s->nmat, (int32_t)type, 1))) {
-		snprintf(err, n, "%s: at most %d particle types in a scene", key, GH_MAX_TYPES);
-		return 0;
-	}
-	if (q == 0) m->k = v;
-	else if (q == 1) m->rho = v;
-	else m->cp = v;
-	return 1;
-}
-
-/* Set one key; 1 ok, 0 with a message in err. */
-int
-scene_set(gh_scene *s, const char *key, const char *val, char *err, size_t n)
-{
-	int t;
-
-	if (!strcmp(key, "solid.k"))
-		return num(val, &s->ks, 1e-300, err, n, key);
-	if (!strcmp(key, "solid.rho"))
-		return positive(val, &s->rho, err, n, key);
-	if (!strcmp(key, "solid.cp"))
-		return positive(val, &s->cp, err, n, key);
-	if ((t = scene_set_type(s, key, val, err, n)) >= 0)
-		return t;
-	if (!strcmp(key, "particle.model")) {
-		if (!strcmp(val, "batchelor")) s->particle_model = PARTICLE_BATCHELOR;
-		else if (!strcmp(val, "none")) s->particle_model = PARTICLE_NONE;
-		else {
-			snprintf(err, n, "particle.model: batchelor or none, not '%s'", val);
-			return 0;
-		}
-		return 1;
-	}
-	if (!strcmp(key, "particle.chi"))
-		return num_in(val, &s->particle_chi, 0, 1, 100, err, n, key);
-	if (!strcmp(key, "network")) {
-		if (!strcmp(val, "paper")) s->network = NETWORK_PAPER;
-		else if (!strcmp(val, "liggghts")) s->network = NETWORK_LIGGGHTS;
-		else {
-			snprintf(err, n, "network: paper or liggghts, not '%s'", val);
-			return 0;
-		}
-		return 1;
-	}
-	if (!strcmp(key, "gas")) {
-		if (!scene_gas(val)) {
-			snprintf(err, n, "gas: unknown gas '%s' (air, helium, nitrogen, "
-			    "argon, vacuum, custom)", val);
-			return 0;
-		}
-		snprintf(s->gas, sizeof s->gas, "%s", val);
-		s->kf = -1;
-		return 1;
-	}
-	if (!strcmp(key, "gas.k"))
-		return num(val, &s->kf, 0, err, n, key);
-	if (!strcmp(key, "gas.pressure"))
-		return num(val, &s->pressure, 1e-300, err, n, key);
-	if (!strcmp(key, "gas.accommodation"))
-		return num(val, &s->accommodation, 1e-6, err, n, key) &&
-		    (s->accommodation <= 1 || (snprintf(err, n, "%s: at most 1", key), 0));
-	if (!strcmp(key, "temperature"))
-		return num(val, &s->temperature, 1e-300, err, n, key);
-	if (!strcmp(key, "emissivity"))
-		return num_in(val, &s->emissivity, 0, 0, 1, err, n, key);
-	if (!strcmp(key, "chi"))
-		return num_in(val, &s->chi, 0, 1, 1, err, n, key);
-	if (!strcmp(key, "cutoff"))
-		return num(val, &s->cutoff, 0, err, n, key);
-	if (!strcmp(key, "young.sim"))
-		return num(val, &s->young_sim, 1e-300, err, n, key);
-	if (!strcmp(key, "young.real"))
-		return num(val, &s->young_real, 1e-300, err, n, key);
-	if (!strcmp(key, "effects.tol"))
-		return num(val, &s->tol, 0, err, n, key);
-	if (!strcmp(key, "effects"))
-		return parse_effects(s, val, err, n);
-	if (!strcmp(key, "contact.radius")) {
-		if (!strcmp(val, "geometric")) s->rc_model = RC_GEOMETRIC;
-		else if (!strcmp(val, "hertz")) s->rc_model = RC_HERTZ;
-		else {
-			snprintf(err, n, "contact.radius: geometric or hertz, not '%s'", val);
-			return 0;
-		}
-		return 1;
-	}
-	snprintf(err, n, "unknown scene key '%s'", key);
-	return 0;
-}
-
-static char *
-trim(char *s)
-{
-	char *e;
-
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
-		*--e = 0;
-	return s;
-}
-
-/* Read a scene file: "key = value" lines, '#' comments; each pair to
- * fn(arg, key, value), which returns 0 or a message in err. */
-static int
-scene_file(const char *path, int (*fn)(void *, const char *, const char *, char *,
-    size_t), void *arg)
-{
-	FILE *fp = fopen(path, "r");
-	char *line = NULL, err[256], *eq, *h, *l;
-	size_t cap = 0;
-	ssize_t len;
-	long ln = 0;
-	int rc = 0;
-
-	if (!fp)
-		return gh_fail("%s: cannot open: %s", path, strerror(errno));
-	for (;;) {                 /* lines of any length */
-		errno = 0;
-		if ((len = getline(&line, &cap, fp)) == -1) {
-			if (errno == ENOMEM)
-				rc = gh_fail("%s:%ld: out of memory for the line", path, ln + 1);
-			break;
-		}
-		ln++;
-		if (strlen(line) != (size_t)len) {
-			rc = gh_fail("%s:%ld: a NUL byte in the line", path, ln);
-			break;
-		}
-		if ((h = strchr(line, '#')))
-			*h = 0;
-		if (!*(l = trim(line)))
-			continue;
-		if (!(eq = strchr(l, '='))) {
-			rc = gh_fail("%s:%ld: expected 'key = value'", path, ln);
-			break;
-		}
-		*eq = 0;
-		if (!fn(arg, trim(l), trim(eq + 1), err, sizeof err)) {
-			rc = gh_fail("%s:%ld: %s", path, ln, err);
-			break;
-		}
-	}
-	if (!rc && ferror(fp))
-		rc = gh_fail("%s: read error", path);
-	free(line);
-	fclose(fp);
-	return rc;
-}
-
-static int
-set_one(void *s, const char *key, const char *val, char *err, size_t n)
-{
-	return scene_set(s, key, val, err, n);
-}
-
-int
-scene_load(gh_scene *s, const char *path)
-{
-	return scene_file(path, set_one, s);
-}
-
-/* ---- a tool's scene options ------------------------------------------- */
-static void
-args_add(gh_scene_args *a, const char *key, const char *val)
-{
-	a->key = ereallocarray(a->key, a->n + 1, sizeof *a->key);
-	a->val = ereallocarray(a->val, a->n + 1, sizeof *a->val);
-	a->key[a->n] = estrdup(key);
-	a->val[a->n] = estrdup(val);
-	a->n++;
-}
-
-int
-scene_args_set(gh_scene_args *a, const char *kv)
-{
-	const char *eq = strchr(kv, '=');
-	char key[128], err[256];
-	gh_scene scratch;
-
-	if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof key)
-		return gh_fail("--set: expected key=value, got '%s'", kv);
-	memcpy(key, kv, eq - kv);
-	key[eq - kv] = 0;
-	scene_default(&scratch);
-	if (!scene_set(&scratch, key, eq + 1, err, sizeof err))
-		return gh_fail("--set: %s", err);
-	args_add(a, key, eq + 1);
-	return 0;
-}
-
-static int
-args_one(void *arg, const char *key, const char *val, char *err, size_t n)
-{
-	gh_scene scratch;
-
-	scene_default(&scratch);
-	if (!scene_set(&scratch, key, val, err, n))
-		return 0;
-	args_add(arg, key, val);
-	return 1;
-}
-
-int
-scene_args_load(gh_scene_args *a, const char *path)
-{
-	return scene_file(path, args_one, a);
-}
-
-void
-scene_args_free(gh_scene_args *a)
-{
-	int k;
-
-	for (k = 0; k < a->n; k++) {
-		free(a->key[k]);
-		free(a->val[k]);
-	}
-	free(a->key);
-	free(a->val);
-	memset(a, 0, sizeof *a);
 }

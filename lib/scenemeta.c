@@ -11,124 +11,42 @@
 
 #include "scene.h"
 
-/* ---- the scene in the stream ------------------------------------------
- * "scene" holds the keys of gh-scene(5) as key=value words.  The first
- * eleven always (gas.k the conductivity in use: the gas table's value at
- * the temperature reads back as "from the table"); gas.accommodation,
- * effects and effects.tol only when they differ from the defaults. */
-static const char *const base_keys[] = { "solid.k", "gas", "gas.k",
-	"gas.pressure", "temperature", "emissivity", "chi", "cutoff",
-	"contact.radius", "young.sim", "young.real" };
-
-/* the value of one key, as written in the stream; kf the conductivity in
- * use (gas.k), or < 0 for the scene's own */
-static void
-scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
-{
-	if (!strcmp(key, "solid.k")) snprintf(v, n, "%.17g", s->ks);
-	else if (!strcmp(key, "gas")) snprintf(v, n, "%s", s->gas);
-	else if (!strcmp(key, "gas.k")) {
-		if (kf >= 0 || s->kf >= 0) snprintf(v, n, "%.17g", kf >= 0 ? kf : s->kf);
-		else snprintf(v, n, "(gas table)");
-	}
-	else if (!strcmp(key, "gas.pressure")) snprintf(v, n, "%.17g", s->pressure);
-	else if (!strcmp(key, "temperature")) snprintf(v, n, "%.17g", s->temperature);
-	else if (!strcmp(key, "emissivity")) snprintf(v, n, "%.17g", s->emissivity);
-	else if (!strcmp(key, "chi")) snprintf(v, n, "%.17g", s->chi);
-	else if (!strcmp(key, "cutoff")) snprintf(v, n, "%.17g", s->cutoff);
-	else if (!strcmp(key, "contact.radius"))
-		snprintf(v, n, "%s", s->rc_model == RC_HERTZ ? "hertz" : "geometric");
-	else if (!strcmp(key, "young.sim")) snprintf(v, n, "%.17g", s->young_sim);
-	else if (!strcmp(key, "young.real")) snprintf(v, n, "%.17g", s->young_real);
-	else if (!strcmp(key, "gas.accommodation")) {
-		if (s->accommodation > 0) snprintf(v, n, "%.17g", s->accommodation);
-		else snprintf(v, n, "(gas table)");
-	}
-	else if (!strcmp(key, "effects.tol")) snprintf(v, n, "%.17g", s->tol);
-	else if (!strcmp(key, "network")) snprintf(v, n, "%s", network_name(s->network));
-	else if (!strcmp(key, "particle.model"))
-		snprintf(v, n, "%s", s->particle_model == PARTICLE_NONE ? "none" : "batchelor");
-	else if (!strcmp(key, "particle.chi")) {
-		if (s->particle_chi > 0) snprintf(v, n, "%.17g", s->particle_chi);
-		else snprintf(v, n, "(chi)");
-	}
-	else if (!strcmp(key, "solid.rho")) snprintf(v, n, "%.17g", s->rho);
-	else if (!strcmp(key, "solid.cp")) snprintf(v, n, "%.17g", s->cp);
-	else if (!strncmp(key, "solid.", 6) && strchr(key + 6, '.')) {
-		/* solid.k.TYPE and the like: "(solid.k)" when not given */
-		const char *t = strchr(key + 6, '.');
-		gh_material *m = NULL;
-		gh_scene c = *s;
-		long type;
-		double x = 0;
-		if (parse_long(t + 1, &type) && type >= INT32_MIN && type <= INT32_MAX)
-			m = scene_material(c.mat, &c.nmat, (int32_t)type, 0);
-		if (m)
-			x = key[6] == 'k' ? m->k : key[6] == 'r' ? m->rho : m->cp;
-		if (x > 0) snprintf(v, n, "%.17g", x);
-		else snprintf(v, n, "(%.*s)", (int)(t - key), key);
-	}
-	else if (!strcmp(key, "effects")) {
-		size_t k, m = 0;
-		v[0] = 0;
-		for (k = 0; k < 3; k++)
-			if ((s->force_on | s->force_off) & (1 << k)) {
-				snprintf(v + m, n - m, "%s%c%s", m ? "," : "",
-				    s->force_off & (1 << k) ? '-' : '+', scene_effect_names[k]);
-				m = strlen(v);
-			}
-		if (!m)
-			snprintf(v, n, "auto");
-	} else snprintf(v, n, "?");
-}
-
+/* "scene" holds the keys of gh-scene(5) as key=value words, in the order
+ * of the table (scene.c): those marked REC_ALWAYS always (gas.k the
+ * conductivity in use: the gas table's value at the temperature reads back
+ * as "from the table"), those marked REC_CHANGED when they differ from the
+ * defaults, then the per-type keys of each type that gives them. */
 void
 gh_meta_set_scene(gh_frame *f, const gh_scene *s, const gh_physics *p)
 {
-	char buf[2048 + GH_MAX_TYPES * 3 * 48], v[256];
+	char buf[2048 + GH_MAX_TYPES * 3 * 48], v[256], dv[256];
+	double kf = p->network == NETWORK_LIGGGHTS ? p->kf_gas : p->kf;
 	size_t k, m = 0;
+	int t;
 	gh_scene d;
 
 	scene_default(&d);
-	for (k = 0; k < sizeof base_keys / sizeof *base_keys; k++) {
-		scene_value(s, p->network == NETWORK_LIGGGHTS ? p->kf_gas : p->kf,
-		    base_keys[k], v, sizeof v);
-		m += snprintf(buf + m, sizeof buf - m, "%s%s=%s", k ? " " : "",
-		    base_keys[k], v);
+	for (k = 0; k < scene_nkeys; k++) {
+		const gh_scene_key *r = &scene_keys[k];
+		if (r->kind == SK_TYPED || r->record == REC_NEVER)
+			continue;
+		scene_value(s, r->record == REC_ALWAYS ? kf : -1, r->name, v, sizeof v);
+		if (r->record == REC_CHANGED) {
+			scene_value(&d, -1, r->name, dv, sizeof dv);
+			if (!strcmp(v, dv))
+				continue;
+		}
+		m += snprintf(buf + m, sizeof buf - m, "%s%s=%s", m ? " " : "",
+		    r->name, v);
 	}
-	if (s->accommodation > 0) {
-		scene_value(s, -1, "gas.accommodation", v, sizeof v);
-		m += snprintf(buf + m, sizeof buf - m, " gas.accommodation=%s", v);
-	}
-	if (s->force_on || s->force_off) {
-		scene_value(s, -1, "effects", v, sizeof v);
-		m += snprintf(buf + m, sizeof buf - m, " effects=%s", v);
-	}
-	if (s->tol != d.tol) {
-		scene_value(s, -1, "effects.tol", v, sizeof v);
-		m += snprintf(buf + m, sizeof buf - m, " effects.tol=%s", v);
-	}
-	/* the keys of several materials and of the transient, only when
-	 * given: a scene without them is recorded as it always was */
-	if (s->network != NETWORK_PAPER)
-		m += snprintf(buf + m, sizeof buf - m, " network=%s", network_name(s->network));
-	if (s->particle_model != PARTICLE_BATCHELOR)
-		m += snprintf(buf + m, sizeof buf - m, " particle.model=none");
-	if (s->particle_chi > 0)
-		m += snprintf(buf + m, sizeof buf - m, " particle.chi=%.17g", s->particle_chi);
-	if (s->rho != d.rho)
-		m += snprintf(buf + m, sizeof buf - m, " solid.rho=%.17g", s->rho);
-	if (s->cp != d.cp)
-		m += snprintf(buf + m, sizeof buf - m, " solid.cp=%.17g", s->cp);
-	for (k = 0; k < (size_t)s->nmat; k++) {
-		const gh_material *t = &s->mat[k];
-		if (t->k > 0)
-			m += snprintf(buf + m, sizeof buf - m, " solid.k.%ld=%.17g", (long)t->type, t->k);
-		if (t->rho > 0)
-			m += snprintf(buf + m, sizeof buf - m, " solid.rho.%ld=%.17g", (long)t->type, t->rho);
-		if (t->cp > 0)
-			m += snprintf(buf + m, sizeof buf - m, " solid.cp.%ld=%.17g", (long)t->type, t->cp);
-	}
+	for (t = 0; t < s->nmat; t++)
+		for (k = 0; k < scene_nkeys; k++) {
+			const gh_scene_key *r = &scene_keys[k];
+			double x = *(const double *)((const char *)&s->mat[t] + r->off);
+			if (r->kind == SK_TYPED && r->record != REC_NEVER && x > 0)
+				m += snprintf(buf + m, sizeof buf - m, " %s.%ld=%.17g",
+				    r->name, (long)s->mat[t].type, x);
+		}
 	gh_meta_set(f, "scene", buf);
 }
 
@@ -148,6 +66,7 @@ gh_meta_scene(const gh_frame *f, gh_scene *s)
 	const char *m = gh_meta_get(f, "scene");
 	char *copy, *tok, *save = NULL, *eq, err[256];
 	const struct gas *g;
+	const gh_scene_key *r;
 	double kf = -1, table;
 	int have_kf = 0;
 
@@ -169,9 +88,9 @@ gh_meta_scene(const gh_frame *f, gh_scene *s)
 			have_kf = 1;
 			continue;
 		}
-		if ((!strcmp(tok, "young.sim") || !strcmp(tok, "young.real")) &&
-		    !strcmp(eq, "0"))
-			continue;                          /* 0: not given */
+		if ((r = scene_key(tok, NULL)) && r->kind != SK_TYPED && r->unset &&
+		    !strcmp(eq, r->unset))
+			continue;                          /* not given */
 		if (!scene_set(s, tok, eq, err, sizeof err)) {
 			free(copy);
 			return gh_fail("'scene' metadata: %s", err);

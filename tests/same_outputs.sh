@@ -134,6 +134,28 @@ cases() {
 	printf 'transient -z\t%s | gh-transient %s -z --times 0.5,1 | gh-cat -m\n' "$hr" "$tr"
 	printf 'transient pairs\tgh-read --first %s | gh-neighbors | gh-resist --set solid.k.2=6 | gh-transient --set solid.rho.1=2500 --set solid.cp.1=800 --set solid.rho.2=5000 --set solid.cp.2=400 --t0 293 --hold "x<0.0005:393" --times 0:0.0005:0.001 | gh-cat\n' "$pairs"
 
+	# every scene key: its record in the stream, its refusals, scene files
+	small=$top/tests/fuzz/dump/three.dump
+	for s in "--set gas.accommodation=0.5 --set effects=-gas,+radiation --set effects.tol=0.02" \
+	    "--set network=liggghts --set particle.model=none --set particle.chi=2" \
+	    "--set solid.rho=3000 --set solid.cp=700 --set solid.k.2=5 --set solid.rho.1=2000 --set solid.cp.3=100" \
+	    "--set young.sim=1e7 --set young.real=1e9 --set contact.radius=hertz" \
+	    "--set gas=custom --set gas.k=5" "--set gas=argon --set temperature=900 --set emissivity=0.3" \
+	    "--set effects=auto --set chi=1 --set cutoff=0" "--set effects=+gas,-rarefaction" \
+	    "--set chi=0" "--set chi=1.5" "--set emissivity=2" "--set gas.accommodation=2" \
+	    "--set gas.accommodation=0" "--set solid.k.x=3" "--set solid.k.=1" "--set solid.k.99999999999=1" \
+	    "--set network=foo" "--set particle.model=x" "--set contact.radius=y" \
+	    "--set solid.rho=0" "--set solid.k.2=-1" "--set nosuch=1" "--set gas=xenon" \
+	    "--set effects=+foo" "--set particle.chi=200" "--set cutoff=-1" "--set solid.k=abc" \
+	    "--set temperature=0" "--set gas.pressure=-1" "--set young.sim=0"; do
+		printf 'scene %s\tgh-read %s | gh-neighbors %s | gh-resist --set temperature=500 | gh-cat -m\n' "$s" "$small" "$s"
+		printf 'scene changed %s\tgh-read %s | gh-neighbors --set gas=helium | gh-resist -v %s | gh-cat -m\n' "$s" "$small" "$s"
+	done
+	printf 'scene file\tprintf "gas = helium # a comment\\n\\nsolid.k=7\\nsolid.k.2 = 9\\n" > a.scene; gh-read %s | gh-neighbors -s a.scene | gh-resist -s a.scene --set solid.k=8 | gh-cat -m\n' "$small"
+	printf 'scene file bad\tprintf "gas helium\\n" > a.scene; gh-read %s | gh-neighbors -s a.scene\n' "$small"
+	printf 'scene file bad value\tprintf "solid.k = 1\\nchi = 7\\n" > a.scene; gh-read %s | gh-resist -s a.scene\n' "$small"
+	printf 'scene file missing\tgh-read %s | gh-resist -s nosuch.scene\n' "$small"
+
 	# usage and refusals
 	for t in $tools; do
 		printf 'usage %s -h\t%s -h\n' "$t" "$t"
