@@ -446,6 +446,10 @@ typedef struct {
 	double mem_limit;       /* bytes the factor may take; 0: physical memory */
 	int guess;              /* CG: start from the x passed in, not from 0 */
 	const int32_t *perm;    /* CHOLMOD: an ordering to use, or NULL */
+	/* CG: called after every iteration with the iterations so far and
+	 * ||r||/||b|| (a tool's progress report), or NULL */
+	void (*progress)(void *ctx, long iterations, double residual);
+	void *progress_ctx;
 	long iterations;        /* out */
 	double residual;        /* out: ||b - Ax|| / ||b|| */
 } gh_solve_opts;

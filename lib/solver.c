@@ -308,6 +308,9 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		for (i = 0; i < n; i++)
 			p[i] = z[i] + rz1 / rz * p[i];
 		rz = rz1;
+		if (o->progress)
+			o->progress(o->progress_ctx, o->iterations + it + 1,
+			    norm2(r, n) / nb);
 	}
 	o->iterations += it;
 	/* stopped by maxit, not by the tolerance: say so */
