@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "-x | -y | -z | -a [--mode paired|all] [--boundary touch:SKIN|layer:DEPTH]\n"
-    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE] [FILE]";
+    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE] [--progress] [FILE]";
 
 enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
 static const gh_option options[] = {
@@ -16,6 +16,7 @@ static const gh_option options[] = {
 	{ "--boundary|--box", O_PLATES, "ARG" },
 	{ "--paths", O_PATHS, NULL },
 	{ "-o", O_OUT, "FILE" },
+	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
 
@@ -131,6 +132,8 @@ process(gh_frame *f, long frameno, void *arg)
 		    frame_index(f, frameno), timestep(f), 'x' + ax, res.R, res.nres, res.nin, res.nout,
 		    res.nunreached, res.mean_hops, res.seconds,
 		    c->mode == R_ALL ? "all" : "paired", frame_source(f));
+		progress("frame %ld, axis %c: R = %.6g K/W, %zu resistors", frameno,
+		    'x' + ax, res.R, res.nres);
 	}
 	free(role);
 	for (ax = 0; ax < 3; ax++) {

@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "[--cutoff C] [--contacts-only] [--periodic AXES|none] [-s scene] "
-    "[--set key=value] ... [FILE]";
+    "[--set key=value] ... [--progress] [FILE]";
 
 enum { O_CUTOFF = 1, O_CONTACTS, O_PERIODIC, O_SCENE };
 static const gh_option options[] = {
@@ -15,6 +15,7 @@ static const gh_option options[] = {
 	{ "--contacts-only", O_CONTACTS, NULL },
 	{ "--periodic", O_PERIODIC, "AXES" },
 	{ "-s|--set", O_SCENE, "SCENE" },
+	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
 
@@ -89,6 +90,8 @@ process(gh_frame *f, long frameno, void *arg)
 	if (had || c->scene.n)
 		gh_meta_set_scene(f, &s, &phys);
 	gh_history_add(f, "cutoff=%g%s", cut, c->contacts_only ? " contacts-only" : "");
+	progress("frame %ld: %zu particles, %zu contacts, %zu near-contacts",
+	    frameno, N.np, nb.contacts, nb.near);
 	gh_pairs_free(&E);
 	return 0;
 }

@@ -11,7 +11,7 @@
 static const char usage[] =
     "[-f auto|dump|vtk|csv|xyzr|tsv] [--radius R] [--periodic AXES]\n"
     "       [--first | --last] [--every N] [--from STEP] [--to STEP]\n"
-    "       [--shard K/N] [file ...]";
+    "       [--shard K/N] [--progress] [file ...]";
 
 enum { O_FORMAT = 1, O_RADIUS, O_FIRST, O_LAST, O_EVERY, O_FROM, O_TO,
     O_PERIODIC, O_SHARD };
@@ -25,6 +25,7 @@ static const gh_option options[] = {
 	{ "--from", O_FROM, "STEP" },
 	{ "--to", O_TO, "STEP" },
 	{ "--shard", O_SHARD, "K/N" },
+	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
 
@@ -124,6 +125,9 @@ frame_out(gh_frame *f, const char *path, int history)
 	const char *ts = gh_meta_get(f, "timestep");
 	double step = ts ? atof(ts) : 0;
 	long index = nread++;
+
+	progress("%ld frame%s read, %ld written (%s)", nread, nread == 1 ? "" : "s",
+	    nout, path);
 
 	if (step < tfrom || step > tto || index % every || nselected++ % shard_n != shard_k) {
 		gh_frame_free(f);
@@ -276,6 +280,8 @@ main(int argc, char **argv)
 	if (!nout)
 		weprintf("--shard %ld/%ld: no frame (%ld frame%s selected)", shard_k,
 		    shard_n, nselected, nselected == 1 ? "" : "s");
+	progress_done("%ld frame%s read, %ld written", nread, nread == 1 ? "" : "s",
+	    nout + have_held);
 	free(files);
 	close_stdout();
 	return 0;

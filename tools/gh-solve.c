@@ -10,7 +10,7 @@ static const char usage[] =
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
     "       [--solver auto|cholmod|cg] [--tol T] [--maxit N]\n"
     "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--warm] [--temps]\n"
-    "       [-H] [-o FILE]\n"
+    "       [-H] [-o FILE] [--progress]\n"
     "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE] [FILE]";
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
@@ -34,6 +34,7 @@ static const gh_option options[] = {
 	{ "--walls", O_WALLS, NULL },
 	{ "-o", O_OUT, "FILE" },
 	{ "--warm", O_WARM, NULL },
+	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
 
@@ -316,8 +317,13 @@ process(gh_frame *f, long frameno, void *arg)
 	signed char *role;
 	int32_t *perm = NULL;
 	gh_tensor_result tr;
-	char b1[4], b2[4];
+	char b1[4], b2[4], what[64];
 
+	if (progress_enabled()) {       /* CG's iterations and residual */
+		co.solve.progress = progress_cg;
+		co.solve.progress_ctx = what;
+		snprintf(what, sizeof what, "frame %ld", frameno);
+	}
 	pmask = frame_mask(c, f, frameno);
 	view(f, frameno, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N);
 	spd_choose(&co.solve, N.np, c->tol_given);
@@ -403,6 +409,7 @@ process(gh_frame *f, long frameno, void *arg)
 		}
 		co.guess = guess;
 		co.theta = theta;
+		snprintf(what, sizeof what, "frame %ld, axis %c", frameno, 'x' + ax);
 		if (gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		warn_status(frameno, ax, &res, &co.solve);

@@ -14,7 +14,7 @@
 static const char usage[] =
     "--times LIST [--t0 T] --hold 'AXIS<VALUE:T'|'AXIS>VALUE:T' ...\n"
     "       [--scheme bdf2|cn|be] [--dt STEP | --tol TOL] [--solver auto|cholmod|cg]\n"
-    "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-H] [-o FILE]\n"
+    "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-H] [-o FILE] [--progress]\n"
     "       --times LIST -x|-y|-z [--boundary touch:SKIN|layer:DEPTH] [--box ...]\n"
     "       [--tin T] [--tout T | --gradient G] [--t0 T] [...] [FILE]";
 
@@ -37,6 +37,7 @@ static const gh_option options[] = {
 	{ "--gradient", O_GRADIENT, "G" },
 	{ "-v", O_VERBOSE, NULL },
 	{ "-o", O_OUT, "FILE" },
+	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
 
@@ -175,7 +176,8 @@ emit(size_t k, double t, const double *T, void *arg)
 	    scf > 0 ? sTf / scf : 0,
 	    heat, q, c->st->steps, c->st->rejected, c->st->factorisations,
 	    now_seconds() - c->start, frame_source(c->f));
-	(void)k;
+	progress("frame %ld: t = %g s (%zu of %zu output times), %ld steps, mean T "
+	    "%.6g K", c->frameno, t, k + 1, c->nt, c->st->steps, sc > 0 ? sT / sc : 0);
 	return 0;
 }
 

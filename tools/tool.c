@@ -11,6 +11,7 @@
 
 /* ---- options ------------------------------------------------------------ */
 enum { OPT_HELP = 1000, OPT_VERSION, OPT_NOHEADER };
+static double progress_t0, progress_last;   /* the tool's start, last line */
 static const gh_option common[] = {   /* every tool's; a new one is a line */
 	{ "-h|--help", OPT_HELP, NULL },
 	{ "-V|--version", OPT_VERSION, NULL },
@@ -42,6 +43,7 @@ opt_init(gh_args *a, int argc, char **argv, const gh_option *table, const char *
 	a->i = 1;
 	a->table = table;
 	a->usage = usage;
+	progress_t0 = now_seconds();
 }
 
 /* the entry whose names (one, or several joined by '|') include s[0..n) */
@@ -71,6 +73,7 @@ find(const gh_args *a, const char *s, size_t n)
 }
 
 int opt_noheader;
+int opt_progress;
 
 /* -h and -V print and exit: 0 only when the text got out */
 static _Noreturn void
@@ -93,6 +96,9 @@ common_option(gh_args *a, int id)
 		print_exit();
 	case OPT_NOHEADER:      /* a flag of every tool that prints TSV */
 		opt_noheader = 1;
+		return opt_next(a);
+	case OPT_PROGRESS:      /* in the tables of the tools that report it */
+		opt_progress = 1;
 		return opt_next(a);
 	}
 	return id;
@@ -283,21 +289,101 @@ report_close(FILE *fp, const char *path)
 		eprintf("%s: write error:", path);
 }
 
+/* ---- progress ------------------------------------------------------------- */
+/* Lines, never \r: the stages of a pipeline share the terminal.  Nothing in
+ * the first second (a short run stays quiet on a terminal), then at most
+ * one line a second a tool; the last line when --progress was given or a
+ * line was shown. */
+#define PROGRESS_EVERY 1.0
+static int progress_on = -1, progress_shown;
+
+int
+progress_enabled(void)
+{
+	if (progress_on < 0)
+		progress_on = opt_progress || isatty(2);
+	return progress_on;
+}
+
+static void
+progress_line(const char *fmt, va_list ap)
+{
+	fprintf(stderr, "%s: ", argv0);
+	vfprintf(stderr, fmt, ap);
+	fprintf(stderr, " (%.1f s)\n", now_seconds() - progress_t0);
+	progress_shown = 1;
+}
+
+void
+progress(const char *fmt, ...)
+{
+	va_list ap;
+	double t;
+
+	if (!progress_enabled())
+		return;
+	t = now_seconds();
+	if (t - progress_t0 < PROGRESS_EVERY || t - progress_last < PROGRESS_EVERY)
+		return;
+	progress_last = t;
+	va_start(ap, fmt);
+	progress_line(fmt, ap);
+	va_end(ap);
+}
+
+void
+progress_done(const char *fmt, ...)
+{
+	va_list ap;
+
+	if (!progress_enabled() || !(opt_progress || progress_shown))
+		return;
+	va_start(ap, fmt);
+	progress_line(fmt, ap);
+	va_end(ap);
+}
+
+void
+progress_cg(void *what, long iterations, double residual)
+{
+	progress("%s: CG iteration %ld, residual %.3g", (const char *)what,
+	    iterations, residual);
+}
+
 /* ---- frames --------------------------------------------------------------- */
+typedef struct {
+	gh_process *process;
+	void *ctx;
+	long frames;
+} counted;
+
+static int
+count_frame(gh_frame *f, long frameno, void *arg)
+{
+	counted *c = arg;
+	int rc = c->process(f, frameno, c->ctx);
+
+	c->frames++;
+	progress("%ld frame%s done", c->frames, c->frames == 1 ? "" : "s");
+	return rc;
+}
+
 void
 filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 {
+	counted c = { process, ctx, 0 };
 	FILE *in = stdin;
 	int rc;
 
 	if (input && strcmp(input, "-") && !(in = fopen(input, "rb")))
 		eprintf("%s: cannot open:", input);
-	rc = gh_filter_from(in, in == stdin ? "<stdin>" : input, process, ctx,
+	rc = gh_filter_from(in, in == stdin ? "<stdin>" : input, count_frame, &c,
 	    pass_on, report);
 	if (in != stdin)
 		fclose(in);
 	if (rc)
 		eprintf("%s", gh_error());
+	progress_done("%ld frame%s done", c.frames, c.frames == 1 ? "" : "s");
 }
 
 void

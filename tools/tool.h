@@ -25,7 +25,11 @@ typedef struct {
 	int no_more;            /* after "--" */
 } gh_args;
 
-enum { OPT_END = 0, OPT_OPERAND = -1 };
+enum { OPT_END = 0, OPT_OPERAND = -1, OPT_PROGRESS = 999 };
+/* --progress, for the tables of the tools that report progress; handled
+ * inside opt_next (sets opt_progress) */
+#define OPT_PROGRESS_ENTRY { "--progress", OPT_PROGRESS, NULL }
+extern int opt_progress;
 /* -H (--no-header), a common option: a tool that prints TSV prints its
  * header line only when this is 0, so that outputs join with cat */
 extern int opt_noheader;
@@ -53,7 +57,16 @@ void refuse_tty_stdout(void);        /* binary to a terminal: refuse */
 FILE *report_open(const char *path, int stream_on_stdout); /* -o FILE */
 void report_close(FILE *, const char *path);
 
+/* ---- progress on stderr: with --progress, or when stderr is a terminal;
+ * nothing in a tool's first second, then a line a second at most ---------- */
+int progress_enabled(void);
+void progress(const char *fmt, ...);       /* a line, if one is due */
+void progress_done(const char *fmt, ...);  /* the last line */
+/* gh_solve_opts.progress: what (a string) names the solve */
+void progress_cg(void *what, long iterations, double residual);
+
 /* ---- frames: lib's statuses made exits ----------------------------------- */
+/* gh_filter or exit; counts the frames for progress() */
 void filter(gh_process *, void *ctx, int pass_on, FILE *report);
 void view(gh_frame *, long frameno, int need, gh_net *);
 gh_table *need_table(gh_frame *, long frameno, const char *name);
