@@ -117,6 +117,7 @@ process(gh_frame *f, long frameno, void *arg)
 		plates_roles(&c->plates, ax, N.np, N.xyz, N.r, box, role, &nin, &nout);
 		if (gh_plates_check(&c->plates, ax, &N, box, role, nin, nout))
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
+		check_plates(&N, ax, box, nin, nout, frameno, 0);
 		gh_directed_axis(&N, ax, role, nin, nout, period, c->mode, &res, &P[ax]);
 		if (!res.nres)
 			weprintf("frame %ld: axis %c: no directed path from inlet to outlet: "

@@ -37,6 +37,8 @@ process(gh_frame *f, long frameno, void *arg)
 	frame_physics(f, frameno, &c->scene, &s, &p);
 	if (!(type = particle_types(need_table(f, frameno, GH_PARTICLES))))
 		eprintf("frame %ld: %s", frameno, gh_error());
+	check_types(&p, type, N.np, gh_col_get(need_table(f, frameno, GH_PARTICLES),
+	    "type") != NULL, frameno, "k");
 	et = need_table(f, frameno, GH_EDGES);
 	rce = add_col(et, "rc_eff", GH_F64);
 	rpi = add_col(et, "R_pi", GH_F64);

@@ -10,12 +10,12 @@ static const char usage[] =
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
     "       [--solver auto|cholmod|cg] [--tol T] [--maxit N]\n"
     "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--warm] [--temps]\n"
-    "       [-H] [-o FILE] [--progress]\n"
+    "       [--area A] [-H] [-o FILE] [--progress]\n"
     "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE] [FILE]";
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
-	O_WALLS, O_OUT, O_WARM };
+	O_WALLS, O_OUT, O_WARM, O_AREA };
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--boundary|--box", O_PLATES, "ARG" },
@@ -34,6 +34,7 @@ static const gh_option options[] = {
 	{ "--walls", O_WALLS, NULL },
 	{ "-o", O_OUT, "FILE" },
 	{ "--warm", O_WARM, NULL },
+	{ "--area", O_AREA, "A" },
 	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
@@ -49,6 +50,7 @@ typedef struct {
 	FILE *out;
 	int header_done;
 	int warm;               /* --warm */
+	double area;            /* --area: the cross-section (m2), else 0 */
 	idtheta *prev[3];       /* the previous frame's theta, sorted by id */
 	size_t nprev[3];
 	double *pid;            /* the previous frame's ids, edges, ordering */
@@ -413,6 +415,12 @@ process(gh_frame *f, long frameno, void *arg)
 		if (gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		warn_status(frameno, ax, &res, &co.solve);
+		check_plates(&N, ax, box, res.nin, res.nout, frameno, !c->area);
+		if (c->area) {  /* the container's cross-section, not the box's */
+			res.k *= res.area / c->area;
+			res.kbulk *= res.area / c->area;
+			res.area = c->area;
+		}
 		if (theta)
 			warm_keep(c, ax, id, theta, N.np);
 		free(guess);
@@ -491,6 +499,10 @@ main(int argc, char **argv)
 				usage_error("--mem-limit: a positive number of bytes, not '%s'", a.arg);
 			break;
 		case O_WARM: c.warm = 1; break;
+		case O_AREA:
+			if (!((c.area = opt_double(&a)) > 0) || !isfinite(c.area))
+				usage_error("--area: a cross-section in m2 > 0, not '%s'", a.arg);
+			break;
 		case O_TEMPS: c.temps = 1; break;
 		case O_TENSOR: c.tensor = 1; break;
 		case O_PERIODIC:
@@ -506,6 +518,9 @@ main(int argc, char **argv)
 		usage_error("give an axis (-x, -y, -z or -a) or --tensor");
 	if (c.tensor && (any || c.temps))
 		usage_error("--tensor goes without axes and --temps");
+	if (c.area && (c.tensor || c.axes[0] + c.axes[1] + c.axes[2] != 1))
+		usage_error("--area goes with one axis (-x, -y or -z): each axis has its "
+		    "own cross-section");
 	if (!(c.co.solve.tol > 0 && c.co.solve.tol < 1))
 		usage_error("--tol: a relative residual in (0, 1)");
 	if (c.co.have_tout ? !(c.co.tout < c.co.tin) : !(c.co.gradient > 0))

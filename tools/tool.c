@@ -476,6 +476,126 @@ frame_physics(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s,
 		eprintf("frame %ld: %s", frameno, gh_error());
 }
 
+void
+check_types(const gh_physics *p, const int32_t *type, size_t np, int has_type,
+    long frameno, const char *keys)
+{
+	static int warned;
+	char present[256] = "", *w = present;
+	int32_t seen[16];
+	size_t i;
+	int k, m, nseen = 0, more = 0;
+
+	if (warned || !p->nmat)
+		return;
+	for (i = 0; i < np && nseen < 16; i++) {
+		for (m = 0; m < nseen && seen[m] != type[i]; m++)
+			;
+		if (m == nseen)
+			seen[nseen++] = type[i];
+	}
+	more = i < np;          /* more than 16 types: not all listed */
+	for (k = 0; k < p->nmat; k++) {
+		const gh_material *t = &p->mat[k];
+		const char *key = t->k > 0 && strchr(keys, 'k') ? "solid.k" :
+		    t->rho > 0 && strchr(keys, 'r') ? "solid.rho" :
+		    t->cp > 0 && strchr(keys, 'c') ? "solid.cp" : NULL;
+		int hit = 0;
+		if (!key)
+			continue;
+		for (i = 0; i < np && !hit; i++)
+			hit = type[i] == t->type;
+		if (hit)
+			continue;
+		for (m = 0; m < nseen; m++)
+			w += snprintf(w, sizeof present - (size_t)(w - present) - 8, "%s%ld",
+			    m ? " " : "", (long)seen[m]);
+		if (more)
+			strcat(w, " ...");
+		if (!has_type)
+			weprintf("frame %ld: warning: scene key %s.%ld matches no particle: "
+			    "the particles have no type column (all type 1): use %s for "
+			    "all, or read a dump with a type column", frameno, key,
+			    (long)t->type, key);
+		else
+			weprintf("frame %ld: warning: scene key %s.%ld matches no particle "
+			    "type (types present: %s): use %s.TYPE with one of them",
+			    frameno, key, (long)t->type, np ? present : "none, no particles",
+			    key);
+		warned = 1;
+		return;
+	}
+}
+
+/* the fraction of the box's cross-section normal to ax that the particles'
+ * projected squares (side 2r: a lattice's columns tile the section) cover,
+ * on a raster of about r/4 (at most 4M cells) */
+double
+cross_section_cover(const gh_net *N, int ax, const double box[6])
+{
+	int a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+	double l1 = box[2 * a1 + 1] - box[2 * a1], l2 = box[2 * a2 + 1] - box[2 * a2];
+	double rm = 0, cell;
+	size_t i, n1, n2, hit = 0;
+	unsigned char *on;
+
+	if (!N->np || !(l1 > 0) || !(l2 > 0))
+		return 1;
+	for (i = 0; i < N->np; i++)
+		rm += N->r[i];
+	rm /= N->np;
+	cell = rm / 4;
+	if (l1 / cell * (l2 / cell) > 4e6)
+		cell = sqrt(l1 * l2 / 4e6);
+	n1 = (size_t)ceil(l1 / cell);
+	n2 = (size_t)ceil(l2 / cell);
+	on = ecalloc(n1 * n2, 1);
+	for (i = 0; i < N->np; i++) {
+		double c1 = N->xyz[a1][i] - box[2 * a1], c2 = N->xyz[a2][i] - box[2 * a2];
+		double r = N->r[i];
+		long j1, j2, lo1 = (long)floor((c1 - r) / cell), hi1 = (long)floor((c1 + r) / cell);
+		long lo2 = (long)floor((c2 - r) / cell), hi2 = (long)floor((c2 + r) / cell);
+		for (j1 = lo1 < 0 ? 0 : lo1; j1 <= hi1 && j1 < (long)n1; j1++)
+			for (j2 = lo2 < 0 ? 0 : lo2; j2 <= hi2 && j2 < (long)n2; j2++) {
+				double d1 = (j1 + 0.5) * cell - c1, d2 = (j2 + 0.5) * cell - c2;
+				if (fabs(d1) <= r && fabs(d2) <= r)
+					on[(size_t)j1 * n2 + (size_t)j2] = 1;
+			}
+	}
+	for (i = 0; i < n1 * n2; i++)
+		hit += on[i];
+	free(on);
+	return (double)hit / (double)(n1 * n2);
+}
+
+void
+check_plates(const gh_net *N, int ax, const double box[6], size_t nin,
+    size_t nout, long frameno, int check_cover)
+{
+	static int warned_plates, warned_cover;
+	double cover;
+
+	if (!warned_plates && nin && nout && (nin > 3 * nout || nout > 3 * nin)) {
+		weprintf("frame %ld: axis %c: warning: %zu inlet and %zu outlet particles, "
+		    "more than a factor 3 apart: a face of the sample is not flat (a heap, "
+		    "a container that is not a box?); give the plates with --box or "
+		    "--boundary layer:DEPTH (gh-solve(1), CONTAINERS)", frameno, 'x' + ax,
+		    nin, nout);
+		warned_plates = 1;
+	}
+	if (check_cover && !warned_cover &&
+	    (cover = cross_section_cover(N, ax, box)) < GH_COVER_MIN) {
+		int a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+		double A = (box[2 * a1 + 1] - box[2 * a1]) * (box[2 * a2 + 1] - box[2 * a2]);
+		weprintf("frame %ld: axis %c: warning: the particles cover %.0f %% of the "
+		    "cross-section k_eff is divided by (%.3g m2, the box's; their projection "
+		    "%.3g m2): a container that is not a box (a cylinder covers 79 %%)? "
+		    "give its cross-section with --area A (gh-solve(1), CONTAINERS)",
+		    frameno, 'x' + ax, 100 * cover, A, cover * A);
+		warned_cover = 1;
+	}
+}
+
 const char *
 timestep(const gh_frame *f)
 {
