@@ -12,7 +12,7 @@
 
 
 static const char usage[] =
-    "--times LIST [--t0 T] --hold 'AXIS<VALUE:T'|'AXIS>VALUE:T' ...\n"
+    "--times LIST [--t0 T|column:NAME] --hold 'AXIS<VALUE[:T]'|'AXIS>VALUE[:T]' ...\n"
     "       [--scheme bdf2|cn|be] [--dt STEP | --tol TOL] [--solver auto|cholmod|cg]\n"
     "       [--cg-tol T] [-s FILE] [--set KEY=VALUE] [-v] [-H] [-o FILE] [--progress]\n"
     "       --times LIST -x|-y|-z [--boundary touch:SKIN|layer:DEPTH] [--box ...]\n"
@@ -22,7 +22,7 @@ enum { O_TIMES = 1, O_T0, O_HOLD, O_SCHEME, O_DT, O_TOL, O_SOLVER, O_CGTOL,
 	O_SCENE, O_AXIS, O_PLATES, O_TIN, O_TOUT, O_GRADIENT, O_VERBOSE, O_OUT };
 static const gh_option options[] = {
 	{ "--times", O_TIMES, "LIST" },
-	{ "--t0", O_T0, "T" },
+	{ "--t0", O_T0, "T|column:NAME" },
 	{ "--hold", O_HOLD, "AXIS<VALUE:T" },
 	{ "--scheme", O_SCHEME, "bdf2|cn|be" },
 	{ "--dt", O_DT, "STEP" },
@@ -41,6 +41,7 @@ static const gh_option options[] = {
 	{ NULL, 0, NULL }
 };
 
+/* T NaN: held at its initial temperature (--hold without :T) */
 typedef struct { int axis; char op; double value, T; const char *text; } hold;
 
 typedef struct {
@@ -48,6 +49,7 @@ typedef struct {
 	size_t nt;
 	double t0;
 	int have_t0;
+	const char *t0col;      /* --t0 column:NAME: the initial field, else NULL */
 	hold *holds;
 	int nholds, axis, verbose, header_done;
 	gh_plates plates;
@@ -126,15 +128,49 @@ parse_hold(ctx *c, const char *s)
 	h.text = s;
 	h.axis = axis_parse(s[0]);
 	h.op = s[0] ? s[1] : 0;
-	if (h.axis < 0 || (h.op != '<' && h.op != '>') || !(colon = strchr(s, ':')))
-		usage_error("--hold '%s': expected AXIS<VALUE:T or AXIS>VALUE:T", s);
+	if (h.axis < 0 || (h.op != '<' && h.op != '>'))
+		usage_error("--hold '%s': expected AXIS<VALUE[:T] or AXIS>VALUE[:T]", s);
 	buf = estrdup(s + 2);
-	buf[colon - s - 2] = 0;
-	if (!parse_double(buf, &h.value) || !parse_double(colon + 1, &h.T))
-		usage_error("--hold '%s': expected AXIS<VALUE:T or AXIS>VALUE:T", s);
+	h.T = NAN;              /* no :T: held at the initial temperature */
+	if ((colon = strchr(s, ':')))
+		buf[colon - s - 2] = 0;
+	if (!parse_double(buf, &h.value) || (colon && !parse_double(colon + 1, &h.T)))
+		usage_error("--hold '%s': expected AXIS<VALUE[:T] or AXIS>VALUE[:T]", s);
 	free(buf);
 	c->holds = ereallocarray(c->holds, c->nholds + 1, sizeof *c->holds);
 	c->holds[c->nholds++] = h;
+}
+
+/* --t0 column:NAME: every particle's initial temperature from the column
+ * (any numeric type), checked as --t0 is; *mean its mean (what the span of
+ * the adaptive tolerance is measured from) */
+static void
+t0_column(const ctx *c, gh_table *pt, long frameno, double *T, double *mean)
+{
+	gh_col *col = gh_col_get(pt, c->t0col);
+	double s = 0;
+	size_t i;
+
+	if (!col) {
+		char names[512] = "";
+		int k;
+		for (k = 0; k < pt->ncols; k++)
+			if ((size_t)snprintf(names + strlen(names), sizeof names - strlen(names),
+			    "%s%s", k ? " " : "", pt->cols[k].name) >= sizeof names - strlen(names))
+				break;
+		eprintf("frame %ld: --t0 column:%s: the particles have no column '%s' "
+		    "(columns: %s)", frameno, c->t0col, c->t0col, names);
+	}
+	for (i = 0; i < pt->nrows; i++) {
+		T[i] = gh_col_value(col, i);
+		if (!(T[i] > 0 && T[i] <= 1e9))
+			eprintf("frame %ld: particle %zu: --t0 column:%s: temperature %g K is "
+			    "outside (0, 1e9] K (a temperature in K? LIGGGHTS' f_Temp is)",
+			    frameno, i, c->t0col, T[i]);
+		s += T[i];
+	}
+	if (pt->nrows)
+		*mean = s / pt->nrows;
 }
 
 /* the output frame of time k: the input frame, T and the metadata */
@@ -204,6 +240,13 @@ process(gh_frame *f, long frameno, void *arg)
 	frame_physics(f, frameno, &c->sargs, &sc, &ph);
 	pt = need_table(f, frameno, GH_PARTICLES);
 	type = gh_i32(pt, "type");
+	{
+		int32_t *ty = particle_types(pt);
+		if (!ty)
+			eprintf("frame %ld: %s", frameno, gh_error());
+		check_types(&ph, ty, np, gh_col_get(pt, "type") != NULL, frameno, "rc");
+		free(ty);
+	}
 	C = c->wC = ereallocarray(c->wC, np ? np : 1, sizeof *C);
 	for (i = 0; i < np; i++) {
 		int ty = type ? type[i] : 1;
@@ -218,10 +261,12 @@ process(gh_frame *f, long frameno, void *arg)
 	fixed = c->wfixed = ereallocarray(c->wfixed, np ? np : 1, 1);
 	memset(held, 0, np ? np : 1);
 	memset(fixed, 0, np ? np : 1);
-	if (c->nholds) {
+	if (c->nholds || c->axis < 0) {   /* holds, or (--t0 column:) none */
 		double t0 = c->have_t0 ? c->t0 : 293;
 		for (i = 0; i < np; i++)
 			T[i] = t0;
+		if (c->t0col)
+			t0_column(c, pt, frameno, T, &t0);
 		for (h = 0; h < c->nholds; h++) {
 			const hold *H = &c->holds[h];
 			size_t n = 0;
@@ -229,18 +274,19 @@ process(gh_frame *f, long frameno, void *arg)
 				double x = N.xyz[H->axis][i];
 				if (H->op == '<' ? x - N.r[i] < H->value : x + N.r[i] > H->value) {
 					held[i] = 1;
-					T[i] = H->T;
+					if (!isnan(H->T))
+						T[i] = H->T;
+					span = fmax(span, fabs(T[i] - t0));
 					n++;
 				}
 			}
 			if (!n)
 				eprintf("frame %ld: --hold %s selects no particle", frameno, H->text);
-			span = fmax(span, fabs(H->T - t0));
 		}
 	} else {
 		signed char *role;
 		size_t nin, nout;
-		double L, tout;
+		double L, tout, t0;
 		sample_box(&c->plates, np, N.xyz, N.r, box);
 		L = box[2 * c->axis + 1] - box[2 * c->axis];
 		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
@@ -253,14 +299,21 @@ process(gh_frame *f, long frameno, void *arg)
 		if (!nin || !nout)
 			eprintf("frame %ld: axis %c: no inlet or no outlet particle (%zu, %zu)",
 			    frameno, 'x' + c->axis, nin, nout);
+		for (i = 0; i < np; i++)
+			T[i] = c->have_t0 ? c->t0 : tout;
+		t0 = c->have_t0 ? c->t0 : tout;
+		if (c->t0col)
+			t0_column(c, pt, frameno, T, &t0);
 		for (i = 0; i < np; i++) {
 			held[i] = role[i] != 0;
-			T[i] = role[i] > 0 ? c->tin : role[i] < 0 ? tout :
-			    c->have_t0 ? c->t0 : tout;
+			if (held[i])
+				T[i] = role[i] > 0 ? c->tin : tout;
 		}
-		span = fmax(fabs(c->tin - (c->have_t0 ? c->t0 : tout)),
-		    fabs(tout - (c->have_t0 ? c->t0 : tout)));
+		span = fmax(fabs(c->tin - t0), fabs(tout - t0));
 	}
+	if (c->t0col)           /* the field's own spread counts too */
+		for (i = 0; i < np; i++)
+			span = fmax(span, fabs(T[i] - T[0]));
 	/* a particle with no edge is not integrated: it keeps its temperature */
 	for (i = 0; i < np; i++)
 		fixed[i] = 1;
@@ -333,7 +386,18 @@ main(int argc, char **argv)
 	while ((o = opt_next(&a)) != OPT_END)
 		switch (o) {
 		case O_TIMES: parse_times(&c, a.arg); break;
-		case O_T0: c.t0 = opt_double(&a); c.have_t0 = 1; break;
+		case O_T0:
+			if (!strncmp(a.arg, "column:", 7)) {
+				if (!a.arg[7])
+					usage_error("--t0 column:NAME: a column name after 'column:'");
+				c.t0col = a.arg + 7;
+				c.have_t0 = 0;          /* the last --t0 given */
+				break;
+			}
+			c.t0 = opt_double(&a);
+			c.have_t0 = 1;
+			c.t0col = NULL;
+			break;
 		case O_HOLD: parse_hold(&c, a.arg); break;
 		case O_SCHEME:
 			if (!strcmp(a.arg, "bdf2")) c.op.scheme = TR_BDF2;
@@ -380,8 +444,9 @@ main(int argc, char **argv)
 		}
 	if (!c.nt)
 		usage_error("--times LIST is required");
-	if (!c.nholds && c.axis < 0)
-		usage_error("hold some particles: --hold, or the plates of -x, -y or -z");
+	if (!c.nholds && c.axis < 0 && !c.t0col)
+		usage_error("hold some particles: --hold, or the plates of -x, -y or -z "
+		    "(or start from a field, --t0 column:NAME)");
 	if (c.nholds && c.axis >= 0)
 		usage_error("--hold and the plates (-x, -y, -z) exclude each other");
 	if (have_dt && c.have_tol)
@@ -398,7 +463,8 @@ main(int argc, char **argv)
 	if (c.have_tout)
 		check_kelvin("--tout", c.tout);
 	for (o = 0; o < c.nholds; o++)
-		check_kelvin(c.holds[o].text, c.holds[o].T);
+		if (!isnan(c.holds[o].T))
+			check_kelvin(c.holds[o].text, c.holds[o].T);
 	refuse_tty_stdout();
 	c.out = report_open(ofile, 1);
 	filter(process, &c, 0, c.out);
