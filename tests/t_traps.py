@@ -118,4 +118,43 @@ ok("--area -1: usage error", "--area: a cross-section" in err, err)
 # a box-filling lattice covers all: no warning
 _, err = run("gh-read -f xyzr %s/cube.xyzr | gh-neighbors | gh-resist | gh-solve -a > /dev/null" % d)
 ok("a cube of spheres: no warning on any axis", err == "", err)
+
+# ---- a VTK file of a periodic run read without --periodic
+import random  # noqa: E402
+random.seed(3)
+a_, n_ = 1e-3, 6
+L_ = n_ * a_
+with open(os.path.join(d, "per.xyzr"), "w") as fp:
+    for k in range(n_):
+        for j in range(n_):
+            for i in range(n_):
+                fp.write("%.17g %.17g %.17g %.17g\n" % tuple(
+                    [(q + 0.5 + random.uniform(-0.25, 0.25)) * a_ for q in (i, j, k)] + [0.45 * a_]))
+run("gh-read -f xyzr %s/per.xyzr | gh-vtk -o %s/per > /dev/null" % (d, d))
+vtr = ('<?xml version="1.0"?>\n<VTKFile type="RectilinearGrid" version="0.1" byte_order="LittleEndian">\n'
+       '<RectilinearGrid WholeExtent="0 1 0 1 0 1"><Piece Extent="0 1 0 1 0 1"><Coordinates>\n' +
+       "".join('<DataArray type="Float64" format="ascii">0 %.17g</DataArray>\n' % L_ for _ in range(3)) +
+       '</Coordinates></Piece></RectilinearGrid></VTKFile>\n')
+with open(os.path.join(d, "per_boundingBox_0000.vtr"), "w") as fp:
+    fp.write(vtr)
+_, err = run("gh-read %s/per_0000.vtp | gh-cat | grep '^# domain'" % d)
+ok("the VTK file's domain comes from its boundingBox companion", "domain" in _.decode(), _)
+ok("spheres across both faces of x, y, z without --periodic: one warning naming --periodic xyz",
+   err.count("\n") == 1 and "cross both faces of the domain along xyz" in err and "--periodic xyz" in err, err)
+_, err = run("gh-read --periodic xyz %s/per_0000.vtp > /dev/null" % d)
+ok("with --periodic xyz: no warning", err == "", err)
+_, err = run("gh-read --periodic none %s/per_0000.vtp > /dev/null" % d)
+ok("with --periodic none (walled on purpose): no warning", err == "", err)
+# the same spheres pulled inside the domain: no warning
+with open(os.path.join(d, "per.xyzr")) as fp:
+    pts = [list(map(float, ln.split())) for ln in fp]
+with open(os.path.join(d, "in.xyzr"), "w") as fp:
+    for p in pts:
+        fp.write("%.17g %.17g %.17g %.17g\n" % tuple(
+            [min(max(c, p[3]), L_ - p[3]) for c in p[:3]] + [p[3]]))
+run("gh-read -f xyzr %s/in.xyzr | gh-vtk -o %s/in > /dev/null" % (d, d))
+with open(os.path.join(d, "in_boundingBox_0000.vtr"), "w") as fp:
+    fp.write(vtr)
+_, err = run("gh-read %s/in_0000.vtp > /dev/null" % d)
+ok("spheres inside the domain: no warning", err == "", err)
 finish()

@@ -1,6 +1,8 @@
 /* gh-read: DEM dumps, VTK and CSV particle files, xyzr columns or the tsv
  * view into the granheat stream. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -152,6 +154,74 @@ frame_out(gh_frame *f, const char *path, int history)
 	return first;
 }
 
+/* the significant digits a value was written with: the fewest that give
+ * it back through %.*g (17 for a value written exactly) */
+static int
+digits_of(double v)
+{
+	char b[40];
+	int p;
+
+	for (p = 1; p < 17; p++) {
+		snprintf(b, sizeof b, "%.*g", p, v);
+		if (strtod(b, NULL) == v)
+			return p;
+	}
+	return 17;
+}
+
+/* Text dumps written with too few digits to resolve the contacts (as VTK's
+ * single precision, gh-read(1) PRECISION), once a run, on the first frame
+ * of at least 64 particles: the coordinates (up to 4096 sampled) need at
+ * most P digits, 5 <= P <= 8, half of them all P (a DEM's coordinates, not a hand-
+ * written lattice's), and half a step of the P-th digit at the largest
+ * |coordinate| exceeds 1e-6 of the smallest radius. */
+static void
+check_digits(gh_frame *f, const char *path)
+{
+	static int checked;
+	gh_table *t = gh_table_get(f, GH_PARTICLES);
+	double *x[3], *r, rmin = INFINITY, xmax = 0, half;
+	size_t n, i, every, nv = 0, nsat = 0;
+	int a, P = 0, *dig;
+
+	if (checked || !t || t->nrows < 64)
+		return;
+	checked = 1;
+	n = t->nrows;
+	for (a = 0; a < 3; a++)
+		if (!(x[a] = gh_f64(t, gh_xyz_col[a])))
+			return;
+	if (!(r = gh_f64(t, "r")))
+		return;
+	every = n / 1366 + 1;
+	dig = emalloc(3 * (n / every + 1) * sizeof *dig);
+	for (i = 0; i < n; i += every)
+		for (a = 0; a < 3; a++) {
+			double v = x[a][i];
+			if (v == 0)
+				continue;
+			dig[nv] = digits_of(v);
+			P = dig[nv] > P ? dig[nv] : P;
+			nv++;
+			xmax = fmax(xmax, fabs(v));
+		}
+	for (i = 0; i < n; i++)
+		rmin = fmin(rmin, r[i]);
+	for (i = 0; i < nv; i++)
+		nsat += dig[i] == P;
+	free(dig);
+	if (!nv || P < 5 || P > 8 || 2 * nsat < nv || !(rmin > 0))
+		return;
+	half = 0.5 * pow(10, floor(log10(xmax)) - P + 1);
+	if (half > 1e-6 * rmin)
+		weprintf("%s: warning: coordinates written with %d significant digits "
+		    "(steps of %.2g m at |x| %.3g m, %.2g of the smallest radius): contacts "
+		    "and k_eff may differ from the DEM's; write the dump with more digits "
+		    "(dump_modify ID format, %%.10g or more) (gh-read(1), PRECISION)",
+		    strcmp(path, "-") ? path : "<stdin>", P, 2 * half, xmax, half / rmin);
+}
+
 static int
 read_text(const char *path, int fmt)
 {
@@ -164,6 +234,7 @@ read_text(const char *path, int fmt)
 	gh_text_set_radius(t, radius);
 	while ((rc = gh_text_next(t, &f)) > 0) {
 		set_periodic(&f, path);
+		check_digits(&f, path);
 		if (frame_out(&f, path, format != FMT_TSV)) {
 			if (gh_text_close(t))
 				eprintf("%s", gh_error());
@@ -197,6 +268,47 @@ slurp_stdin(size_t *n)
 	return b;
 }
 
+/* A VTK file read without --periodic whose spheres cross both faces of the
+ * domain along an axis, each by more than a tenth of their radius: the sign
+ * of a periodic run (walls are at or outside the faces, a sphere's overlap
+ * with them small), which VTK files do not flag; once a run */
+static void
+check_crossing(gh_frame *f, const char *path)
+{
+	static int warned;
+	gh_table *t = gh_table_get(f, GH_PARTICLES);
+	double dm[6], *x[3], *r, cross[3] = { 0, 0, 0 };
+	char axes[4] = "";
+	size_t i;
+	int a, lo, hi, n = 0;
+
+	if (warned || periodic >= 0 || !t || gh_meta_domain(f, dm) <= 0 ||
+	    !(r = gh_f64(t, "r")))
+		return;
+	for (a = 0; a < 3; a++)
+		if (!(x[a] = gh_f64(t, gh_xyz_col[a])))
+			return;
+	for (a = 0; a < 3; a++) {
+		for (i = 0, lo = hi = 0; i < t->nrows; i++) {
+			double below = dm[2 * a] - (x[a][i] - r[i]);
+			double above = x[a][i] + r[i] - dm[2 * a + 1];
+			lo |= below > 0.1 * r[i];
+			hi |= above > 0.1 * r[i];
+			cross[a] = fmax(cross[a], fmax(below, above) / r[i]);
+		}
+		if (lo && hi)
+			axes[n++] = (char)('x' + a);
+	}
+	if (!n)
+		return;
+	weprintf("%s: warning: spheres cross both faces of the domain along %s (by up "
+	    "to %.2g radii): a periodic run? read it with --periodic %s; without, "
+	    "the cell is walled and k_eff low (gh-read(1), --periodic)",
+	    strcmp(path, "-") ? path : "<stdin>", axes, fmax(cross[0], fmax(cross[1],
+	    cross[2])), axes);
+	warned = 1;
+}
+
 /* one VTK or CSV file: one frame (none for a bounding box) */
 static int
 read_particles(const char *path, int fmt)
@@ -224,6 +336,8 @@ read_particles(const char *path, int fmt)
 		eprintf("%s", msg);
 	if (rc == GH_PREAD_SKIP)
 		return 0;
+	if (fmt == F_VTK)
+		check_crossing(&f, path);
 	if (flags & GH_PREAD_SINGLE)
 		weprintf("%s: warning: points in single precision (about 7 digits): "
 		    "contacts and k_eff may differ from the DEM's (gh-read(1), "
