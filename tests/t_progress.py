@@ -47,7 +47,7 @@ with open(os.path.join(d, "chain.xyzr"), "w") as fp:
         r0 = r
 run("gh-read -f xyzr %s/chain.xyzr | gh-neighbors | gh-resist > %s/chain.gh" % (d, d))
 t0 = time.time()
-_, err = run("gh-solve --progress -z --solver cg --tol 1e-9 < %s/chain.gh > %s/k.tsv" % (d, d))
+_, err = run("gh-solve --progress -z --area 1e-6 --solver cg --tol 1e-9 < %s/chain.gh > %s/k.tsv" % (d, d))
 wall = time.time() - t0
 lines = err.strip().split("\n")
 its = [(int(m.group(1)), float(m.group(2))) for m in
@@ -69,7 +69,7 @@ ok("the last reported iteration is below the solve's count (%d)" % n_it,
 # stderr a terminal, no flag: progress on by itself (the same long solve)
 t0 = time.time()
 master, slave = pty.openpty()
-p = subprocess.Popen("gh-solve -z --solver cg --tol 1e-9 < %s/chain.gh > /dev/null" % d,
+p = subprocess.Popen("gh-solve -z --area 1e-6 --solver cg --tol 1e-9 < %s/chain.gh > /dev/null" % d,
                      shell=True, stderr=slave)
 os.close(slave)
 out = b""

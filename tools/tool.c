@@ -305,13 +305,23 @@ progress_enabled(void)
 	return progress_on;
 }
 
+static char progress_said[256];     /* the last line's text */
+
+static void
+progress_emit(const char *msg)
+{
+	if (msg != progress_said)
+		snprintf(progress_said, sizeof progress_said, "%s", msg);
+	fprintf(stderr, "%s: %s (%.1f s)\n", argv0, progress_said,
+	    now_seconds() - progress_t0);
+	progress_shown = 1;
+}
+
 static void
 progress_line(const char *fmt, va_list ap)
 {
-	fprintf(stderr, "%s: ", argv0);
-	vfprintf(stderr, fmt, ap);
-	fprintf(stderr, " (%.1f s)\n", now_seconds() - progress_t0);
-	progress_shown = 1;
+	vsnprintf(progress_said, sizeof progress_said, fmt, ap);
+	progress_emit(progress_said);
 }
 
 void
@@ -335,12 +345,16 @@ void
 progress_done(const char *fmt, ...)
 {
 	va_list ap;
+	char now[256];
 
 	if (!progress_enabled() || !(opt_progress || progress_shown))
 		return;
 	va_start(ap, fmt);
-	progress_line(fmt, ap);
+	vsnprintf(now, sizeof now, fmt, ap);
 	va_end(ap);
+	if (progress_shown && !strcmp(now, progress_said))
+		return;         /* the last line said it already */
+	progress_emit(now);
 }
 
 void
@@ -594,6 +608,39 @@ check_plates(const gh_net *N, int ax, const double box[6], size_t nin,
 		    frameno, 'x' + ax, 100 * cover, A, cover * A);
 		warned_cover = 1;
 	}
+}
+
+int
+frame_tilt(const gh_frame *f, long frameno, double t[3])
+{
+	const char *s = gh_meta_get(f, "tilt");
+	char *end;
+	int a;
+
+	t[0] = t[1] = t[2] = 0;
+	if (!s)
+		return 0;
+	for (a = 0; a < 3; a++) {
+		t[a] = strtod(s, &end);
+		if (end == s || !isfinite(t[a]))
+			eprintf("frame %ld: metadata tilt '%.60s': three numbers xy xz yz "
+			    "expected", frameno, s);
+		s = end;
+	}
+	if (*s)
+		eprintf("frame %ld: metadata tilt: junk after xy xz yz", frameno);
+	return t[0] != 0 || t[1] != 0 || t[2] != 0;
+}
+
+void
+refuse_tilt(const gh_frame *f, long frameno, const char *what)
+{
+	double t[3];
+
+	if (frame_tilt(f, frameno, t))
+		eprintf("frame %ld: a tilted (triclinic) cell, tilt xy xz yz = %g %g %g: "
+		    "%s supports only orthogonal boxes (gh-format(5), TILTED CELLS)",
+		    frameno, t[0], t[1], t[2], what);
 }
 
 const char *

@@ -92,6 +92,11 @@ void check_types(const gh_physics *, const int32_t *type, size_t np, int has_typ
 double cross_section_cover(const gh_net *, int ax, const double box[6]);
 void check_plates(const gh_net *, int ax, const double box[6], size_t nin,
     size_t nout, long frameno, int check_cover);
+/* the frame's "tilt" metadata (LAMMPS' triclinic xy xz yz, m): 1 when a
+ * tilt is not 0, 0 orthogonal or absent; exits when malformed */
+int frame_tilt(const gh_frame *, long frameno, double t[3]);
+/* exits with one line naming what when the frame's cell is tilted */
+void refuse_tilt(const gh_frame *, long frameno, const char *what);
 const char *timestep(const gh_frame *);     /* "0" when absent */
 /* what identifies a frame's rows: its number in gh-read's input (the
  * "index" metadata gh-read writes when its selection skipped frames, else
