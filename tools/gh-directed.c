@@ -98,6 +98,8 @@ process(gh_frame *f, long frameno, void *arg)
 	signed char *role;
 	int ax, pmask = gh_frame_periodic(f);
 
+	if (pmask)
+		refuse_tilt(f, frameno, "gh-directed on a periodic cell");
 	view(f, frameno, NET_R | NET_GEOM | NET_NORMAL, &N);
 	if (gh_sample_cell(f, pmask, &c->plates, &N, dm))   /* the domain checked */
 		eprintf("frame %ld: %s", frameno, gh_error());

@@ -327,6 +327,8 @@ process(gh_frame *f, long frameno, void *arg)
 		snprintf(what, sizeof what, "frame %ld", frameno);
 	}
 	pmask = frame_mask(c, f, frameno);
+	if (pmask && pmask != 7)
+		refuse_tilt(f, frameno, "a sample periodic along some axes only");
 	view(f, frameno, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N);
 	spd_choose(&co.solve, N.np, c->tol_given);
 	if (gh_sample_cell(f, pmask, &co.plates, &N, box))
