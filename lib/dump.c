@@ -51,7 +51,8 @@ text_dump_frame(gh_text *t, gh_frame *f)
 {
 	char *fld[4096], *s;
 	int nf, i, role[4096], scaled[3] = { 0 }, unwrapped = 0, have[8] = { 0 };
-	double box[6];
+	int tri, pick[3];
+	double box[6], tilt[3] = { 0, 0, 0 };
 	long long step, natoms;
 	gh_table *p;
 	double *col[4096], *xyz[3], *r;
@@ -76,8 +77,19 @@ text_dump_frame(gh_text *t, gh_frame *f)
 		text_fail(t, "a frame with no particles");
 	dump_item(t, "BOX BOUNDS");
 	nf = text_split(t->line + 16, fld, 8);
-	if (nf > 3 || (nf >= 1 && !strcmp(fld[0], "xy")))
-		text_fail(t, "triclinic boxes are not supported");
+	/* LAMMPS' triclinic box (Howto triclinic): "BOX BOUNDS xy xz yz FLAGS",
+	 * each line "lo_bound hi_bound tilt", the bounds those of the tilted
+	 * cell's bounding box */
+	tri = nf >= 1 && !strcmp(fld[0], "xy");
+	if (tri) {
+		if (nf < 3 || strcmp(fld[1], "xz") || strcmp(fld[2], "yz"))
+			text_fail(t, "triclinic box: expected 'BOX BOUNDS xy xz yz'");
+		for (i = 0; i < nf - 3; i++)
+			fld[i] = fld[i + 3];
+		nf -= 3;
+	}
+	if (nf > 3)
+		text_fail(t, "box bounds: more than three boundary flags");
 	for (i = 0; i < 3; i++) {
 		if (nf == 3 && strlen(fld[i]) == 2)
 			memcpy(pairs[i], fld[i], 3);
@@ -85,22 +97,56 @@ text_dump_frame(gh_text *t, gh_frame *f)
 			memcpy(pairs[i], "pp", 3);
 	}
 	for (i = 0; i < 3; i++) {
-		if (text_split(need_line(t, "box bounds"), fld, 3) != 2)
-			text_fail(t, "box bounds: expected 'lo hi'");
+		if (text_split(need_line(t, "box bounds"), fld, 4) != 2 + tri)
+			text_fail(t, tri ? "triclinic box bounds: expected 'lo hi tilt'" :
+			    "box bounds: expected 'lo hi'");
 		box[2 * i] = text_double(t, fld[0], "box lo");
 		box[2 * i + 1] = text_double(t, fld[1], "box hi");
+		if (tri)
+			tilt[i] = text_double(t, fld[2], i == 0 ? "xy" : i == 1 ? "xz" : "yz");
 		if (!(box[2 * i + 1] > box[2 * i]))
 			text_fail(t, "box bounds: hi must exceed lo");
+	}
+	if (tri) {              /* the bounding box back to the cell's box */
+		double xy = tilt[0], xz = tilt[1], yz = tilt[2];
+		box[0] -= fmin(fmin(0, xy), fmin(xz, xy + xz));
+		box[1] -= fmax(fmax(0, xy), fmax(xz, xy + xz));
+		box[2] -= fmin(0, yz);
+		box[3] -= fmax(0, yz);
+		for (i = 0; i < 3; i++)
+			if (!(box[2 * i + 1] > box[2 * i]))
+				text_fail(t, "triclinic box: the tilts %g %g %g leave no "
+				    "box inside the bounds", xy, xz, yz);
 	}
 	dump_item(t, "ATOMS");
 	nf = text_split(t->line + 12, fld, 4096);
 	if (nf > 4096)
 		text_fail(t, "too many columns");
+	/* the coordinates of an axis: x, else xu, else xs (LAMMPS may write
+	 * several: the others are carried as columns, and gh-read says so) */
+	for (i = 0; i < 3; i++)
+		pick[i] = -1;
+	for (i = 0; i < nf; i++) {
+		static const char *names[][3] = {
+			{ "x", "xu", "xs" }, { "y", "yu", "ys" }, { "z", "zu", "zs" } };
+		int a, q;
+		for (a = 0; a < 3; a++)
+			for (q = 0; q < 3; q++)
+				if (!strcmp(fld[i], names[a][q]) && (pick[a] < 0 || q < pick[a]))
+					pick[a] = q;
+	}
 	for (i = 0; i < nf; i++) {
 		static const char *names[][3] = {
 			{ "x", "xs", "xu" }, { "y", "ys", "yu" }, { "z", "zs", "zu" } };
-		int a;
+		static const int order[3] = { 0, 2, 1 };   /* names[] -> pick's */
+		int a, q, skip = 0;
+		for (a = 0; a < 3; a++)
+			for (q = 0; q < 3; q++)
+				if (!strcmp(fld[i], names[a][q]) && order[q] != pick[a])
+					skip = 1;
 		role[i] = C_OTHER;
+		if (skip)
+			continue;
 		if (!strcmp(fld[i], "id")) role[i] = C_ID;
 		else if (!strcmp(fld[i], "type")) role[i] = C_TYPE;
 		else if (!strcmp(fld[i], "radius")) role[i] = C_R;
@@ -197,10 +243,27 @@ text_dump_frame(gh_text *t, gh_frame *f)
 			text_fail(t, "more atom rows than NUMBER OF ATOMS (%lld)", natoms);
 		t->pushed = 1;
 	}
-	for (i = 0; i < 3; i++)
-		if (scaled[i])
-			for (k = 0; k < n; k++)
-				xyz[i][k] = box[2 * i] + xyz[i][k] * (box[2 * i + 1] - box[2 * i]);
+	if (tilt[0] != 0 || tilt[1] != 0 || tilt[2] != 0) {
+		/* scaled in a tilted cell: x = lo + H s, H's columns the edges */
+		if ((scaled[0] || scaled[1] || scaled[2]) &&
+		    !(scaled[0] && scaled[1] && scaled[2]))
+			text_fail(t, "a tilted box with scaled and unscaled coordinates "
+			    "(give xs ys zs, or x y z)");
+		if (scaled[0])
+			for (k = 0; k < n; k++) {
+				double sx = xyz[0][k], sy = xyz[1][k], sz = xyz[2][k];
+				xyz[0][k] = box[0] + sx * (box[1] - box[0]) + sy * tilt[0] +
+				    sz * tilt[1];
+				xyz[1][k] = box[2] + sy * (box[3] - box[2]) + sz * tilt[2];
+				xyz[2][k] = box[4] + sz * (box[5] - box[4]);
+			}
+		gh_meta_setf(f, "tilt", "%.17g %.17g %.17g", tilt[0], tilt[1], tilt[2]);
+	} else
+		for (i = 0; i < 3; i++)
+			if (scaled[i])
+				for (k = 0; k < n; k++)
+					xyz[i][k] = box[2 * i] + xyz[i][k] *
+					    (box[2 * i + 1] - box[2 * i]);
 	text_check_particles(t, p, line0);
 	gh_meta_setf(f, "timestep", "%lld", step);
 	gh_meta_set_domain(f, box);

@@ -79,7 +79,7 @@ small 5 | sed '4s/5/4/' | bad "more rows than NUMBER OF ATOMS" "14: more atom ro
 { small 5 | sed '4s/5/6/'; small 2; } | bad "rows run into the next ITEM" "15: fewer atom rows"
 small 5 | sed 's/ITEM: ATOMS id type x y z radius/ITEM: ATOMS id type x y radius z_other/' | bad "missing z column" "9: ITEM: ATOMS has no z coordinate"
 small 5 | sed 's/ITEM: ATOMS id type x y z radius/ITEM: ATOMS id type x y z mass/' | bad "missing radius column" "9: ITEM: ATOMS has no radius"
-small 5 | sed 's/BOX BOUNDS ff ff ff/BOX BOUNDS xy xz yz ff ff ff/' | bad "triclinic box" "5: triclinic boxes are not supported"
+small 5 | sed 's/BOX BOUNDS ff ff ff/BOX BOUNDS xy xz yz ff ff ff/' | bad "triclinic box, bounds without tilts" "6: triclinic box bounds: expected 'lo hi tilt'"
 small 5 | sed '3s/.*/ITEM: NUMBER OF PARTICLES/' | bad "wrong ITEM" "3: expected 'ITEM: NUMBER OF ATOMS'"
 small 5 | sed '2s/.*/12x/' | bad "non-integer timestep" "2: column 'TIMESTEP': not an integer"
 small 5 | sed '6s/.*/1 0/' | bad "box hi below lo" "6: box bounds: hi must exceed lo"

@@ -157,4 +157,23 @@ with open(os.path.join(d, "in_boundingBox_0000.vtr"), "w") as fp:
     fp.write(vtr)
 _, err = run("gh-read %s/in_0000.vtp > /dev/null" % d)
 ok("spheres inside the domain: no warning", err == "", err)
+
+# ---- x beside xu (issue 28: "column 'x' given twice"): x used, xu carried, a note
+hdr = "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 10\n0 10\n0 10\n"
+with open(os.path.join(d, "xxu.dump"), "w") as fp:
+    fp.write(hdr + "ITEM: ATOMS id type x y z xu yu zu radius\n1 1 1 1 1 11 1 1 0.6\n2 1 2 1 1 2 1 1 0.6\n")
+rows, err = tsv("gh-read %s/xxu.dump | gh-cat -t particles" % d)
+ok("x beside xu: x used (1, 2), xu carried (11, 2)",
+   [float(r_["x"]) for r_ in rows] == [1, 2] and [float(r_["xu"]) for r_ in rows] == [11, 2], rows)
+ok("x beside xu: one note naming both", err.count("\n") == 1 and "both x and xu: using x" in err, err)
+with open(os.path.join(d, "xsxu.dump"), "w") as fp:
+    fp.write(hdr + "ITEM: ATOMS id type xs ys zs xu yu zu radius\n1 1 0.1 0.1 0.1 11 1 1 0.6\n"
+             "2 1 0.2 0.1 0.1 2 1 1 0.6\n")
+rows, err = tsv("gh-read %s/xsxu.dump | gh-cat -t particles" % d)
+ok("xs beside xu: xu used (unwrapped), xs carried, a note",
+   [float(r_["x"]) for r_ in rows] == [11, 2] and "both xu and xs: using xu" in err, (rows, err))
+with open(os.path.join(d, "xu.dump"), "w") as fp:
+    fp.write(hdr + "ITEM: ATOMS id type xu yu zu radius\n1 1 11 1 1 0.6\n2 1 2 1 1 0.6\n")
+out, err = run("gh-read %s/xu.dump | gh-cat | grep coordinates" % d)
+ok("xu alone: unwrapped, no note", err == "" and "unwrapped" in out.decode(), (out, err))
 finish()

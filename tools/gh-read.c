@@ -222,6 +222,33 @@ check_digits(gh_frame *f, const char *path)
 		    strcmp(path, "-") ? path : "<stdin>", P, 2 * half, xmax, half / rmin);
 }
 
+/* a dump with x beside xu (or xs): dump.c took x (else xu) and carried the
+ * others as columns; said once a run */
+static void
+check_coords(gh_frame *f, const char *path)
+{
+	static int said;
+	static const char *other[] = { "xu", "xs", "yu", "ys", "zu", "zs" };
+	gh_table *t = gh_table_get(f, GH_PARTICLES);
+	const char *c = gh_meta_get(f, "coordinates");
+	int k;
+
+	if (said || !t)
+		return;
+	for (k = 0; k < 6; k++)
+		if (gh_col_get(t, other[k])) {
+			/* x is taken before xu, xu before xs */
+			char used[3] = { other[k][0], 0, 0 };
+			if (other[k][1] == 's' && c && !strcmp(c, "unwrapped"))
+				used[1] = 'u';
+			weprintf("%s: note: the dump has both %s and %s: using %s, %s carried "
+			    "as a column", strcmp(path, "-") ? path : "<stdin>", used,
+			    other[k], used, other[k]);
+			said = 1;
+			return;
+		}
+}
+
 static int
 read_text(const char *path, int fmt)
 {
@@ -235,6 +262,7 @@ read_text(const char *path, int fmt)
 	while ((rc = gh_text_next(t, &f)) > 0) {
 		set_periodic(&f, path);
 		check_digits(&f, path);
+		check_coords(&f, path);
 		if (frame_out(&f, path, format != FMT_TSV)) {
 			if (gh_text_close(t))
 				eprintf("%s", gh_error());
