@@ -1,7 +1,8 @@
 /* api.c: the C API of libgranheat.so (granheat.h, man/granheat.3).
  *
- * A stage copies its input frame and runs on the copy the lib/ calls that
- * the tool's process() makes, in the same order with the same arguments:
+ * A stage copies its input frame (solve and directed only when they add to
+ * it) and runs on it the lib/ calls that the tool's process() makes, in
+ * the same order with the same arguments:
  * the numbers are the tool's, bit for bit (tests/t_api.py checks every
  * stage against its tool).  What the tool prints as a warning is here a
  * status in the result; what it exits on is a -1 with the message.
@@ -1254,16 +1255,12 @@ granheat_solve(const granheat_frame *in, const char *const *opts,
 	argv0 = "gh-solve";
 	if (solve_options(opts, &c))
 		return -1;
-	/* the frame is copied: the tool's own view of it, its columns added */
-	if (!(g = copy_of(in, 1)))
+	/* temps adds columns to a copy of the frame; without, solve only reads
+	 * the frame (no copy) and the result is the table alone */
+	if (!(g = c.temps ? copy_of(in, 1) : granheat_frame_new()))
 		return -1;
 	gh_frame_init(&res);
-	rc = solve(&g->f, &res, &c);
-	if (!rc && !c.temps) {         /* the result table alone */
-		granheat_frame *r = granheat_frame_new();
-		granheat_frame_free(g);
-		g = r;
-	}
+	rc = solve(c.temps ? &g->f : (gh_frame *)&in->f, &res, &c);
 	if (!rc)
 		rc = result_frame(g, &res);
 	gh_frame_free(&res);
@@ -1444,15 +1441,11 @@ granheat_directed(const granheat_frame *in, const char *const *opts,
 		else return gh_fail("mode: paired or all");
 	}
 	paths = opt_flag(opts, "paths");
-	if (!(g = copy_of(in, 1)))
+	/* as granheat_solve: a copy only for the tables paths adds */
+	if (!(g = paths ? copy_of(in, 1) : granheat_frame_new()))
 		return -1;
 	gh_frame_init(&res);
-	rc = directed(&g->f, &res, axes, mode, paths, &plates);
-	if (!rc && !paths) {
-		granheat_frame *r = granheat_frame_new();
-		granheat_frame_free(g);
-		g = r;
-	}
+	rc = directed(paths ? &g->f : (gh_frame *)&in->f, &res, axes, mode, paths, &plates);
 	if (!rc)
 		rc = result_frame(g, &res);
 	gh_frame_free(&res);
