@@ -7,7 +7,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 PATH=$top/$B:$PATH
 dump=$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT INT TERM
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 1' INT TERM
 
 echo "sample: $dump"
 echo "pipeline: gh-read | gh-neighbors | gh-resist -v | gh-solve -a ; gh-directed -a"

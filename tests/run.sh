@@ -14,7 +14,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LC_ALL=C
 sh "$top/tests/deps.sh" python3 || exit 1
 T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT INT TERM
+trap 'rm -rf "$T"' EXIT
+trap 'exit 1' INT TERM   # a signal ends the run (the EXIT trap cleans up)
 export T
 log=$T/log
 : > "$log"
