@@ -13,6 +13,7 @@
  *   network.c   the network of a frame: checked views, neighbour search,
  *               union-find, the Dirichlet and periodic assembly
  *   conduct.c   k_eff along an axis and the conductivity tensor (solves)
+ *   element.c   the particle-element model: the sphere's Green's function
  *   directed.c  the directed network: DAG, Dijkstra, paired forest, R
  *   scene.c     the scene's keys as one table: parse, print, defaults
  *   scenefile.c scene files, a tool's scene options
@@ -194,7 +195,7 @@ enum { RC_GEOMETRIC, RC_HERTZ };
 enum { EFF_GAS = 1, EFF_RAREFACTION = 2, EFF_RADIATION = 4 };
 /* edge models (scene key network): the paper's (gh-physics(7)), or
  * LIGGGHTS 3.8 fix heat/gran/conduction (contacts only, no R_p, no gas) */
-enum { NETWORK_PAPER = 0, NETWORK_LIGGGHTS = 1 };
+enum { NETWORK_PAPER = 0, NETWORK_LIGGGHTS = 1, NETWORK_ELEMENT = 2 };
 /* particle resistance of the paper's network (scene key particle.model):
  * Batchelor and O'Brien's r / (pi k (chi r_ij)^2), or none (R_p = 0, the
  * FEM study's rp0 variant, bench/fem) */
@@ -515,6 +516,9 @@ int gh_conduct_tensor(const gh_net *, int pmask, const gh_plates *,
  * times walled extents); the other columns 0.  0, or -1 */
 int gh_conduct_mixed(const gh_net *, int pmask, double V, gh_solve_opts *,
     gh_tensor_result *);
+
+/* ---- element.c: the particle-element model (network=element) ---------- */
+#include "element.h"
 
 
 /* ---- directed.c ------------------------------------------------------ */

@@ -306,6 +306,70 @@ frame_ids(gh_table *pt)
 	return id;
 }
 
+/* network=element (gh-physics(7)): the frame's scene, each particle's
+ * conductivity, each contact's radius; NULL kp when the frame's network
+ * is another model */
+typedef struct { double *kp, *rc; } elem_in;
+
+static int
+frame_element(gh_frame *f, long frameno, gh_physics *P)
+{
+	gh_scene_args none;
+	gh_scene s;
+	const char *sc = gh_meta_get(f, "scene");
+
+	/* only a scene that names the model is resolved: the paper's frames
+	 * go through gh-solve exactly as before */
+	if (!sc || !strstr(sc, "network=element"))
+		return 0;
+	memset(&none, 0, sizeof none);
+	frame_physics(f, frameno, &none, &s, P);
+	return P->network == NETWORK_ELEMENT;
+}
+
+static void
+element_inputs(gh_frame *f, long frameno, const gh_net *N, elem_in *ei)
+{
+	gh_physics P;
+	gh_table *pt, *et;
+	int32_t *type;
+	double *rce;
+	size_t i;
+
+	memset(ei, 0, sizeof *ei);
+	if (!frame_element(f, frameno, &P))
+		return;
+	if (P.effects & (EFF_GAS | EFF_RADIATION))
+		eprintf("frame %ld: network=element: the C model has contact conduction "
+		    "in a vacuum only (gas and radiation: the prototype bench/model/"
+		    "element.py); set gas=vacuum and effects=-radiation", frameno);
+	pt = need_table(f, frameno, GH_PARTICLES);
+	et = need_table(f, frameno, GH_EDGES);
+	if (!(type = particle_types(pt)))
+		eprintf("frame %ld: %s", frameno, gh_error());
+	ei->kp = emalloc((N->np ? N->np : 1) * sizeof *ei->kp);
+	for (i = 0; i < N->np; i++)
+		ei->kp[i] = particle_k(&P, type[i]);
+	free(type);
+	ei->rc = emalloc((N->ne ? N->ne : 1) * sizeof *ei->rc);
+	rce = gh_f64(et, "rc_eff");
+	for (i = 0; i < N->ne; i++) {
+		double ri = N->r[N->i[i]], rj = N->r[N->j[i]];
+		ei->rc[i] = N->h[i] >= 0 ? 0 : rce ? rce[i] :
+		    contact_radius(&P, N->d[i], N->h[i], ri, rj);
+	}
+}
+
+static int
+element_gradient(const gh_net *N, const elem_in *ei, int pmask, const gh_plates *pl,
+    const double box[6], double V, gh_solve_opts *so, gh_tensor_result *tr)
+{
+	if (!ei->kp)
+		return pmask == 0 || pmask == 7 ? gh_conduct_tensor(N, pmask, pl, box, V, so, tr) :
+		    gh_conduct_mixed(N, pmask, V, so, tr);
+	return gh_element_gradient(N, ei->kp, ei->rc, pmask, V, so, tr);
+}
+
 static int
 process(gh_frame *f, long frameno, void *arg)
 {
@@ -320,6 +384,8 @@ process(gh_frame *f, long frameno, void *arg)
 	int32_t *perm = NULL;
 	gh_tensor_result tr;
 	char b1[4], b2[4], what[64];
+	elem_in ei;
+	gh_physics P;
 
 	if (progress_enabled()) {       /* CG's iterations and residual */
 		co.solve.progress = progress_cg;
@@ -329,7 +395,9 @@ process(gh_frame *f, long frameno, void *arg)
 	pmask = frame_mask(c, f, frameno);
 	if (pmask && pmask != 7)
 		refuse_tilt(f, frameno, "a sample periodic along some axes only");
-	view(f, frameno, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N);
+	view(f, frameno, NET_R | (c->tensor || pmask || frame_element(f, frameno, &P) ?
+	    NET_GEOM | NET_NORMAL : 0), &N);
+	element_inputs(f, frameno, &N, &ei);
 	spd_choose(&co.solve, N.np, c->tol_given);
 	if (gh_sample_cell(f, pmask, &co.plates, &N, box))
 		eprintf("frame %ld: %s", frameno, gh_error());
@@ -339,10 +407,10 @@ process(gh_frame *f, long frameno, void *arg)
 		    "size", frameno, V);
 	if (c->tensor) {
 		if (pmask == 0 || pmask == 7) {
-			if (gh_conduct_tensor(&N, pmask, &co.plates, box, V, &co.solve, &tr))
+			if (element_gradient(&N, &ei, pmask, &co.plates, box, V, &co.solve, &tr))
 				eprintf("frame %ld: %s", frameno, gh_error());
 		} else {
-			if (gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+			if (element_gradient(&N, &ei, pmask, &co.plates, box, V, &co.solve, &tr))
 				eprintf("frame %ld: %s", frameno, gh_error());
 			axes_name(pmask, b1);
 			axes_name(7 & ~pmask, b2);
@@ -358,13 +426,13 @@ process(gh_frame *f, long frameno, void *arg)
 			    co.solve.tol);
 		print_tensor(c, frame_index(f, frameno), timestep(f), frame_source(f), &tr,
 		    co.solve.method);
+		free(ei.kp); free(ei.rc);
 		gh_net_free(&N);
 		return 0;
 	}
 	/* the periodic axes asked for: one gradient solve for them all */
 	if (pmask & (c->axes[0] | c->axes[1] << 1 | c->axes[2] << 2)) {
-		if (pmask == 7 ? gh_conduct_tensor(&N, 7, &co.plates, box, V, &co.solve, &tr) :
-		    gh_conduct_mixed(&N, pmask, V, &co.solve, &tr))
+		if (element_gradient(&N, &ei, pmask, &co.plates, box, V, &co.solve, &tr))
 			eprintf("frame %ld: %s", frameno, gh_error());
 		if (tr.status == AXIS_MAXIT)
 			weprintf("frame %ld: periodic axes: CG stopped at --maxit, residual "
@@ -378,7 +446,7 @@ process(gh_frame *f, long frameno, void *arg)
 	et = need_table(f, frameno, GH_EDGES);
 	if (c->warm)
 		id = frame_ids(pt);
-	if (co.solve.method == SOLVE_CHOLMOD && (nwall > 1 || (c->warm && nwall))) {
+	if (!ei.kp && co.solve.method == SOLVE_CHOLMOD && (nwall > 1 || (c->warm && nwall))) {
 		if (c->warm && same_pattern(c, &N, id)) {
 			perm = c->pperm;
 			c->reused++;
@@ -413,8 +481,9 @@ process(gh_frame *f, long frameno, void *arg)
 		}
 		co.guess = guess;
 		co.theta = theta;
-		snprintf(what, sizeof what, "frame %ld, axis %c", frameno, 'x' + ax);
-		if (gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
+	char b1[4], b2[4], what[64];
+	elem_in ei;
+	gh_physics P;
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		warn_status(frameno, ax, &res, &co.solve);
 		check_plates(&N, ax, box, res.nin, res.nout, frameno, !c->area);
@@ -446,6 +515,7 @@ process(gh_frame *f, long frameno, void *arg)
 		free(perm);
 	free(id);
 	free(role);
+	free(ei.kp); free(ei.rc);
 	gh_net_free(&N);
 	if (c->temps)
 		gh_history_add(f, "temps");
