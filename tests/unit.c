@@ -710,6 +710,46 @@ test_cg_maxit(void)
 	free(A.colp); free(A.rowi); free(A.val);
 }
 
+/* the particle element (lib/element.c): the Green's-function terms against
+ * hand values and the Legendre series summed term by term */
+static void
+test_element(void)
+{
+	double k = 3, r = 2, a, t, sum = 0, R, ex;
+	long n, N = 400000;
+
+	/* a hemisphere disk (t = pi/2): S = 1 - ln 2, sin^2(pi/4) = 1/2 */
+	close_rel("element: hemisphere self term (1 - ln 2)/(2 pi k r)",
+	    element_self(k, r, r), (1 - log(2.0)) / (2 * M_PI * k * r), 1e-12);
+	/* small disks: 1/(4 k a) + (ln(r / 2a) - 1/2)/(4 pi k r), both branches */
+	a = 1e-5 * r;
+	close_rel("element: small disk self term", element_self(k, r, a),
+	    1 / (4 * k * a) + (log(r / (2 * a)) - 0.5) / (4 * M_PI * k * r), 1e-9);
+	close_rel("element: self term continuous at t = 1e-3",
+	    element_self(k, r, r * sin(1e-3 * (1 - 1e-12))), element_self(k, r, r * sin(1e-3 * (1 + 1e-12))), 1e-6);
+	/* the series, summed: sum sin^2((n+1/2)t) / (n(2n+1)), tail 1/(4N) */
+	a = 0.3 * r;
+	t = asin(0.3);
+	for (n = N; n >= 1; n--)
+		sum += sin((n + 0.5) * t) * sin((n + 0.5) * t) / (n * (2.0 * n + 1));
+	sum += 1 / (4.0 * N);
+	close_rel("element: self term = its Legendre series (a/r 0.3)", element_self(k, r, a),
+	    sum / (4 * M_PI * k * r * sin(t / 2) * sin(t / 2)), 1e-6);
+	/* antipodal points: (1 - 2 + ln(4 r^2 / (2r 4r))) / (4 pi k r) */
+	close_rel("element: antipodal point kernel (-1 - ln 2)/(4 pi k r)",
+	    element_mutual(k, r, 2 * r, 0), (-1 - log(2.0)) / (4 * M_PI * k * r), 1e-12);
+	close_rel("element: the widened kernel asin(A/s)/A", element_mutual(k, r, 2 * r, r),
+	    (2 * r * asin(0.5) / r - 2 - log(2.0)) / (4 * M_PI * k * r), 1e-12);
+	/* two antipodal disks: R = 2 (self + lens) - 2 mutual, by hand
+	 * 1/(2 k a) + ln(r / a)/(2 pi k r) + O(a/r) */
+	a = 1e-4 * r;
+	R = 2 * (element_self(k, r, a) + GH_ELEMENT_LENS / (4 * M_PI * k * r)) -
+	    2 * element_mutual(k, r, 2 * r, sqrt(2.0) * a);
+	ex = (R - 1 / (2 * k * a)) * 2 * M_PI * k * r;
+	check("element: two antipodal contacts, R - 1/(2ka) = ln(r/a)/(2 pi k r)",
+	    fabs(ex - log(r / a)) < 1e-3, "expected %.6g, got %.6g", log(r / a), ex);
+}
+
 int
 main(void)
 {
@@ -729,6 +769,7 @@ main(void)
 	test_meta();
 	test_options();
 	test_cg_maxit();
+	test_element();
 	printf("# unit: %d checks, %d failed\n", checks, failures);
 	return failures != 0;
 }

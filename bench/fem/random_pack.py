@@ -36,7 +36,9 @@ sys.path.insert(0, HERE)
 import femcore as fc  # noqa: E402
 import network as nw  # noqa: E402
 
-DUMP = os.path.join(HERE, "..", "..", "tests", "data", "iso_N6000_s3_iso1500kPa.dump.gz")
+# GH_FEM_DUMP: another packing (its first frame), e.g. examples/data/k0_N1000_sB_K0_end.dump.gz
+DUMP = os.environ.get("GH_FEM_DUMP") or os.path.join(HERE, "..", "..", "tests", "data",
+                                                   "iso_N6000_s3_iso1500kPa.dump.gz")
 
 
 def read_dump(path):

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""The element model's rows of bench/results/fem.tsv (model = element),
+and the FEM cases the model was not designed on (bench/model/fem_new.jsonl,
+the JSON lines of bench/fem/lattice.py and random_pack.py), each with the
+paper's model beside it.
+
+  fem_rows.py [bench/results/fem.tsv]
+
+Every element row comes from the tools (gh-read | gh-neighbors | gh-resist
+| gh-solve with network=element, $GH_BIN as bench/fem/network.py), except
+the lattice cells in a gas: the C model has no gas yet, their rows are the
+prototype's (element.py, gas by rings, source says so).  The random pieces
+in a gas have no element row (the prototype has no plates).  Rows of model
+element are replaced on every run, the others kept.
+"""
+import csv
+import json
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "fem"))
+import element as el  # noqa: E402
+import network as nw  # noqa: E402
+import lattice  # noqa: E402
+
+COLS = ("lattice case value k_s k_f model k_fem k_fem_err k_tnm ratio fem_s tnm_s elements "
+        "k_fem_bulk k_tnm_bulk k_fem_bulk_err sample particles source").split()
+KEY = ["network=element"]
+RINGS = 6
+
+
+def tensor_k(lat, case, value, ks, kf, keys):
+    _, _, A, d = lattice.cell(lat, case, value)
+    path = "/tmp/fem_rows_%d.dump" % os.getpid()
+    n = nw.lattice_dump(lat, A, 3, path)
+    t0 = time.time()
+    net = nw.tool_network(path, kf, ks, keys=keys)
+    k, _ = nw.tool_tensor(net)
+    dt = time.time() - t0
+    os.unlink(path)
+    return k, dt, n
+
+
+def proto_gas_k(lat, case, value, ks, kf):
+    m = el.Model(ks, kf=kf, c=-0.5, series=True, gas=el.gas_rings(nring=RINGS, tout=math.pi / 2))
+    t0 = time.time()
+    k = el.lattice_k(m, lat, case, value, n=3)
+    return k, time.time() - t0
+
+
+def random_k(spec, kf, ks, keys, dump=None):
+    if dump:
+        os.environ["GH_FEM_DUMP"] = dump
+    import importlib
+    import random_pack as rp
+    importlib.reload(rp)
+    xc, yc, zc, wx, wyz = spec
+    S, X0, X1, lo, hi = rp.sample(xc, yc, zc, wx, wyz, kf)
+    path = "/tmp/fem_rows_%d.xyzr" % os.getpid()
+    with open(path, "w") as f:
+        for x, y, z, r in S:
+            f.write("%.17g %.17g %.17g %.17g\n" % (x, y, z, r))
+    box = "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g" % (X0, X1, lo[1], hi[1], lo[2], hi[2])
+    t0 = time.time()
+    net = nw.tool_network(path, kf, ks, fmt="xyzr", keys=keys)
+    out = nw.run([nw.GH + "/gh-solve", "-x", "--box", box, "--boundary", "touch:1e-9"], net)
+    dt = time.time() - t0
+    os.unlink(path)
+    rows = out.decode().split("\n")
+    h, r = rows[0].split("\t"), rows[1].split("\t")
+    return float(r[h.index("k_eff")]), float(r[h.index("k_bulk")]), dt, len(S)
+
+
+def fmt(v):
+    return "" if v is None else v if isinstance(v, str) else repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def main():
+    path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results", "fem.tsv")
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(f, delimiter="\t") if r["model"] != "element"
+                and r.get("source", "").find("fem_new") < 0]
+    spec = {}
+    for ln in open(os.path.join(HERE, "..", "fem", "cases_random.txt")):
+        if ln.strip() and not ln.startswith("#"):
+            p = ln.split()
+            spec[p[0]] = [float(x) for x in p[1:6]]
+    # the new FEM cases: rows of the paper's model and the element's
+    new = []
+    for ln in open(os.path.join(HERE, "fem_new.jsonl")):
+        d = json.loads(ln)
+        if d.get("kind") != "result":
+            continue
+        new.append(d)
+    for d in new:
+        if "lattice" in d:
+            base = dict(lattice=d["lattice"], case=d["case"], value=d["value"], k_s=d["ks"],
+                        k_f=d["kf"], k_fem=d["k_fem"], k_fem_err=d["k_fem_err"],
+                        fem_s=d["fem_s"], elements=d["elements"][-1],
+                        sample="", k_fem_bulk="", k_tnm_bulk="", k_fem_bulk_err="")
+            kp, tp, n = tensor_k(d["lattice"], d["case"], d["value"], d["ks"], d["kf"], [])
+            rows.append(dict(base, model="paper", k_tnm=kp, ratio=kp / d["k_fem"], tnm_s=tp,
+                             particles=n, source="gh-solve (fem_new)"))
+        else:
+            base = dict(lattice="random", case="mixed", value="", k_s=d["ks"], k_f=d["kf"],
+                        k_fem=d["k_fem"], k_fem_err=d["k_fem_err"], fem_s=d["fem_s"],
+                        elements=d["elements"][-1], sample=d["name"],
+                        k_fem_bulk=d["k_fem_bulk"], k_fem_bulk_err=d["k_fem_bulk_err"])
+            kp, kbp, tp, n = random_k(d["spec"], d["kf"], d["ks"], [], d.get("dump"))
+            rows.append(dict(base, model="paper", k_tnm=kp, ratio=kp / d["k_fem"], tnm_s=tp,
+                             k_tnm_bulk=kbp, particles=n, source="gh-solve (fem_new)"))
+    # every case, the element model
+    out = []
+    seen = set()
+    for r in rows:
+        out.append(r)
+        key = (r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"], r["sample"])
+        if key in seen or r["model"] == "exact":
+            continue
+        seen.add(key)
+        ks, kf = float(r["k_s"]), float(r["k_f"])
+        e = dict(r, model="element")
+        if r["lattice"] != "random":
+            if kf == 0:
+                k, dt, n = tensor_k(r["lattice"], r["case"], float(r["value"]), ks, kf, KEY)
+                src = "gh-solve network=element"
+            else:
+                k, dt = proto_gas_k(r["lattice"], r["case"], float(r["value"]), ks, kf)
+                n = r["particles"]
+                src = "element.py rings=%d (prototype: the C model has no gas)" % RINGS
+            e.update(k_tnm=k, ratio=k / float(r["k_fem"]), tnm_s=dt, particles=n, source=src)
+        else:
+            if kf > 0:
+                continue
+            d = next((x for x in new if x.get("name") == r["sample"]), None)
+            sp = d["spec"] if d else spec[r["sample"]]
+            k, kb, dt, n = random_k(sp, kf, ks, KEY, d.get("dump") if d else None)
+            e.update(k_tnm=k, ratio=k / float(r["k_fem"]), tnm_s=dt, k_tnm_bulk=kb,
+                     particles=n, source="gh-solve network=element")
+        if "fem_new" in r.get("source", ""):
+            e["source"] += " (fem_new)"
+        out.append(e)
+        print("%s %s %s k_f %s: element %.4f (paper row %s)" % (
+            r["lattice"], r["case"], r["value"] or r["sample"], kf, e["ratio"],
+            "%.4f" % float(r["ratio"]) if r["model"] == "paper" else "-"), file=sys.stderr)
+    with open(path, "w") as f:
+        f.write("\t".join(COLS) + "\n")
+        for r in out:
+            f.write("\t".join(fmt(r.get(c, "")) for c in COLS) + "\n")
+
+
+if __name__ == "__main__":
+    main()
