@@ -11,7 +11,7 @@
 #include "scene.h"
 
 const char *scene_effect_names[3] = { "gas", "rarefaction", "radiation" };
-static const char *const network_words[] = { "paper", "liggghts", NULL };
+static const char *const network_words[] = { "paper", "liggghts", "element", NULL };
 static const char *const rc_words[] = { "geometric", "hertz", NULL };
 static const char *const particle_words[] = { "batchelor", "none", NULL };
 
@@ -286,7 +286,8 @@ scene_value(const gh_scene *s, double kf, const char *key, char *v, size_t n)
 const char *
 network_name(int network)
 {
-	return network == NETWORK_LIGGGHTS ? network_words[1] : network_words[0];
+	return network == NETWORK_LIGGGHTS ? network_words[1] :
+	    network == NETWORK_ELEMENT ? network_words[2] : network_words[0];
 }
 
 /* gas: a name of the gas table; its conductivity from the table again */

@@ -103,7 +103,7 @@ for s in "chi=2:(0, 1]" "chi=1.0000001:(0, 1]" "chi=0:(0, 1]" "chi=-1:(0, 1]" "c
 	"emissivity=1.5:\[0, 1]" "emissivity=-0.5:\[0, 1]" "emissivity=nan:\[0, 1]" "cutoff=-1:>= 0" \
 	"gas.accommodation=0:>= 1e-06" "gas.accommodation=1.5:at most 1" "solid.k=0:>= 1e-300" \
 	"temperature=0:>= 1e-300" "solid.rho=0:> 0" "solid.cp=-800:> 0" "solid.k.2=0:> 0" \
-	"solid.rho.1=nan:> 0" "solid.cp.3=abc:> 0" "network=lammps:paper or liggghts" \
+	"solid.rho.1=nan:> 0" "solid.cp.3=abc:> 0" "network=lammps:paper, liggghts or element" \
 	"gas.pressure=0:>= 1e-300"; do
 	kv=${s%%:*} why=${s#*:} key=${kv%%=*}
 	expect_error "8: --set $kv: usage error naming $key and '$why'" 2 "gh-resist: --set: $key: .*$why" \

@@ -102,5 +102,5 @@ for s, pat in (("--set network=liggghts --set contact.radius=hertz", "contact.ra
        err, want="one line naming network=liggghts and %s" % pat)
 out, err = run("gh-resist --set network=fem < /dev/null; echo $?", check=False)
 ok("network=fem: usage error naming the models", out.strip() == b"2" and
-   "network: paper or liggghts, not 'fem'" in err, (out, err))
+   "network: paper, liggghts or element, not 'fem'" in err, (out, err))
 finish()
