@@ -51,15 +51,18 @@ element_mutual(double k, double r, double s, double A)
 
 /* ---- the elements of a network ------------------------------------------ */
 typedef struct {
-	size_t np, nn;          /* particles; nodes: centres 0..np-1, then disks */
+	size_t np, nn;          /* particles; nodes: centres 0..np-1, then the others */
 	size_t *ps;             /* np+1: particle p's entries ps[p]..ps[p+1]-1 */
 	int32_t *node;          /* the entry's node */
 	int32_t *edge;          /* the entry's edge, -1 a plate disk */
-	double *dx;             /* 3 per entry: the disk's centre from the particle's */
+	double *dx;             /* 3 per entry: the node's flux centre from the particle's */
 	size_t *cs;             /* np+1: offsets of the element matrices C */
 	double *C;
 	int32_t *enode;         /* per edge: its disk's node, -1 none */
 	double *fixT;           /* per node: its temperature if held, NAN if not */
+	size_t nb;              /* gas bonds: node a to node b, conductance g, */
+	int32_t *ba, *bb, *bedge;  /* their edge; the vector from a to b less */
+	double *bg, *bl;        /* the edge's branch (3 per bond) */
 } elems;
 
 static void
@@ -67,7 +70,107 @@ elems_free(elems *E)
 {
 	free(E->ps); free(E->node); free(E->edge); free(E->dx);
 	free(E->cs); free(E->C); free(E->enode); free(E->fixT);
+	free(E->ba); free(E->bb); free(E->bedge); free(E->bg); free(E->bl);
 	memset(E, 0, sizeof *E);
+}
+
+/* the gas (bench/model/element.py's rings): each side of a gas edge has
+ * GH_ELEMENT_RINGS bands of the sphere's surface between the contact's
+ * rim (or the axis) and the smaller sphere's equator, widths growing as
+ * the square; the two sides' bands joined by straight gas lines across
+ * the local gap t, k_f / (t + 2 M l) per area */
+#define GH_ELEMENT_RINGS 6
+
+typedef struct {          /* one entry's flux distribution */
+	int band;               /* 0 a disk (angle t1), 1 a band t1..t2 */
+	double t1, t2, a;       /* a: the disk's radius */
+	double n[3];
+	double *mom;            /* a band's Legendre moments 0..nm */
+	long nm;
+} flux;
+
+static long
+nmax(double w)
+{
+	double n = 40 / w;
+	return n < 200 ? 200 : n > 20000 ? 20000 : (long)n;
+}
+
+/* Legendre moments 0..N of uniform flux on the band t1 < theta < t2:
+ * int P_n dx = (P_{n+1} - P_{n-1}) / (2n+1) */
+static double *
+band_moments(double t1, double t2, long N)
+{
+	double x1 = cos(t1), x2 = cos(t2), *m = emalloc((N + 1) * sizeof *m),
+	    p0a = 1, p1a = x1, p0b = 1, p1b = x2, pm1a = 1, pm1b = 1;
+	long n;
+
+	m[0] = 1;
+	for (n = 1; n <= N; n++) {
+		double p2a = ((2 * n + 1) * x1 * p1a - n * p0a) / (n + 1),
+		    p2b = ((2 * n + 1) * x2 * p1b - n * p0b) / (n + 1);
+		pm1a = p0a; pm1b = p0b;
+		m[n] = ((p2a - pm1a) - (p2b - pm1b)) / ((2 * n + 1) * (x1 - x2));
+		p0a = p1a; p1a = p2a;
+		p0b = p1b; p1b = p2b;
+	}
+	return m;
+}
+
+static double
+moment(const flux *f, long n)
+{
+	if (f->band)
+		return f->mom[n];
+	return sin((n + 0.5) * f->t1) / ((2 * n + 1) * sin(f->t1 / 2));
+}
+
+/* Gamma between two entries when either is a band: the series */
+static double
+gamma_series(double k, double r, const flux *f, const flux *g)
+{
+	double x = f->n[0] * g->n[0] + f->n[1] * g->n[1] + f->n[2] * g->n[2],
+	    p0 = 1, p1, sum = 0;
+	long n, N = f->band && g->band ? (f->nm < g->nm ? f->nm : g->nm) :
+	    f->band ? f->nm : g->nm;
+
+	x = x > 1 ? 1 : x < -1 ? -1 : x;
+	p1 = x;
+	for (n = 1; n <= N; n++) {
+		double p2 = ((2 * n + 1) * x * p1 - n * p0) / (n + 1);
+		sum += (2.0 * n + 1) / n * moment(f, n) * moment(g, n) * p1;
+		p0 = p1;
+		p1 = p2;
+	}
+	return sum / (4 * M_PI * k * r);
+}
+
+static double
+gap_at(double rho, double d, double ri, double rj)
+{
+	return d - sqrt(fmax(ri * ri - rho * rho, 0)) - sqrt(fmax(rj * rj - rho * rho, 0));
+}
+
+/* the straight-line gas conductance of the band rho0..rho1 */
+static double
+band_gas(double rho0, double rho1, double d, double ri, double rj, double kf,
+    double lam)
+{
+	static const double x[8] = { 0.0950125098376374, 0.2816035507792589,
+	    0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
+	    0.8656312023878318, 0.9445750230732326, 0.9894009349916499 },
+	    w[8] = { 0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
+	    0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
+	    0.0622535239386479, 0.0271524594117541 };
+	double c = 0.5 * (rho0 + rho1), h = 0.5 * (rho1 - rho0), g = 0;
+	int i, s;
+
+	for (i = 0; i < 8; i++)
+		for (s = -1; s <= 1; s += 2) {
+			double rho = c + s * h * x[i];
+			g += w[i] * h * 2 * M_PI * rho * kf / (gap_at(rho, d, ri, rj) + lam);
+		}
+	return g;
 }
 
 /* Cholesky inverse of the SPD Z x Z matrix G into C; 0, -1 not PD */
@@ -130,12 +233,14 @@ plate_cut(const gh_net *N, const signed char *role, int ax, const double box[6],
 
 static int
 elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
-    const signed char *role, int ax, const double box[6])
+    const signed char *role, int ax, const double box[6], double kf, double lam)
 {
-	size_t p, k, e, np = N->np, *fill;
-	int32_t nn = (int32_t)np;
+	size_t p, k, e, np = N->np, *fill, ng = 0;
+	int32_t nn = (int32_t)np, next;
 	double *G = NULL;
 	size_t gcap = 0;
+	flux *fx;
+	int a_, K = GH_ELEMENT_RINGS, st = 0;
 
 	memset(E, 0, sizeof *E);
 	E->np = np;
@@ -148,7 +253,13 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 			E->ps[N->i[k] + 1]++;
 			E->ps[N->j[k] + 1]++;
 		}
+		if (kf > 0) {
+			ng++;
+			E->ps[N->i[k] + 1] += K;
+			E->ps[N->j[k] + 1] += K;
+		}
 	}
+	nn += (int32_t)(2 * K * ng);
 	for (p = 0; p < np; p++) {
 		double dd, a;
 		if (plate_cut(N, role, ax, box, p, &dd, &a))
@@ -161,101 +272,144 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 	E->node = emalloc((e ? e : 1) * sizeof *E->node);
 	E->edge = emalloc((e ? e : 1) * sizeof *E->edge);
 	E->dx = emalloc(3 * (e ? e : 1) * sizeof *E->dx);
+	fx = ecalloc(e ? e : 1, sizeof *fx);
+	E->nb = (size_t)K * ng;
+	E->ba = emalloc((E->nb ? E->nb : 1) * sizeof *E->ba);
+	E->bb = emalloc((E->nb ? E->nb : 1) * sizeof *E->bb);
+	E->bedge = emalloc((E->nb ? E->nb : 1) * sizeof *E->bedge);
+	E->bg = emalloc((E->nb ? E->nb : 1) * sizeof *E->bg);
+	E->bl = emalloc(3 * (E->nb ? E->nb : 1) * sizeof *E->bl);
 	fill = emalloc((np ? np : 1) * sizeof *fill);
 	memcpy(fill, E->ps, np * sizeof *fill);
-	{
-		double *arad = emalloc((e ? e : 1) * sizeof *arad);
-		double *nrm = emalloc(3 * (e ? e : 1) * sizeof *nrm);
-		int32_t next = (int32_t)np;   /* the plate disks' nodes follow the contacts' */
-		int a_;
-		for (k = 0; k < N->ne; k++)
-			if (E->enode[k] >= 0)
-				next = E->enode[k] + 1;
-		E->fixT = emalloc(nn * sizeof *E->fixT);
-		for (p = 0; p < (size_t)nn; p++)
-			E->fixT[p] = NAN;
-		for (k = 0; k < N->ne; k++) {
-			int32_t i = N->i[k], j = N->j[k];
-			double d = N->d[k], di;
-			size_t wi, wj;
-			if (E->enode[k] < 0)
-				continue;
-			di = (d * d + N->r[i] * N->r[i] - N->r[j] * N->r[j]) / (2 * d);
-			wi = fill[i]++;
-			wj = fill[j]++;
+	E->fixT = emalloc(nn * sizeof *E->fixT);
+	for (k = 0; k < (size_t)nn; k++)
+		E->fixT[k] = NAN;
+	next = (int32_t)np;
+	for (k = 0; k < N->ne; k++)
+		if (E->enode[k] >= 0)
+			next = E->enode[k] + 1;
+	ng = 0;
+	for (k = 0; k < N->ne; k++) {
+		int32_t i = N->i[k], j = N->j[k];
+		double d = N->d[k], di, ri = N->r[i], rj = N->r[j], a0, rho_out;
+		int b;
+		if (E->enode[k] >= 0) {
+			size_t wi = fill[i]++, wj = fill[j]++;
+			di = (d * d + ri * ri - rj * rj) / (2 * d);
 			E->node[wi] = E->node[wj] = E->enode[k];
 			E->edge[wi] = E->edge[wj] = (int32_t)k;
-			arad[wi] = arad[wj] = rc[k];
+			fx[wi].a = fx[wj].a = rc[k];
+			fx[wi].t1 = asin(fmin(rc[k] / ri, 1));
+			fx[wj].t1 = asin(fmin(rc[k] / rj, 1));
 			for (a_ = 0; a_ < 3; a_++) {
-				nrm[3 * wi + a_] = N->n[a_][k];
-				nrm[3 * wj + a_] = -N->n[a_][k];
+				fx[wi].n[a_] = N->n[a_][k];
+				fx[wj].n[a_] = -N->n[a_][k];
 				E->dx[3 * wi + a_] = di * N->n[a_][k];
 				E->dx[3 * wj + a_] = -(d - di) * N->n[a_][k];
 			}
 		}
-		for (p = 0; p < np; p++) {
-			double dd, a;
-			size_t w;
-			if (!plate_cut(N, role, ax, box, p, &dd, &a))
-				continue;
-			w = fill[p]++;
-			E->node[w] = next;
-			E->edge[w] = -1;
-			E->fixT[next++] = role[p] > 0;
-			arad[w] = a;
-			for (a_ = 0; a_ < 3; a_++) {
-				nrm[3 * w + a_] = a_ == ax ? (role[p] > 0 ? 1 : -1) : 0;
-				E->dx[3 * w + a_] = a_ == ax ? (role[p] > 0 ? dd : -dd) : 0;
-			}
-		}
-		/* the element matrices */
-		E->cs = ecalloc(np + 1, sizeof *E->cs);
-		for (p = 0; p < np; p++) {
-			size_t Z = E->ps[p + 1] - E->ps[p];
-			E->cs[p + 1] = E->cs[p] + Z * Z;
-		}
-		E->C = emalloc((E->cs[np] ? E->cs[np] : 1) * sizeof *E->C);
-		for (p = 0; p < np; p++) {
-			size_t Z = E->ps[p + 1] - E->ps[p], o = E->ps[p], m, l;
-			double r = N->r[p], kk = kp[p];
-			if (!Z)
-				continue;
-			if (Z * Z > gcap) {
-				gcap = Z * Z;
-				G = ereallocarray(G, gcap, sizeof *G);
-			}
-			for (m = 0; m < Z; m++) {
-				G[m * Z + m] = element_self(kk, r, arad[o + m]) +
-				    GH_ELEMENT_LENS / (4 * M_PI * kk * r);
-				for (l = m + 1; l < Z; l++) {
-					double s2 = 0, s, A;
-					for (a_ = 0; a_ < 3; a_++) {
-						double t = nrm[3 * (o + m) + a_] - nrm[3 * (o + l) + a_];
-						s2 += t * t;
-					}
-					s = r * sqrt(s2);
-					A = hypot(arad[o + m], arad[o + l]);
-					if (!(s > 0)) {
-						free(arad); free(nrm); free(fill); free(G);
-						return gh_fail("particle %zu: two contacts in the same "
-						    "direction (edges %d and %d)", p, E->edge[o + m],
-						    E->edge[o + l]);
-					}
-					G[m * Z + l] = G[l * Z + m] = element_mutual(kk, r, s, A);
+		if (!(kf > 0))
+			continue;
+		rho_out = fmin(ri, rj);
+		a0 = E->enode[k] >= 0 ? rc[k] : 0;
+		for (b = 0; b < K; b++) {
+			double f0 = (double)b / K, f1 = (double)(b + 1) / K,
+			    r0 = a0 + (rho_out - a0) * f0 * f0, r1 = a0 + (rho_out - a0) * f1 * f1;
+			size_t wi = fill[i]++, wj = fill[j]++, q = ng++;
+			int32_t A = next++, B = next++;
+			flux *F[2] = { fx + wi, fx + wj };
+			double rr[2] = { ri, rj }, sg[2] = { 1, -1 };
+			int side;
+			for (side = 0; side < 2; side++) {
+				flux *f = F[side];
+				size_t w = side ? wj : wi;
+				f->band = 1;
+				f->t1 = asin(fmin(r0 / rr[side], 1));
+				f->t2 = asin(fmin(r1 / rr[side], 1));
+				f->nm = nmax(f->t2 - f->t1);
+				f->mom = band_moments(f->t1, f->t2, f->nm);
+				for (a_ = 0; a_ < 3; a_++) {
+					f->n[a_] = sg[side] * N->n[a_][k];
+					E->dx[3 * w + a_] = sg[side] * rr[side] * f->mom[1] * N->n[a_][k];
 				}
+				E->node[w] = side ? B : A;
+				E->edge[w] = (int32_t)k;
 			}
-			if (spd_inverse((int)Z, G, E->C + E->cs[p])) {
-				free(arad); free(nrm); free(fill); free(G);
-				return gh_fail("particle %zu: its contacts' Green matrix is not "
-				    "positive definite (%zu contacts, overlapping disks?)", p, Z);
+			E->ba[q] = A;
+			E->bb[q] = B;
+			E->bedge[q] = (int32_t)k;
+			E->bg[q] = band_gas(r0, r1, d, ri, rj, kf, lam);
+			for (a_ = 0; a_ < 3; a_++)   /* x_B - x_A = d n + dx_B - dx_A */
+				E->bl[3 * q + a_] = E->dx[3 * wj + a_] - E->dx[3 * wi + a_];
+		}
+	}
+	for (p = 0; p < np; p++) {
+		double dd, a;
+		size_t w;
+		if (!plate_cut(N, role, ax, box, p, &dd, &a))
+			continue;
+		w = fill[p]++;
+		E->node[w] = next;
+		E->edge[w] = -1;
+		E->fixT[next++] = role[p] > 0;
+		fx[w].a = a;
+		fx[w].t1 = asin(fmin(a / N->r[p], 1));
+		for (a_ = 0; a_ < 3; a_++) {
+			fx[w].n[a_] = a_ == ax ? (role[p] > 0 ? 1 : -1) : 0;
+			E->dx[3 * w + a_] = a_ == ax ? (role[p] > 0 ? dd : -dd) : 0;
+		}
+	}
+	/* the element matrices */
+	E->cs = ecalloc(np + 1, sizeof *E->cs);
+	for (p = 0; p < np; p++) {
+		size_t Z = E->ps[p + 1] - E->ps[p];
+		E->cs[p + 1] = E->cs[p] + Z * Z;
+	}
+	E->C = emalloc((E->cs[np] ? E->cs[np] : 1) * sizeof *E->C);
+	for (p = 0; p < np && !st; p++) {
+		size_t Z = E->ps[p + 1] - E->ps[p], o = E->ps[p], m, l;
+		double r = N->r[p], kk = kp[p];
+		if (!Z)
+			continue;
+		if (Z * Z > gcap) {
+			gcap = Z * Z;
+			G = ereallocarray(G, gcap, sizeof *G);
+		}
+		for (m = 0; m < Z && !st; m++) {
+			const flux *f = fx + o + m;
+			G[m * Z + m] = f->band ? gamma_series(kk, r, f, f) :
+			    element_self(kk, r, f->a) + (kf > 0 ? 0 : GH_ELEMENT_LENS) / (4 * M_PI * kk * r);
+			/* the lens is left out in a gas: the bands at the rim span
+			 * nearly the disk's flux, and the lens would make Gamma
+			 * indefinite (gh-physics(7)) */
+			for (l = m + 1; l < Z; l++) {
+				const flux *g = fx + o + l;
+				double s2 = 0, s;
+				if (f->band || g->band) {
+					G[m * Z + l] = G[l * Z + m] = gamma_series(kk, r, f, g);
+					continue;
+				}
+				for (a_ = 0; a_ < 3; a_++)
+					s2 += (f->n[a_] - g->n[a_]) * (f->n[a_] - g->n[a_]);
+				s = r * sqrt(s2);
+				if (!(s > 0)) {
+					st = gh_fail("particle %zu: two contacts in the same "
+					    "direction (edges %d and %d)", p, E->edge[o + m], E->edge[o + l]);
+					break;
+				}
+				G[m * Z + l] = G[l * Z + m] = element_mutual(kk, r, s, hypot(f->a, g->a));
 			}
 		}
-		free(arad);
-		free(nrm);
+		if (!st && spd_inverse((int)Z, G, E->C + E->cs[p]))
+			st = gh_fail("particle %zu: its contacts' Green matrix is not "
+			    "positive definite (%zu nodes, overlapping disks?)", p, Z);
 	}
+	for (k = 0; k < e; k++)
+		free(fx[k].mom);
+	free(fx);
 	free(fill);
 	free(G);
-	return 0;
+	return st ? -1 : 0;
 }
 
 /* ---- assembly --------------------------------------------------------- */
@@ -316,6 +470,12 @@ assemble(const elems *E, const int32_t *fi, size_t nf, const double *Tfix,
 			}
 		}
 	}
+	for (j = 0; j < E->nb; j++) {      /* gas bonds: [g, -g; -g, g] */
+		int32_t a = fi[E->ba[j]], c = fi[E->bb[j]];
+		if (a >= 0) cnt[a + 1]++;
+		if (c >= 0) cnt[c + 1]++;
+		if (a >= 0 && c >= 0) cnt[(a < c ? a : c) + 1]++;
+	}
 	for (j = 0; j < nf; j++)
 		cnt[j + 1] += cnt[j];
 	tmp = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *tmp);
@@ -339,6 +499,17 @@ assemble(const elems *E, const int32_t *fi, size_t nf, const double *Tfix,
 					b[a] -= v * Tfix[nc];
 				}
 			}
+		}
+	}
+	for (j = 0; j < E->nb; j++) {
+		int32_t a = fi[E->ba[j]], c = fi[E->bb[j]];
+		double g = E->bg[j];
+		if (a >= 0) { tmp[fill[a]].row = a; tmp[fill[a]++].v = g; }
+		if (c >= 0) { tmp[fill[c]].row = c; tmp[fill[c]++].v = g; }
+		if (a >= 0 && c >= 0) {
+			int32_t lo = a < c ? a : c, hi = a < c ? c : a;
+			tmp[fill[lo]].row = hi;
+			tmp[fill[lo]++].v = -g;
 		}
 	}
 	A->n = nf;
@@ -402,15 +573,17 @@ node_components(const elems *E, size_t *root)
 	for (p = 0; p < E->np; p++)
 		for (m = E->ps[p]; m < E->ps[p + 1]; m++)
 			gh_uf_union(&uf, p, (size_t)E->node[m]);
+	for (m = 0; m < E->nb; m++)
+		gh_uf_union(&uf, (size_t)E->ba[m], (size_t)E->bb[m]);
 	for (p = 0; p < E->nn; p++)
 		root[p] = gh_uf_find(&uf, p);
 	gh_uf_free(&uf);
 }
 
 int
-gh_element_axis(const gh_net *N, const double *kp, const double *rc, int ax,
-    const double box[6], gh_conduct_opts *o, double *T, signed char *role,
-    double *q, gh_axis_result *res)
+gh_element_axis(const gh_net *N, const double *kp, const double *rc, double kf,
+    double lam, int ax, const double box[6], gh_conduct_opts *o, double *T,
+    signed char *role, double *q, gh_axis_result *res)
 {
 	double t0 = now_seconds(), lo = box[2 * ax], hi = box[2 * ax + 1],
 	    cin[2] = { 0, 0 }, Tout, dT, qin = 0, qout = 0, *Tn, *b, *x, *Q;
@@ -441,7 +614,7 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, int ax,
 	if (!(isfinite(res->area) && res->area > 0 && isfinite(res->L)))
 		return gh_fail("sample box %g m long, cross-section %g m2: not a finite "
 		    "positive size", res->L, res->area);
-	if (elems_build(&E, N, kp, rc, role, ax, box))
+	if (elems_build(&E, N, kp, rc, role, ax, box, kf, lam))
 		return -1;
 	/* held: the plate disks, and the centres of the plate particles that
 	 * the face does not cut */
@@ -522,8 +695,8 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, int ax,
 		elem_heat(&E, p, Tn, NULL, Q);
 		for (m = 0; m < Z; m++) {
 			int32_t nd = E.node[E.ps[p] + m], k = E.edge[E.ps[p] + m];
-			if (k >= 0 && q && N->i[k] == (int32_t)p)
-				q[k] = -Q[m] * dT;     /* heat from i to j */
+			if (k >= 0 && q && N->i[k] == (int32_t)p && nd == E.enode[k])
+				q[k] -= Q[m] * dT;     /* heat from i to j: the contact's */
 			if (k < 0 && E.fixT[nd] > 0.5) qin += Q[m];   /* a held plate disk */
 			if (k < 0 && E.fixT[nd] < 0.5) qout -= Q[m];
 			sum += Q[m];
@@ -534,6 +707,8 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, int ax,
 		}
 	}
 	free(Q);
+	for (i = 0; q && i < E.nb; i++)    /* and the gas's */
+		q[E.bedge[i]] += E.bg[i] * (Tn[E.ba[i]] - Tn[E.bb[i]]) * dT;
 	res->k = k_from_heat(qin, res->area, 1, res->L);
 	res->qin = qin * dT;
 	res->qout = qout * dT;
@@ -578,8 +753,8 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, int ax,
 }
 
 int
-gh_element_gradient(const gh_net *N, const double *kp, const double *rc, int pmask,
-    double V, gh_solve_opts *o, gh_tensor_result *res)
+gh_element_gradient(const gh_net *N, const double *kp, const double *rc, double kf,
+    double lam, int pmask, double V, gh_solve_opts *o, gh_tensor_result *res)
 {
 	double t0 = now_seconds(), *b, *x, *u, *Q, *Tn;
 	elems E;
@@ -597,7 +772,7 @@ gh_element_gradient(const gh_net *N, const double *kp, const double *rc, int pma
 	if (!nc)
 		return gh_fail("network=element: the tensor between walls is not "
 		    "implemented (a periodic cell, or gh-solve along an axis)");
-	if (elems_build(&E, N, kp, rc, NULL, 0, NULL))
+	if (elems_build(&E, N, kp, rc, NULL, 0, NULL, kf, lam))
 		return -1;
 	root = emalloc((E.nn ? E.nn : 1) * sizeof *root);
 	node_components(&E, root);
@@ -638,6 +813,12 @@ gh_element_gradient(const gh_net *N, const double *kp, const double *rc, int pma
 			if (Z && fi[p] >= 0)
 				bg[fi[p]] += s;
 		}
+		for (i = 0; i < E.nb; i++) {   /* u = T_A - T_B's part: G.(x_B - x_A) */
+			int32_t k = E.bedge[i];
+			double u = N->d[k] * N->n[g][k] + E.bl[3 * i + g];
+			if (fi[E.ba[i]] >= 0) bg[fi[E.ba[i]]] -= E.bg[i] * u;
+			if (fi[E.bb[i]] >= 0) bg[fi[E.bb[i]]] += E.bg[i] * u;
+		}
 	}
 	so.guess = 0;
 	so.perm = NULL;
@@ -660,6 +841,14 @@ gh_element_gradient(const gh_net *N, const double *kp, const double *rc, int pma
 				for (a = 0; a < 3; a++)
 					if (pmask >> a & 1)
 						res->K[a][g] -= E.dx[3 * (E.ps[p] + m) + a] * Q[m] / V;
+		}
+		for (i = 0; i < E.nb; i++) {   /* a gas bond: q (x_B - x_A) */
+			int32_t k = E.bedge[i];
+			double qb = E.bg[i] * (Tn[E.ba[i]] - Tn[E.bb[i]] +
+			    N->d[k] * N->n[g][k] + E.bl[3 * i + g]);
+			for (a = 0; a < 3; a++)
+				if (pmask >> a & 1)
+					res->K[a][g] += qb * (N->d[k] * N->n[a][k] + E.bl[3 * i + a]) / V;
 		}
 	}
 	free(Tn);

@@ -25,13 +25,16 @@ double element_mutual(double k, double r, double s, double A);
  * particles' conductivities, rc (ne) the contact radii (0: no contact).
  * A plate particle that the box face cuts has the cut disk as one more
  * node at the plate's temperature, its centre free; one that the face
- * does not cut is held at it.  0, or -1 */
+ * does not cut is held at it.  kf > 0: the gas between the surfaces of
+ * every edge (contacts and near-contacts), by straight lines, k_f / (t +
+ * lam) per area of a local gap t (lam = 2 M l: the rarefaction; 0 none).
+ * 0, or -1 */
 int gh_element_axis(const gh_net *, const double *kpart, const double *rc,
-    int ax, const double box[6], gh_conduct_opts *, double *T,
-    signed char *role, double *q, gh_axis_result *);
+    double kf, double lam, int ax, const double box[6], gh_conduct_opts *,
+    double *T, signed char *role, double *q, gh_axis_result *);
 /* the conductivity tensor of a periodic cell (pmask 7) or the periodic
  * block of a mixed sample (pmask the periodic axes): T = -G.x + phi */
 int gh_element_gradient(const gh_net *, const double *kpart, const double *rc,
-    int pmask, double V, gh_solve_opts *, gh_tensor_result *);
+    double kf, double lam, int pmask, double V, gh_solve_opts *, gh_tensor_result *);
 
 #endif

@@ -1,7 +1,8 @@
 """network=element (lib/element.c, gh-physics(7)): the particle-element
 model against the stored FEM values (bench/results/fem.tsv), the
 Batchelor-O'Brien small-contact limit, and a walled chain by hand from the
-Legendre series summed here term by term."""
+Legendre series summed here term by term; in air against the FEM's SC
+cells."""
 import math
 
 from common import ok, close, run, tsv, finish
@@ -104,9 +105,17 @@ Lc, Ac = x1 - x0, ((n - 1) * d + 2) ** 2
 close("cut plates: k = n^2 L / (A R_chain), the cut disks as contacts", rows[0]["k_eff"],
       n * n / Rchain * Lc / Ac, 1e-6)
 
-# the C model has no gas yet: refused, not computed
-_, err = run("gh-read -f dump - | gh-neighbors --set network=element | gh-resist "
-             "--set network=element | gh-solve -x", text, check=False)
-ok("network=element in air: refused with a message", "network=element" in err and "gas" in err,
-   err)
+# in air (k_s/k_f 120): the gas by bands and straight lines; the FEM's SC
+# contact cells 0.05 and 0.1 (bench/results/fem.tsv: 0.988, 0.979), within 3 %
+AIR = SCENE.replace("gas=vacuum", "gas=custom --set gas.k=0.025")
+for a, kfem in ((0.05, 0.2946334177635659), (0.1, 0.39625488983194224)):
+    k = tensor("sc", a, AIR)["k_xx"]
+    ok("sc r_c/r %g in air: k_element within 3 %% of the FEM" % a, abs(k / kfem - 1) < 0.03,
+       "k %.6g, FEM %.6g (ratio %.4f)" % (k, kfem, k / kfem))
+# radiation is not in the model: refused, not computed
+_, err = run("gh-read -f dump - | gh-neighbors --set network=element --set temperature=1500 | "
+             "gh-resist --set network=element --set temperature=1500 | gh-solve -x", text,
+             check=False)
+ok("network=element with radiation: refused with a message",
+   "network=element" in err and "radiation" in err, err)
 finish()

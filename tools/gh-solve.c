@@ -309,7 +309,7 @@ frame_ids(gh_table *pt)
 /* network=element (gh-physics(7)): the frame's scene, each particle's
  * conductivity, each contact's radius; NULL kp when the frame's network
  * is another model */
-typedef struct { double *kp, *rc; } elem_in;
+typedef struct { double *kp, *rc, kf, lam; } elem_in;
 
 static int
 frame_element(gh_frame *f, long frameno, gh_physics *P)
@@ -339,10 +339,11 @@ element_inputs(gh_frame *f, long frameno, const gh_net *N, elem_in *ei)
 	memset(ei, 0, sizeof *ei);
 	if (!frame_element(f, frameno, &P))
 		return;
-	if (P.effects & (EFF_GAS | EFF_RADIATION))
-		eprintf("frame %ld: network=element: the C model has contact conduction "
-		    "in a vacuum only (gas and radiation: the prototype bench/model/"
-		    "element.py); set gas=vacuum and effects=-radiation", frameno);
+	if (P.effects & EFF_RADIATION)
+		eprintf("frame %ld: network=element: the model has no radiation yet "
+		    "(gh-physics(7)); set effects=-radiation", frameno);
+	ei->kf = P.effects & EFF_GAS ? P.kf : 0;
+	ei->lam = P.effects & EFF_RAREFACTION ? 2 * P.M * P.mfp : 0;
 	pt = need_table(f, frameno, GH_PARTICLES);
 	et = need_table(f, frameno, GH_EDGES);
 	if (!(type = particle_types(pt)))
@@ -367,7 +368,7 @@ element_gradient(const gh_net *N, const elem_in *ei, int pmask, const gh_plates 
 	if (!ei->kp)
 		return pmask == 0 || pmask == 7 ? gh_conduct_tensor(N, pmask, pl, box, V, so, tr) :
 		    gh_conduct_mixed(N, pmask, V, so, tr);
-	return gh_element_gradient(N, ei->kp, ei->rc, pmask, V, so, tr);
+	return gh_element_gradient(N, ei->kp, ei->rc, ei->kf, ei->lam, pmask, V, so, tr);
 }
 
 static int
@@ -481,9 +482,9 @@ process(gh_frame *f, long frameno, void *arg)
 		}
 		co.guess = guess;
 		co.theta = theta;
-	char b1[4], b2[4], what[64];
-	elem_in ei;
-	gh_physics P;
+		if (ei.kp ? gh_element_axis(&N, ei.kp, ei.rc, ei.kf, ei.lam, ax, box, &co, T, role,
+		    q, &res) :
+		    gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
 			eprintf("frame %ld: axis %c: %s", frameno, 'x' + ax, gh_error());
 		warn_status(frameno, ax, &res, &co.solve);
 		check_plates(&N, ax, box, res.nin, res.nout, frameno, !c->area);

@@ -15,7 +15,9 @@ as bench/run.sh wrote it. Per case of fem.tsv (the patch test aside):
               whole gh-read | gh-neighbors | gh-resist | gh-solve pipeline),
               k_z = k_tnm, rel_error = |k_tnm / k_fem - 1|, reference `fem`.
 MODEL is paper (the default), chi0.71 (scene key chi=0.71), rp0
-(particle.model=none) and pchi (particle.chi = the fitted chi_p). pchi was
+(particle.model=none), pchi (particle.chi = the fitted chi_p) and element
+(network=element; element_proto: its gas rows, by the Python prototype of
+bench/model, seconds the prototype's). pchi was
 fitted on the SC vacuum contact cells: those rows are left out (its error
 there is a fit residual, not an error), every row it has is a case it was
 not fitted to. Random packings give two rows per model: the plate k (CASE
@@ -31,7 +33,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 R = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results")
-MODELS = ("paper", "chi0.71", "rp0", "pchi")
+MODELS = ("paper", "chi0.71", "rp0", "pchi", "element")
 COLS = "n knob setting seconds k_z rel_error reference".split()
 
 
@@ -73,7 +75,10 @@ def main():
                             "richardson"))
             if r["model"] not in MODELS or (r["model"] == "pchi" and training(r)):
                 continue
-            new.append((n, "model", r["model"] + ":" + lab_, float(r["tnm_s"]), kt,
+            # the element model's gas rows are its Python prototype's
+            mname = "element_proto" if r["model"] == "element" and \
+                r["source"].startswith("element.py") else r["model"]
+            new.append((n, "model", mname + ":" + lab_, float(r["tnm_s"]), kt,
                         abs(kt / kf_ - 1), "fem"))
     with open(acc_path, "w") as f:
         f.write("\t".join(COLS) + "\n")

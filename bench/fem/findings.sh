@@ -2,7 +2,8 @@
 # findings.sh [OUT.tsv]: what the model error does to the paper's findings.
 # The network only (seconds): the bundled paper-scale samples (isotropic and
 # K0 compression, every frame) through the paper's model and the variants
-# of bench/fem (scene keys), in vacuum and in air, k and k_bulk along x and
+# of bench/fem (scene keys) and the element model (network=element,
+# vacuum only), in vacuum and in air, k and k_bulk along x and
 # z. With the FEM rows of fem.tsv this says which findings survive the
 # model error: the ratio k_z / k_x (anisotropy) and the rise of k with
 # stress (frame 0 to the last). Writes bench/results/fem_findings.tsv.
@@ -20,8 +21,11 @@ trap 'rm -f "$tmp"' EXIT
 printf 'sample\tframe\tgas\tmodel\tk_x\tk_z\tk_bulk_x\tk_bulk_z\tz_over_x\tzb_over_xb\n' > "$out"
 for s in paper_iso paper_k0; do
 	for gas in vacuum air; do
-		for m in "paper|" "chi0.71|--set chi=0.71" "rp0|--set particle.model=none" "pchi|--set particle.chi=$chip"; do
+		for m in "paper|" "chi0.71|--set chi=0.71" "rp0|--set particle.model=none" "pchi|--set particle.chi=$chip" \
+		    "element|--set network=element"; do
 			name=${m%%|*} keys=${m#*|}
+			# the element model has no gas in C yet (gh-physics(7))
+			[ "$name" = element ] && [ "$gas" != vacuum ] && continue
 			"$B/gh-read" "$top/examples/data/$s.dump.gz" | "$B/gh-neighbors" --set gas=$gas $keys |
 				"$B/gh-resist" --set gas=$gas $keys 2>/dev/null | "$B/gh-solve" -xz 2>/dev/null > "$tmp"
 			awk -F'\t' -v s=$s -v g=$gas -v m=$name 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }

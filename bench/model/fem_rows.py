@@ -7,11 +7,10 @@ paper's model beside it.
   fem_rows.py [bench/results/fem.tsv]
 
 Every element row comes from the tools (gh-read | gh-neighbors | gh-resist
-| gh-solve with network=element, $GH_BIN as bench/fem/network.py), except
-the lattice cells in a gas: the C model has no gas yet, their rows are the
-prototype's (element.py, gas by rings, source says so).  The random pieces
-in a gas have no element row (the prototype has no plates).  Rows of model
-element are replaced on every run, the others kept.
+| gh-solve with network=element, $GH_BIN as bench/fem/network.py);
+FEM_ROWS_PROTOTYPE=1 takes the lattice cells in a gas from the Python
+prototype instead (element.py, the source column says so; minutes).  Rows
+of model element are replaced on every run, the others kept.
 """
 import csv
 import json
@@ -82,8 +81,14 @@ def fmt(v):
 def main():
     path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results", "fem.tsv")
     with open(path) as f:
-        rows = [r for r in csv.DictReader(f, delimiter="\t") if r["model"] != "element"
-                and r.get("source", "").find("fem_new") < 0]
+        allrows = list(csv.DictReader(f, delimiter="\t"))
+    rows = [r for r in allrows if r["model"] != "element" and r.get("source", "").find("fem_new") < 0]
+    # FEM_ROWS_KEEP_GAS=1: the prototype's gas rows as they are (minutes to redo)
+    kept = {}
+    if os.environ.get("FEM_ROWS_KEEP_GAS"):
+        for r in allrows:
+            if r["model"] == "element" and r["source"].startswith("element.py"):
+                kept[(r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"])] = r
     spec = {}
     for ln in open(os.path.join(HERE, "..", "fem", "cases_random.txt")):
         if ln.strip() and not ln.startswith("#"):
@@ -125,17 +130,18 @@ def main():
         ks, kf = float(r["k_s"]), float(r["k_f"])
         e = dict(r, model="element")
         if r["lattice"] != "random":
-            if kf == 0:
+            if kf == 0 or not os.environ.get("FEM_ROWS_PROTOTYPE"):
                 k, dt, n = tensor_k(r["lattice"], r["case"], float(r["value"]), ks, kf, KEY)
                 src = "gh-solve network=element"
+            elif (r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"]) in kept:
+                o = kept[(r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"])]
+                k, dt, n, src = float(o["k_tnm"]), float(o["tnm_s"]), o["particles"], o["source"]
             else:
                 k, dt = proto_gas_k(r["lattice"], r["case"], float(r["value"]), ks, kf)
                 n = r["particles"]
                 src = "element.py rings=%d (prototype: the C model has no gas)" % RINGS
             e.update(k_tnm=k, ratio=k / float(r["k_fem"]), tnm_s=dt, particles=n, source=src)
         else:
-            if kf > 0:
-                continue
             d = next((x for x in new if x.get("name") == r["sample"]), None)
             sp = d["spec"] if d else spec[r["sample"]]
             k, kb, dt, n = random_k(sp, kf, ks, KEY, d.get("dump") if d else None)
