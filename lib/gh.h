@@ -88,6 +88,8 @@ typedef struct {
 typedef struct {
 	int nmeta;
 	char **keys, **vals;
+	int *mslot;             /* hash index of keys: 0 empty, else index + 1 */
+	int mcap;               /* its slots (a power of 2; 0: none yet) */
 	int ntables;
 	gh_table *tables;
 } gh_frame;
@@ -118,6 +120,9 @@ int gh_filter(gh_process *, void *ctx, int pass_on, FILE *report);
 int gh_filter_from(FILE *in, const char *name, gh_process *, void *ctx,
     int pass_on, FILE *report);
 
+/* at most GH_MAX_META_KEYS keys a frame (gh-format(5)): readers refuse
+ * more, gh_frame_write too; get and set are O(1) (a hash index) */
+#define GH_MAX_META_KEYS 4096
 const char *gh_meta_get(const gh_frame *, const char *key);
 void gh_meta_set(gh_frame *, const char *key, const char *val);
 void gh_meta_setf(gh_frame *, const char *key, const char *fmt, ...);
@@ -336,6 +341,8 @@ typedef struct {
 
 void sample_box(const gh_plates *, size_t np, double *const xyz[3],
     const double *r, double box[6]);
+/* -1 when a --box leaves some centre outside it along a walled axis */
+int gh_box_check(const gh_plates *, int pmask, size_t np, double *const xyz[3]);
 /* role[i]: 1 inlet (high face), -1 outlet (low face), 0 free */
 void plates_roles(const gh_plates *, int axis, size_t np, double *const xyz[3],
     const double *r, const double box[6], signed char *role,
@@ -355,6 +362,10 @@ typedef struct {          /* typed, checked view of a frame's tables */
 	double *g;              /* NET_R: 1/R, owned by the view */
 	uint8_t *kind;          /* NET_KIND: 1 contact, 2 near */
 } gh_net;
+/* the periodic axes of pmask (bit a) along which some connected component
+ * of the edges wraps onto its own image, the periods L[a] (needs the
+ * view's d and n): along the others nothing spans the cell */
+int gh_periodic_spans(const gh_net *, int pmask, const double L[3]);
 /* 0, or -1 with "edge K: ..." or the missing table/column in gh_error() */
 int gh_net_view(gh_frame *, int need, gh_net *);
 void gh_net_free(gh_net *);
@@ -365,9 +376,15 @@ double sample_porosity(const gh_net *, const double box[6]);
 /* neighbour search: every pair with gap h < cutoff r_ij (contacts h < 0),
  * periodic axes by minimum image in [lo, hi); sorted by (i, j), i < j */
 typedef struct { int32_t i, j; double d, h, n[3]; } gh_pair;
+/* the bounds of a packing (gh-format(5), gh-neighbors(1)): pairs found
+ * (edges and skipped coincident spheres) at most this many a particle on
+ * average, the near-contact cutoff at most GH_MAX_CUTOFF r_ij */
+#define GH_MAX_EDGES_PER_PARTICLE 32
+#define GH_MAX_CUTOFF 1
 typedef struct {
 	gh_pair *e;
 	size_t n, cap, skipped;
+	size_t limit;           /* pairs at most (n + skipped) */
 	int32_t *drop;          /* per skipped pair of coincident or nested */
 	size_t ndrop, dcap;     /* spheres: the inner one (equal: the later row) */
 } gh_pairs;
@@ -504,6 +521,8 @@ typedef struct {
 	double residual, seconds;
 	size_t nremoved;
 	int status;              /* AXIS_OK or AXIS_MAXIT */
+	int nopath;              /* periodic axes (bit a) nothing spans: row and
+	                          * column a of K are 0 */
 	const char *method;      /* "periodic" or "walls" */
 } gh_tensor_result;
 /* the conductivity tensor of a periodic cell (pmask 7, needs NET_GEOM) or

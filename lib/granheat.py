@@ -32,6 +32,7 @@ MAGIC = b"\x89granheat\r\n\x1a\n"
 VERSION = 1
 MAX_NAME = 255
 MAX_META_BYTES = 16 << 20
+MAX_META_KEYS = 4096
 MAX_TABLES = 64
 MAX_COLS = 1024
 CHUNK = 16 << 20
@@ -85,6 +86,12 @@ class Frame:
 
 
 # ---- reading --------------------------------------------------------------
+def _key_ok(b):
+    """a metadata key (bytes): not empty, no white space or control byte,
+    the rule of the C reader and of the text view"""
+    return bool(b) and all(c > 32 for c in b)
+
+
 class _Reader:
     def __init__(self, fp, name):
         self.fp = fp
@@ -162,19 +169,22 @@ class _Reader:
             self.fail("too many tables")
         if mlen > MAX_META_BYTES or nmeta > mlen // 2 + 1:
             self.fail("metadata too large")
+        if nmeta > MAX_META_KEYS:
+            self.fail("too many metadata keys (at most %d)" % MAX_META_KEYS)
         m = self.bytes(mlen)
         parts = m.split(b"\0")
         if nmeta * 2 != len(parts) - 1 or parts[-1] != b"":
             self.fail("malformed metadata")
         meta = {}
         for k in range(nmeta):
-            key = parts[2 * k].decode("utf-8", "surrogateescape")
-            val = parts[2 * k + 1].decode("utf-8", "surrogateescape")
-            if not key or "\n" in key or " " in key or "\n" in val:
+            kb, vb = parts[2 * k], parts[2 * k + 1]
+            # a key is a name: every byte above ' '; a value has no newline
+            if not _key_ok(kb) or b"\n" in vb or b"\r" in vb:
                 self.fail("malformed metadata")
-            meta[key] = val
-        if len(meta) != nmeta:
-            self.fail("malformed metadata (a key given twice)")
+            key = kb.decode("utf-8", "surrogateescape")
+            if key in meta:
+                self.fail("malformed metadata (a key given twice)")
+            meta[key] = vb.decode("utf-8", "surrogateescape")
         self.check("frame header CRC mismatch (corrupt stream)")
         f = Frame(meta)
         for _ in range(ntab):
@@ -268,14 +278,16 @@ def _frame_bytes(f, out):
     tables = getattr(f, "tables", None) or {}
     if len(tables) > MAX_TABLES:
         raise ValueError("more than %d tables" % MAX_TABLES)
+    if len(meta) > MAX_META_KEYS:
+        raise ValueError("more than %d metadata keys" % MAX_META_KEYS)
     m = bytearray()
     for k, v in meta.items():
-        k, v = str(k), str(v)
-        if not k or any(c.isspace() for c in k) or "\n" in v or "\0" in k + v:
-            raise ValueError("metadata %r = %r: a key has no white space, "
-                             "a value no newline" % (k, v))
-        m += k.encode("utf-8", "surrogateescape") + b"\0"
-        m += v.encode("utf-8", "surrogateescape") + b"\0"
+        kb = str(k).encode("utf-8", "surrogateescape")
+        vb = str(v).encode("utf-8", "surrogateescape")
+        if not _key_ok(kb) or b"\n" in vb or b"\r" in vb or b"\0" in vb:
+            raise ValueError("metadata %r = %r: a key has no white space or "
+                             "control character, a value no line end" % (k, v))
+        m += kb + b"\0" + vb + b"\0"
     if len(m) > MAX_META_BYTES:
         raise ValueError("metadata larger than 16 MiB")
     h = MAGIC + struct.pack("<BHIII", VERSION, 0, len(meta), len(tables), len(m)) + bytes(m)

@@ -99,6 +99,8 @@ buf_uint(buf *b, uint64_t v, int bytes)
 	buf_put(b, le, bytes);
 }
 
+static int meta_key_ok(const char *key);
+
 /* a write in progress: errors jump back to gh_frame_write */
 typedef struct {
 	FILE *fp;
@@ -187,7 +189,18 @@ gh_frame_write(FILE *fp, const gh_frame *f)
 		rc = -1;
 		goto done;
 	}
+	if (f->nmeta > GH_MAX_META_KEYS) {
+		gh_fail("too many metadata keys for the stream (%d, at most %d)",
+		    f->nmeta, GH_MAX_META_KEYS);
+		longjmp(w->fail, 1);
+	}
 	for (i = 0; i < f->nmeta; i++) {
+		/* what a reader would refuse is not written */
+		if (!meta_key_ok(f->keys[i]) || strpbrk(f->vals[i], "\n\r")) {
+			gh_fail("metadata '%.40s': a key has no white space or control "
+			    "character, a value no line end", f->keys[i]);
+			longjmp(w->fail, 1);
+		}
 		buf_put(&w->m, f->keys[i], strlen(f->keys[i]) + 1);
 		buf_put(&w->m, f->vals[i], strlen(f->vals[i]) + 1);
 	}
@@ -211,6 +224,10 @@ done:
 	free(w);
 	return rc;
 }
+
+static int meta_find(const gh_frame *, const char *key);
+static void meta_index(gh_frame *, int nkeys);
+static void meta_append(gh_frame *, const char *key, const char *val);
 
 /* ---- reading ----------------------------------------------------------- */
 void
@@ -369,6 +386,20 @@ read_table(rctx *c, gh_table *t)
 	rcheck(c, "data CRC mismatch (corrupt or truncated)");
 }
 
+/* a metadata key is a name without white space or control characters
+ * (every byte above ' '), a value has no line end (LF, CR): what the text view
+ * (gh-cat, gh-read -f tsv) and granheat.py carry unchanged */
+static int
+meta_key_ok(const char *k)
+{
+	if (!*k)
+		return 0;
+	for (; *k; k++)
+		if ((unsigned char)*k <= ' ')
+			return 0;
+	return 1;
+}
+
 static void
 read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
 {
@@ -377,10 +408,14 @@ read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
 
 	if (len > MAX_META_BYTES || nmeta > len / 2 + 1)
 		rfail(c, "metadata too large");
+	if (nmeta > GH_MAX_META_KEYS)
+		rfail(c, "too many metadata keys (at most 4096)");
 	m = rgrow(c, len);
 	c->tmp = m;
 	p = m;
 	end = m + len;
+	if (nmeta > 16)
+		meta_index(f, (int)nmeta);
 	for (i = 0; i < nmeta; i++) {
 		char *k = p, *v;
 		if (!(p = memchr(p, 0, end - p)))
@@ -389,9 +424,11 @@ read_meta(rctx *c, gh_frame *f, size_t nmeta, size_t len)
 		if (!(p = memchr(p, 0, end - p)))
 			break;
 		p++;
-		if (!*k || strchr(k, '\n') || strchr(v, '\n') || strchr(k, ' '))
+		if (!meta_key_ok(k) || strpbrk(v, "\n\r"))
 			rfail(c, "malformed metadata");
-		gh_meta_set(f, k, v);
+		if (meta_find(f, k) >= 0)
+			rfail(c, "malformed metadata (a key given twice)");
+		meta_append(f, k, v);
 	}
 	if (i < nmeta || p != end)
 		rfail(c, "malformed metadata");
@@ -441,6 +478,12 @@ gh_frame_read(gh_reader *r, gh_frame *f)
 	for (i = 0; i < (int)ntab; i++) {
 		f->ntables = i + 1;
 		read_table(&c, &f->tables[i]);
+		{
+			int k;
+			for (k = 0; k < i; k++)
+				if (!strcmp(f->tables[k].name, f->tables[i].name))
+					rfail(&c, "table given twice");
+		}
 		c.table = NULL;
 	}
 	r->frameno++;
@@ -482,37 +525,99 @@ gh_frame_free(gh_frame *f)
 		table_free(&f->tables[i]);
 	free(f->keys);
 	free(f->vals);
+	free(f->mslot);
 	free(f->tables);
 	gh_frame_init(f);
+}
+
+/* FNV-1a of a key */
+static uint32_t
+key_hash(const char *s)
+{
+	uint32_t h = 2166136261u;
+
+	for (; *s; s++)
+		h = (h ^ (unsigned char)*s) * 16777619u;
+	return h;
+}
+
+/* the slot of key in the hash index: its entry, or the empty slot where
+ * it would go */
+static int *
+meta_slot(const gh_frame *f, const char *key)
+{
+	uint32_t m = (uint32_t)f->mcap - 1, h = key_hash(key) & m;
+
+	while (f->mslot[h] && strcmp(f->keys[f->mslot[h] - 1], key))
+		h = (h + 1) & m;
+	return &f->mslot[h];
+}
+
+/* the index of key, -1 if absent: a linear search while there are few
+ * keys, the hash index past 16 */
+static int
+meta_find(const gh_frame *f, const char *key)
+{
+	int i;
+
+	if (!f->mcap) {
+		for (i = 0; i < f->nmeta; i++)
+			if (!strcmp(f->keys[i], key))
+				return i;
+		return -1;
+	}
+	return *meta_slot(f, key) - 1;
+}
+
+/* (re)build the index at twice the keys' count or more: load below 1/2 */
+static void
+meta_index(gh_frame *f, int nkeys)
+{
+	int i, cap = 32;
+
+	while (cap < 2 * nkeys)
+		cap *= 2;
+	free(f->mslot);
+	f->mslot = ecalloc(cap, sizeof *f->mslot);
+	f->mcap = cap;
+	for (i = 0; i < f->nmeta; i++)
+		*meta_slot(f, f->keys[i]) = i + 1;
 }
 
 const char *
 gh_meta_get(const gh_frame *f, const char *key)
 {
-	int i;
+	int i = meta_find(f, key);
 
-	for (i = 0; i < f->nmeta; i++)
-		if (!strcmp(f->keys[i], key))
-			return f->vals[i];
-	return NULL;
+	return i < 0 ? NULL : f->vals[i];
 }
 
-void
-gh_meta_set(gh_frame *f, const char *key, const char *val)
+/* append a key known to be absent */
+static void
+meta_append(gh_frame *f, const char *key, const char *val)
 {
-	int i;
-
-	for (i = 0; i < f->nmeta; i++)
-		if (!strcmp(f->keys[i], key)) {
-			free(f->vals[i]);
-			f->vals[i] = estrdup(val);
-			return;
-		}
+	if (f->mcap ? 2 * (f->nmeta + 1) > f->mcap : f->nmeta + 1 > 16)
+		meta_index(f, f->nmeta + 1);
 	f->keys = ereallocarray(f->keys, f->nmeta + 1, sizeof *f->keys);
 	f->vals = ereallocarray(f->vals, f->nmeta + 1, sizeof *f->vals);
 	f->keys[f->nmeta] = estrdup(key);
 	f->vals[f->nmeta] = estrdup(val);
 	f->nmeta++;
+	if (f->mcap)
+		*meta_slot(f, key) = f->nmeta;
+}
+
+void
+gh_meta_set(gh_frame *f, const char *key, const char *val)
+{
+	int i = meta_find(f, key);
+
+	if (i >= 0) {
+		free(f->vals[i]);
+		f->vals[i] = estrdup(val);
+		return;
+	}
+	meta_append(f, key, val);
 }
 
 void
