@@ -15,6 +15,30 @@ need_f64(gh_table *t, const char *name, double **out)
 	return (*out = gh_f64(t, name)) ? 0 : -1;
 }
 
+/* Every stage that reads the edges checks their normals, when the table
+ * has them, whether or not it uses them: all stages refuse alike. */
+static int
+check_normals(gh_table *et)
+{
+	gh_col *c[3];
+	double n2;
+	size_t k;
+	int a;
+
+	for (a = 0; a < 3; a++)
+		if (!(c[a] = gh_col_get(et, gh_normal_col[a])) || c[a]->type != GH_F64)
+			return 0;
+	for (k = 0; k < et->nrows; k++) {
+		for (a = 0, n2 = 0; a < 3; a++)
+			n2 += ((double *)c[a]->data)[k] * ((double *)c[a]->data)[k];
+		if (!(fabs(n2 - 1) <= 1e-6))
+			return gh_fail("edge %zu: normal (%g, %g, %g) is not a unit vector",
+			    k, ((double *)c[0]->data)[k], ((double *)c[1]->data)[k],
+			    ((double *)c[2]->data)[k]);
+	}
+	return 0;
+}
+
 int
 gh_net_view(gh_frame *f, int need, gh_net *N)
 {
@@ -61,10 +85,16 @@ gh_net_view(gh_frame *f, int need, gh_net *N)
 				return gh_fail("particle %zu: %c = %g is not finite", k,
 				    'x' + a, N->xyz[a][k]);
 	}
-	for (k = 0; k < N->ne; k++)
+	for (k = 0; k < N->ne; k++) {
 		if (N->i[k] < 0 || N->j[k] < 0 || (size_t)N->i[k] >= N->np ||
 		    (size_t)N->j[k] >= N->np || N->i[k] == N->j[k])
 			return gh_fail("edge %zu: particle index out of range", k);
+		if (N->i[k] > N->j[k])   /* the normal points from i to j */
+			return gh_fail("edge %zu: i = %d > j = %d (gh-format(5): i < j)",
+			    k, (int)N->i[k], (int)N->j[k]);
+	}
+	if (et && check_normals(et) < 0)
+		return -1;
 	for (k = 0; k < N->ne; k++) {   /* every edge reader's edges check */
 		if (need & NET_GEOM && (!(N->d[k] > 0) || !isfinite(N->d[k]) ||
 		    !isfinite(N->h[k])))
@@ -109,8 +139,13 @@ push(gh_pairs *E, const gh_pair *e)
 	E->e[E->n++] = *e;
 }
 
-/* Test the pair (i, j) from the larger particle i; emit with i < j. */
-static void
+/* Test the pair (i, j) from the larger particle i; emit with i < j.
+ * -1 (gh_error()) past the bound of a packing, more pairs than
+ * GH_MAX_EDGES_PER_PARTICLE a particle on average (E->limit): the work of
+ * the search and its output stay linear in the input however deep the
+ * overlaps (the geometric contact radius holds for any two intersecting
+ * spheres, so an overlap itself is not refused). */
+static int
 test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
     const double L[3], const int per[3], double c)
 {
@@ -128,7 +163,13 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 	h = d - r[i] - r[j];
 	rij = pair_rij(r[i], r[j]);
 	if (!(h < 0 || h < c * rij))
-		return;
+		return 0;
+	if (E->n + E->skipped >= E->limit)
+		return gh_fail("particle %zu: more than %zu contacts and near-contacts "
+		    "for %zu particles (at most %d a particle on average; a DEM "
+		    "packing has about 6): overlapping or coincident spheres?", i,
+		    E->limit, E->limit / GH_MAX_EDGES_PER_PARTICLE,
+		    GH_MAX_EDGES_PER_PARTICLE);
 	if (!(d > fabs(r[i] - r[j])) || d == 0) {
 		E->skipped++;     /* coincident or nested spheres: no edge */
 		if (E->ndrop == E->dcap) {
@@ -136,7 +177,7 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 			E->drop = ereallocarray(E->drop, E->dcap, sizeof *E->drop);
 		}
 		E->drop[E->ndrop++] = (int32_t)j;
-		return;
+		return 0;
 	}
 	if (i < j) {
 		e.i = (int32_t)i; e.j = (int32_t)j;
@@ -150,6 +191,7 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 	for (a = 0; a < 3; a++)
 		e.n[a] = dx[a] / d;
 	push(E, &e);
+	return 0;
 }
 
 /* order by (i, j): counting sort on i, insertion sort on j within i */
@@ -221,6 +263,11 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 	nbcache *cache = NULL;
 
 	memset(E, 0, sizeof *E);
+	E->limit = np > SIZE_MAX / GH_MAX_EDGES_PER_PARTICLE ? SIZE_MAX :
+	    np * GH_MAX_EDGES_PER_PARTICLE;
+	if (!(c_cut >= 0 && c_cut <= GH_MAX_CUTOFF))
+		return gh_fail("near-contact cutoff %g: must be in [0, %g] "
+		    "(gh-scene(5) cutoff)", c_cut, (double)GH_MAX_CUTOFF);
 	for (i = 0; i < np; i++) {
 		if (!(r[i] > 0) || !isfinite(r[i]))
 			return gh_fail("particle %zu: radius %g: must be positive and "
@@ -319,8 +366,9 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 					size_t m, n = C->n[c];
 					for (m = 0; m < n; m++) {
 						size_t j = idx[m];
-						if (r[i] < r[j] || (r[i] == r[j] && i > j))
-							test_pair(E, j, i, p, r, L, per, c_cut);
+						if ((r[i] < r[j] || (r[i] == r[j] && i > j)) &&
+						    test_pair(E, j, i, p, r, L, per, c_cut))
+							goto fail;
 					}
 				}
 			}
@@ -587,4 +635,77 @@ gh_pin_components(const gh_net *N, signed char *role)
 	for (i = 0; i < N->np; i++)
 		role[i] = root[i] == i;
 	free(root);
+}
+
+/* ---- periodic spanning ------------------------------------------------------ */
+/* The periodic axes (of pmask) along which some connected component wraps
+ * onto its own image: a cycle of edges whose branch vectors l = d n add up
+ * to a non-zero multiple of the period L[a].  Each particle gets the image
+ * (an integer per axis) it is reached in from its component's root; an edge
+ * that reaches a particle already placed in another image closes such a
+ * cycle.  Along an axis no component wraps, nothing carries heat across
+ * the cell: k = 0 exactly (needs NET_GEOM and NET_NORMAL). */
+int
+gh_periodic_spans(const gh_net *N, int pmask, const double L[3])
+{
+	size_t *start = ecalloc(N->np + 1, sizeof *start), *adj, *fill, *queue, i, k;
+	int64_t (*img)[3] = emalloc((N->np ? N->np : 1) * sizeof *img);
+	unsigned char *seen = ecalloc(N->np ? N->np : 1, 1);
+	int spans = 0, a;
+
+	for (k = 0; k < N->ne; k++) {
+		start[N->i[k] + 1]++;
+		start[N->j[k] + 1]++;
+	}
+	for (i = 0; i < N->np; i++)
+		start[i + 1] += start[i];
+	adj = emalloc((N->ne ? 2 * N->ne : 1) * sizeof *adj);
+	fill = emalloc((N->np ? N->np : 1) * sizeof *fill);
+	memcpy(fill, start, N->np * sizeof *fill);
+	for (k = 0; k < N->ne; k++) {
+		adj[fill[N->i[k]]++] = k;
+		adj[fill[N->j[k]]++] = k;
+	}
+	queue = fill;            /* reused: each particle queued once */
+	for (i = 0; i < N->np && spans != pmask; i++) {
+		size_t head = 0, tail = 0;
+		if (seen[i])
+			continue;
+		seen[i] = 1;
+		memset(img[i], 0, sizeof img[i]);
+		queue[tail++] = i;
+		while (head < tail) {
+			size_t p = queue[head++], m;
+			for (m = start[p]; m < start[p + 1]; m++) {
+				size_t e = adj[m], q = (size_t)N->i[e] == p ? (size_t)N->j[e] :
+				    (size_t)N->i[e];
+				double sgn = (size_t)N->i[e] == p ? 1 : -1;
+				int64_t want[3];
+				for (a = 0; a < 3; a++) {
+					/* x_q = x_p + l (+ images of L): the image of q
+					 * through this edge */
+					double s = 0;
+					if (pmask >> a & 1)
+						s = nearbyint((N->xyz[a][q] - N->xyz[a][p] -
+						    sgn * N->d[e] * N->n[a][e]) / L[a]);
+					want[a] = img[p][a] - (int64_t)s;
+				}
+				if (!seen[q]) {
+					seen[q] = 1;
+					memcpy(img[q], want, sizeof want);
+					queue[tail++] = q;
+					continue;
+				}
+				for (a = 0; a < 3; a++)
+					if (pmask >> a & 1 && img[q][a] != want[a])
+						spans |= 1 << a;
+			}
+		}
+	}
+	free(start);
+	free(adj);
+	free(fill);
+	free(img);
+	free(seen);
+	return spans;
 }

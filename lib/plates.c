@@ -52,6 +52,30 @@ sample_box(const gh_plates *p, size_t np, double *const xyz[3],
 	}
 }
 
+/* A --box is the sample's walls: every centre inside it along the walled
+ * axes (a box inside the sample would put every particle on a plate, or
+ * measure a slab of it as if it were the whole) */
+int
+gh_box_check(const gh_plates *p, int pmask, size_t np, double *const xyz[3])
+{
+	size_t i;
+	int a;
+
+	if (!p->have_box)
+		return 0;
+	for (a = 0; a < 3; a++) {
+		if (pmask >> a & 1)
+			continue;
+		for (i = 0; i < np; i++)
+			if (!(xyz[a][i] >= p->box[2 * a] && xyz[a][i] <= p->box[2 * a + 1]))
+				return gh_fail("--box: particle %zu's centre %c = %g is outside "
+				    "the box [%g, %g]: the box is the sample's walls, around "
+				    "every particle", i, 'x' + a, xyz[a][i], p->box[2 * a],
+				    p->box[2 * a + 1]);
+	}
+	return 0;
+}
+
 /* A particle on both plates (a sample one particle thick) goes to the
  * face its centre is nearer to; an exact tie goes to the inlet. */
 void
@@ -149,6 +173,8 @@ gh_sample_cell(const gh_frame *f, int pmask, const gh_plates *p, const gh_net *N
 			    d[2 * a] < d[2 * a + 1]))
 				return gh_fail("domain '%s': not a box (six finite numbers, "
 				    "each low below its high)", gh_meta_get(f, "domain"));
+	if (gh_box_check(p, pmask, N->np, N->xyz))
+		return -1;
 	sample_box(p, N->np, N->xyz, N->r, box);
 	for (a = 0; a < 3; a++)
 		if (pmask >> a & 1) {

@@ -255,8 +255,8 @@ main(int argc, char **argv)
 	while ((o = opt_next(&a)) != OPT_END)
 		switch (o) {
 		case O_CUTOFF:
-			if (opt_double(&a) < 0)
-				usage_error("--cutoff must be >= 0");
+			if (!(opt_double(&a) >= 0 && opt_double(&a) <= GH_MAX_CUTOFF))
+				usage_error("--cutoff must be in [0, %d] (r_ij)", GH_MAX_CUTOFF);
 			cutoff = a.arg;
 			break;
 		case O_CONTACTS: c.contacts_only = 1; break;
