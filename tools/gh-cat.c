@@ -106,6 +106,10 @@ main(int argc, char **argv)
 		case O_META: meta_only = 1; break;
 		default: files[nfiles++] = (char *)a.arg;
 		}
+	if (meta_only && only)
+		usage_error("-m and -t exclude each other");
+	if (opt_noheader && !only)
+		usage_error("-H is for -t (the text view keeps its header lines)");
 	if (!nfiles)
 		files[nfiles++] = "-";
 	for (i = 0; i < nfiles; i++) {

@@ -35,6 +35,7 @@ enum { F_VTK = 100, F_CSV };     /* beside gh.h's FMT_* */
 static int format = FMT_AUTO, first, last, periodic = -1;
 static long every = 1, shard_k, shard_n = 1;
 static long nread;           /* frames read, across files: the index */
+static long ninrange;        /* frames that passed --from/--to */
 static long nselected;       /* frames that passed --every/--from/--to */
 static long nout;            /* frames written (or held by --last) */
 static double radius, tfrom = -1e300, tto = 1e300;
@@ -131,7 +132,10 @@ frame_out(gh_frame *f, const char *path, int history)
 	progress("%ld frame%s read, %ld written (%s)", nread, nread == 1 ? "" : "s",
 	    nout, path);
 
-	if (step < tfrom || step > tto || index % every || nselected++ % shard_n != shard_k) {
+	/* --every counts the frames --from/--to kept (gh-read(1)), --shard
+	 * the frames --every kept */
+	if (step < tfrom || step > tto || ninrange++ % every ||
+	    nselected++ % shard_n != shard_k) {
 		gh_frame_free(f);
 		return 0;
 	}

@@ -15,7 +15,7 @@ static const char usage[] =
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
-	O_WALLS, O_OUT, O_WARM, O_AREA };
+	O_WALLS, O_OUT, O_WARM, O_AREA, O_LAST_OPTION };
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--boundary|--box", O_PLATES, "ARG" },
@@ -147,6 +147,24 @@ warn_status(long frame, int ax, const gh_axis_result *r, const gh_solve_opts *so
  * solve (the periodic tensor, or the mixed sample's with its walled faces
  * insulated), and q_in = q_out the heat through the box's face normal to
  * it for the gradient asked for.  k_bulk = k_eff: no plate, no edge layer. */
+/* Along a periodic axis that no connected component wraps around, nothing
+ * carries heat across the cell: row and column a of K are 0, exactly (the
+ * solve leaves rounding there, 1e-18 and the like) */
+static void
+span_check(const gh_net *N, int pmask, const double box[6], gh_tensor_result *tr)
+{
+	double L[3];
+	int a, b;
+
+	for (a = 0; a < 3; a++)
+		L[a] = box[2 * a + 1] - box[2 * a];
+	tr->nopath = pmask & ~gh_periodic_spans(N, pmask, L);
+	for (a = 0; a < 3; a++)
+		if (tr->nopath >> a & 1)
+			for (b = 0; b < 3; b++)
+				tr->K[a][b] = tr->K[b][a] = 0;
+}
+
 static void
 gradient_row(ctx *c, gh_frame *f, long frameno, int ax, const gh_tensor_result *tr,
     const double box[6], int method)
@@ -163,6 +181,11 @@ gradient_row(ctx *c, gh_frame *f, long frameno, int ax, const gh_tensor_result *
 	r.residual = tr->residual;
 	r.seconds = tr->seconds;
 	r.status = tr->status;
+	if (tr->nopath >> ax & 1) {
+		r.status = AXIS_NO_PATH;
+		weprintf("frame %ld: axis %c: no connected component spans the periodic "
+		    "cell: k_eff = 0", frameno, 'x' + ax);
+	}
 	if (!isfinite(r.qin))
 		eprintf("frame %ld: axis %c: q_in = k %g x gradient %g x area %g is not "
 		    "finite", frameno, 'x' + ax, r.k, c->co.gradient, r.area);
@@ -421,6 +444,13 @@ process(gh_frame *f, long frameno, void *arg)
 			    "by it and are printed as 0 (k along a walled axis: gh-solve -%c, "
 			    "between plates)", frameno, b1, b1, b2, b2[0]);
 		}
+		if (pmask) {
+			span_check(&N, pmask, box, &tr);
+			if (tr.nopath)
+				weprintf("frame %ld: tensor: no connected component spans the "
+				    "periodic cell along %s: those rows and columns of K are 0",
+				    frameno, axes_name(tr.nopath, b1));
+		}
 		if (tr.status == AXIS_MAXIT)
 			weprintf("frame %ld: tensor: CG stopped at --maxit, residual %.3g "
 			    "above --tol %.3g: K not converged", frameno, tr.residual,
@@ -435,6 +465,7 @@ process(gh_frame *f, long frameno, void *arg)
 	if (pmask & (c->axes[0] | c->axes[1] << 1 | c->axes[2] << 2)) {
 		if (element_gradient(&N, &ei, pmask, &co.plates, box, V, &co.solve, &tr))
 			eprintf("frame %ld: %s", frameno, gh_error());
+		span_check(&N, pmask, box, &tr);
 		if (tr.status == AXIS_MAXIT)
 			weprintf("frame %ld: periodic axes: CG stopped at --maxit, residual "
 			    "%.3g above --tol %.3g: k_eff not converged", frameno, tr.residual,
@@ -529,9 +560,11 @@ main(int argc, char **argv)
 	ctx c;
 	const char *ofile = NULL;
 	int o, any = 0;
+	char given[O_LAST_OPTION];   /* options given, for the conflicts */
 	gh_args a;
 
 	memset(&c, 0, sizeof c);
+	memset(given, 0, sizeof given);
 	c.periodic = -1;
 	c.co.plates = (gh_plates)GH_PLATES_DEFAULT;
 	c.co.tin = 293;
@@ -540,7 +573,9 @@ main(int argc, char **argv)
 	c.co.solve.tol = 1e-10;
 	c.co.solve.ordering = 2;
 	opt_init(&a, argc, argv, options, usage);
-	while ((o = opt_next(&a)) != OPT_END)
+	while ((o = opt_next(&a)) != OPT_END) {
+		if (o > 0 && o < O_LAST_OPTION)
+			given[o] = 1;
 		switch (o) {
 		case O_AXIS: opt_axes(&a, c.axes); any = 1; break;
 		case O_PLATES: opt_plates(&a, &c.co.plates); break;
@@ -587,6 +622,7 @@ main(int argc, char **argv)
 		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
+	}
 	if (!any && !c.tensor)
 		usage_error("give an axis (-x, -y, -z or -a) or --tensor");
 	if (c.tensor && (any || c.temps))
@@ -594,6 +630,16 @@ main(int argc, char **argv)
 	if (c.area && (c.tensor || c.axes[0] + c.axes[1] + c.axes[2] != 1))
 		usage_error("--area goes with one axis (-x, -y or -z): each axis has its "
 		    "own cross-section");
+	/* an option that would be accepted and ignored is an error */
+	if (given[O_TOUT] && given[O_GRADIENT])
+		usage_error("--tout and --gradient exclude each other (T_out = T_in - "
+		    "gradient x L)");
+	if (c.tensor && (given[O_WARM] || given[O_TIN] || given[O_TOUT] ||
+	    given[O_GRADIENT] || given[O_LENGTH]))
+		usage_error("--tensor solves unit gradients: --warm, --tin, --tout, "
+		    "--gradient and --length do not apply");
+	if (c.co.solve.method == SOLVE_CHOLMOD && (given[O_MAXIT] || given[O_TOL]))
+		usage_error("--maxit and --tol are CG's: --solver cholmod is direct");
 	if (!(c.co.solve.tol > 0 && c.co.solve.tol < 1))
 		usage_error("--tol: a relative residual in (0, 1)");
 	if (c.co.have_tout ? !(c.co.tout < c.co.tin) : !(c.co.gradient > 0))

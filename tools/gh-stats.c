@@ -409,7 +409,7 @@ int
 main(int argc, char **argv)
 {
 	ctx c;
-	int o, t;
+	int o, t, has_bin = 0;
 	gh_args a;
 
 	memset(&c, 0, sizeof c);
@@ -424,8 +424,10 @@ main(int argc, char **argv)
 			break;
 		case O_BIN:
 			c.bin = opt_double(&a);
-			if (!(c.bin > 0 && c.bin <= 90))
-				usage_error("--bin: degrees in (0, 90]");
+			/* 9000 bins at most: the table's rows are bounded */
+			if (!(c.bin >= 0.01 && c.bin <= 90))
+				usage_error("--bin: degrees in [0.01, 90], not %s", a.arg);
+			has_bin = 1;
 			break;
 		case O_BOX: opt_plates(&a, &c.plates); break;
 		case O_OUT: c.prefix = a.arg; break;
@@ -441,6 +443,8 @@ main(int argc, char **argv)
 		c.nwant += c.want[t];
 	if (!c.nwant)
 		usage_error("choose a table: --sample --coord --orient --fabric --bounds --heat");
+	if (has_bin && !c.want[T_ORIENT] && !c.want[T_HEAT])
+		usage_error("--bin is for --orient and --heat");
 	for (t = 0; t < NTAB; t++) {
 		char path[4096];
 		c.tout[t] = stdout;

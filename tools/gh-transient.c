@@ -19,7 +19,8 @@ static const char usage[] =
     "       [--tin T] [--tout T | --gradient G] [--t0 T] [...] [FILE]";
 
 enum { O_TIMES = 1, O_T0, O_HOLD, O_SCHEME, O_DT, O_TOL, O_SOLVER, O_CGTOL,
-	O_SCENE, O_AXIS, O_PLATES, O_TIN, O_TOUT, O_GRADIENT, O_VERBOSE, O_OUT };
+	O_SCENE, O_AXIS, O_PLATES, O_TIN, O_TOUT, O_GRADIENT, O_VERBOSE, O_OUT,
+	O_LAST_OPTION };
 static const gh_option options[] = {
 	{ "--times", O_TIMES, "LIST" },
 	{ "--t0", O_T0, "T|column:NAME" },
@@ -76,6 +77,26 @@ typedef struct {
 	signed char *wrole;
 } ctx;
 
+/* --set KEY=VALUE here: the heat capacities only (solid.rho, solid.cp and
+ * their per-type keys); the conductances are the edges' R, made upstream by
+ * gh-resist, so any other key would be accepted and do nothing */
+static void
+check_set(const char *kv)
+{
+	size_t n = strcspn(kv, "=");
+
+	if ((n == 9 && !strncmp(kv, "solid.rho", 9)) || (n == 8 && !strncmp(kv, "solid.cp", 8)) ||
+	    !strncmp(kv, "solid.rho.", 10) || !strncmp(kv, "solid.cp.", 9))
+		return;
+	usage_error("--set %.*s: gh-transient takes the conductances from the edges' R "
+	    "(set it on gh-neighbors and gh-resist); here only solid.rho, solid.cp "
+	    "and their per-type keys apply", (int)n, kv);
+}
+
+/* output times at most (gh-transient(1)): each is a row per frame, and the
+ * list is allocated before the first step */
+#define MAX_TIMES 1000000
+
 static void
 parse_times(ctx *c, const char *s)
 {
@@ -92,12 +113,17 @@ parse_times(ctx *c, const char *s)
 			*m++ = 0;
 			if (!parse_double(a, &lo) || !parse_double(b, &hi) || !parse_long(m, &n) || n < 1)
 				usage_error("--times: '%s:%s:%s' is not FIRST:LAST:N", a, b, m);
+			if (n > MAX_TIMES || c->nt + (size_t)n > MAX_TIMES)
+				usage_error("--times: %ld times and more: at most %d output "
+				    "times", (long)(c->nt + (size_t)n), MAX_TIMES);
 			c->times = ereallocarray(c->times, c->nt + n, sizeof *c->times);
 			for (k = 0; k < n; k++)
 				c->times[c->nt++] = n > 1 ? lo + (hi - lo) * k / (n - 1) : lo;
 		} else {
 			if (!parse_double(p, &lo))
 				usage_error("--times: '%s' is not a number", p);
+			if (c->nt + 1 > MAX_TIMES)
+				usage_error("--times: more than %d output times", MAX_TIMES);
 			c->times = ereallocarray(c->times, c->nt + 1, sizeof *c->times);
 			c->times[c->nt++] = lo;
 		}
@@ -287,6 +313,8 @@ process(gh_frame *f, long frameno, void *arg)
 		signed char *role;
 		size_t nin, nout;
 		double L, tout, t0;
+		if (gh_box_check(&c->plates, 0, np, N.xyz))
+			eprintf("frame %ld: %s", frameno, gh_error());
 		sample_box(&c->plates, np, N.xyz, N.r, box);
 		L = box[2 * c->axis + 1] - box[2 * c->axis];
 		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
@@ -372,6 +400,7 @@ main(int argc, char **argv)
 	ctx c;
 	const char *ofile = NULL;
 	int o, axes[3] = { 0, 0, 0 }, have_dt = 0, have_scheme = 0;
+	char given[O_LAST_OPTION] = { 0 };   /* options given, for the conflicts */
 	gh_args a;
 
 	memset(&c, 0, sizeof c);
@@ -383,7 +412,9 @@ main(int argc, char **argv)
 	c.op.solve.method = SOLVE_AUTO;
 	c.op.solve.tol = 1e-10;
 	opt_init(&a, argc, argv, options, usage);
-	while ((o = opt_next(&a)) != OPT_END)
+	while ((o = opt_next(&a)) != OPT_END) {
+		if (o > 0 && o < O_LAST_OPTION)
+			given[o] = 1;
 		switch (o) {
 		case O_TIMES: parse_times(&c, a.arg); break;
 		case O_T0:
@@ -426,7 +457,11 @@ main(int argc, char **argv)
 			if (!((c.op.solve.tol = opt_double(&a)) > 0))
 				usage_error("--cg-tol must be positive");
 			break;
-		case O_SCENE: opt_scene(&a, &c.sargs); break;
+		case O_SCENE:
+			if (strcmp(a.name, "-s"))
+				check_set(a.arg);
+			opt_scene(&a, &c.sargs);
+			break;
 		case O_AXIS:
 			opt_axes(&a, axes);
 			if (axes[0] + axes[1] + axes[2] != 1)
@@ -442,6 +477,7 @@ main(int argc, char **argv)
 		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}
+	}
 	if (!c.nt)
 		usage_error("--times LIST is required");
 	if (!c.nholds && c.axis < 0 && !c.t0col)
@@ -449,6 +485,15 @@ main(int argc, char **argv)
 		    "(or start from a field, --t0 column:NAME)");
 	if (c.nholds && c.axis >= 0)
 		usage_error("--hold and the plates (-x, -y, -z) exclude each other");
+	/* an option accepted and ignored is an error */
+	if (c.nholds && (given[O_TIN] || given[O_TOUT] || given[O_GRADIENT] ||
+	    given[O_PLATES]))
+		usage_error("--hold sets the held particles' temperatures: --tin, --tout, "
+		    "--gradient, --boundary and --box are for the plates (-x, -y, -z)");
+	if (given[O_TOUT] && given[O_GRADIENT])
+		usage_error("--tout and --gradient exclude each other");
+	if (given[O_CGTOL] && c.op.solve.method == SOLVE_CHOLMOD)
+		usage_error("--cg-tol is CG's: --solver cholmod is direct");
 	if (have_dt && c.have_tol)
 		usage_error("--dt and --tol exclude each other");
 	if (c.have_tol && have_scheme)
