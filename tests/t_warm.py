@@ -44,8 +44,13 @@ for new, old in enumerate(perm):
     inv[old] = new
 pcols = [("id", "i64", [p["id"][k] for k in perm]), ("type", "i32", [p["type"][k] for k in perm])] + \
         [(c, "f64", [p[c][k] for k in perm]) for c in ("x", "y", "z", "r")]
-ecols = [("i", "i32", [inv[k] for k in e["i"]]), ("j", "i32", [inv[k] for k in e["j"]])] + \
-        [(c, "u8" if c == "kind" else "f64", e[c]) for c in e if c not in ("i", "j")]
+# the edges renumbered, each still i < j (gh-format(5)): a swapped pair's
+# normal turns round
+flip = [inv[a] > inv[b] for a, b in zip(e["i"], e["j"])]
+ecols = [("i", "i32", [min(inv[a], inv[b]) for a, b in zip(e["i"], e["j"])]),
+         ("j", "i32", [max(inv[a], inv[b]) for a, b in zip(e["i"], e["j"])])] + \
+        [(c, "u8" if c == "kind" else "f64", [-v if f else v for v, f in zip(e[c], flip)]
+          if c in ("nx", "ny", "nz") else e[c]) for c in e if c not in ("i", "j")]
 shuffled = tsv_frame([("particles", pcols), ("edges", ecols)], fr["meta"])
 rows2, _ = tsv("cat - | gh-read -f tsv | gh-solve -a --solver cg --tol 1e-10 --warm", text + shuffled)
 ok("rows shuffled, ids kept: the second frame still starts solved (<= 1 iteration)",

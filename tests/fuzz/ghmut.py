@@ -45,13 +45,14 @@ META_VALUES = {
                "-1e308 1e308 -1e308 1e308 -1e308 1e308", "0 1", "0 inf 0 1 0 1",
                "a b c d e f", "0 1e-300 0 1e-300 0 1e-300", ""],
     "boundary": ["pp pp pp", "ff ff ff", "pp ff ff", "pp", "", "xx yy zz",
-                 "pp pp pp pp", "fs fm pp"],
+                 "pp pp pp pp", "fs fm pp", "zz qq", "pf pf pf", "pp\tpp pp"],
     "scene": ["solid.k=nan gas.k=0.025", "solid.k=0.02 gas.k=0.025",
               "solid.k=-3 gas.k=-1", "solid.k=1e308 gas.k=1e-308", "",
-              "solid.k=3 gas.k=inf"],
+              "solid.k=3 gas.k=inf", "cutoff=8", "cutoff=20", "cutoff=1e300",
+              "cutoff=1.0000001", "effects=+gas,-gas", "network=liggghts"],
     "neighbors": ["cutoff=0.5 periodic=111 contacts=1 near=0 skipped=0",
                   "cutoff=nan periodic=101", "periodic=999", ""],
-    "timestep": ["-1", "99999999999999999999", "nan", "", "1e9"],
+    "timestep": ["-1", "99999999999999999999", "nan", "", "1e9", "1e300", "-5.7"],
     "coordinates": ["unwrapped", "scaled", ""],
     "effects": ["contact,gas,rarefaction,radiation", "", "bogus"],
 }
@@ -189,6 +190,8 @@ def mutate_frames(frames, rng):
     """One structured mutation that keeps the stream well formed."""
     f = rng.choice(frames)
     tabs = [t for t in f.tables if t.cols]
+    if rng.random() < 0.3:                        # issue 23's families
+        return mutate_round3(frames, f, rng)
     op = rng.randrange(14)
     if op <= 4 and tabs:                          # a value, or a run of values
         t = rng.choice(tabs)
@@ -280,6 +283,62 @@ def mutate_frames(frames, rng):
             frames.append(parse(serialise([f]))[0])
         else:
             frames.remove(f)
+    return frames
+
+
+def _cols(f, table):
+    for t in f.tables:
+        if t.name == table:
+            return t, {c[0]: c for c in t.cols}
+    return None, {}
+
+
+def mutate_round3(frames, f, rng):
+    """Issue 23: metadata keys given twice, with control bytes, by the
+    thousand; edges with i > j or normals not unit; particles collapsed
+    into a ball, radii swollen into deep overlaps."""
+    op = rng.randrange(8)
+    if op == 0 and f.meta:                        # a key given twice
+        k = rng.choice(f.meta)
+        f.meta.append([k[0], rng.choice([k[1], b"pp pp pp", b"0", b""])])
+    elif op == 1:                                 # a key with white space or a control byte
+        f.meta.append([rng.choice([b"a\tb", b"a b", b"a\rb", b"\x01", b"k\x7f", b"caf\xc3\xa9"]),
+                       rng.choice([b"v", b"v\tw", b"v\rw", b" v "])])
+    elif op == 2:                                 # thousands of keys
+        n = rng.choice([100, 4000, 4096, 4097, 20000])
+        f.meta += [[b"k%d" % i, b"v"] for i in range(n)]
+    elif op in (3, 4):                            # edges: i > j, normals off
+        t, c = _cols(f, b"edges")
+        if t and t.nrows:
+            for _ in range(rng.choice([1, 2, t.nrows])):
+                r = rng.randrange(t.nrows)
+                if op == 3 and b"i" in c and b"j" in c and c[b"i"][1] == 4 == c[b"j"][1]:
+                    a, b = c[b"i"][2][4 * r:4 * r + 4], c[b"j"][2][4 * r:4 * r + 4]
+                    c[b"i"][2][4 * r:4 * r + 4], c[b"j"][2][4 * r:4 * r + 4] = b, a
+                elif op == 4:
+                    for n in (b"nx", b"ny", b"nz"):
+                        if n in c and c[n][1] == 1:
+                            c[n][2][8 * r:8 * r + 8] = struct.pack("<d", rng.choice(
+                                [0.0, 1.0, 0.5, -1.0, 1e-9]))
+    elif op in (5, 6):                            # particles in a ball, or swollen
+        t, c = _cols(f, b"particles")
+        if t and t.nrows and all(k in c and c[k][1] == 1 for k in (b"x", b"y", b"z", b"r")):
+            if op == 5:
+                rad = rng.choice([0.0, 1e-6, 1e-3])
+                for k in (b"x", b"y", b"z"):
+                    vals = struct.unpack("<%dd" % t.nrows, bytes(c[k][2]))
+                    m = vals[0]
+                    c[k][2] = bytearray(struct.pack("<%dd" % t.nrows, *[
+                        m + rad * rng.uniform(-1, 1) for _ in vals]))
+            else:
+                g = rng.choice([1.5, 3.0, 10.0])
+                vals = struct.unpack("<%dd" % t.nrows, bytes(c[b"r"][2]))
+                c[b"r"][2] = bytearray(struct.pack("<%dd" % t.nrows, *[v * g for v in vals]))
+    else:                                         # a second table of a name
+        if f.tables:
+            t = rng.choice(f.tables)
+            f.tables.insert(rng.randrange(len(f.tables) + 1), Table(
+                t.name, t.nrows, [[c[0], c[1], bytearray(c[2])] for c in t.cols]))
     return frames
 
 
