@@ -111,10 +111,18 @@ typedef struct {
 static void
 buf_name(wctx *w, buf *b, const char *s)
 {
-	size_t n = strlen(s);
+	size_t n = strlen(s), i;
 
 	if (n > MAX_NAME) {
 		gh_fail("name too long for the stream: '%.40s...'", s);
+		longjmp(w->fail, 1);
+	}
+	for (i = 0; i < n; i++)     /* what a reader would refuse */
+		if ((unsigned char)s[i] <= ' ')
+			break;
+	if (!n || i < n) {
+		gh_fail("name '%.40s': a name is 1 to 255 bytes, none white space or "
+		    "a control character", s);
 		longjmp(w->fail, 1);
 	}
 	buf_uint(b, n, 2);

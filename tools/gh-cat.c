@@ -1,5 +1,6 @@
 /* gh-cat: the granheat stream as text (tsv), which gh-read -f tsv reads back. */
 #include <inttypes.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,12 +19,42 @@ static const char *only;     /* -t: one table, header once, frame column */
 static int meta_only;         /* -m */
 static int header_done;
 
+/* A NaN other than the default one keeps its payload: nan(0x...), which
+ * strtod and strtof read back bit for bit (C11 7.22.1.3); the default quiet
+ * NaN prints as nan, its sign as -nan */
+static int
+print_nan(uint64_t bits, int nbits)
+{
+	int mant = nbits == 64 ? 52 : 23;
+	uint64_t payload = bits & (((uint64_t)1 << mant) - 1), quiet = (uint64_t)1 << (mant - 1);
+	int neg = bits >> (nbits - 1) & 1;
+
+	if (payload == quiet)
+		return printf("%snan", neg ? "-" : "");
+	return printf("%snan(0x%" PRIx64 ")", neg ? "-" : "", payload);
+}
+
 static void
 print_value(const gh_col *c, size_t i)
 {
+	uint64_t b64;
+	uint32_t b32;
+
 	switch (c->type) {
-	case GH_F64: printf("%.17g", ((double *)c->data)[i]); break;
-	case GH_F32: printf("%.9g", (double)((float *)c->data)[i]); break;
+	case GH_F64:
+		if (isnan(((double *)c->data)[i])) {
+			memcpy(&b64, (double *)c->data + i, 8);
+			print_nan(b64, 64);
+		} else
+			printf("%.17g", ((double *)c->data)[i]);
+		break;
+	case GH_F32:
+		if (isnan(((float *)c->data)[i])) {
+			memcpy(&b32, (float *)c->data + i, 4);
+			print_nan(b32, 32);
+		} else
+			printf("%.9g", (double)((float *)c->data)[i]);
+		break;
 	case GH_I64: printf("%" PRId64, ((int64_t *)c->data)[i]); break;
 	case GH_I32: printf("%" PRId32, ((int32_t *)c->data)[i]); break;
 	case GH_U8: printf("%u", (unsigned)((uint8_t *)c->data)[i]); break;
@@ -86,6 +117,8 @@ print_frame(gh_frame *f, long n)
 		for (c = 0; c < t->ncols; c++)
 			printf(" %s", gh_type_name(t->cols[c].type));
 		putchar('\n');
+		if (!t->ncols)      /* no rows to print: their count */
+			printf("# rows %zu\n", t->nrows);
 		print_header(t, "");
 		print_rows(t, -1);
 	}
