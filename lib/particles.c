@@ -114,9 +114,17 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 		    "--radius R)", file, xyz ? "array" : "column");
 		return GH_PREAD_ERR;
 	}
-	/* the names of the carried columns: unique, not the toolkit's */
+	/* the names of the carried columns: unique, not the toolkit's; their
+	 * count first, within the stream's columns (the pairwise check below
+	 * is then at most 1018^2 / 2 comparisons) */
 	for (k = 0, m = 0; k < nc; k++)
 		m += role[k] == R_OTHER ? c[k].ncomp : 0;
+	if (m > GH_CARRY_MAX) {
+		snprintf(msg, msglen, "%s: %d columns to carry, more than the %d a "
+		    "particle table holds (1024 less the toolkit's 6)", file, m,
+		    GH_CARRY_MAX);
+		return GH_PREAD_ERR;
+	}
 	names = malloc(((size_t)m + 1) * sizeof *names);
 	if (!names) {
 		snprintf(msg, msglen, "%s: out of memory", file);

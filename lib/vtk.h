@@ -47,6 +47,9 @@ int gh_csv_read(const char *path, const gh_pread_opts *, gh_frame *f,
 
 /* ---- particles.c: shared by vtk.c and csv.c ------------------------------ */
 #define GH_PCOLS_MAX 256        /* arrays or columns of one file */
+/* columns a particle file may carry beside id type x y z r: the stream's
+ * 1024 a table less those 6, their components together (gh-read(1), LIMITS) */
+#define GH_CARRY_MAX 1018
 typedef struct {
 	const char *name;       /* the file's name of the array */
 	int ncomp;              /* components: 3 -> NAMEx NAMEy NAMEz */

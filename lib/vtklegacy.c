@@ -53,7 +53,7 @@ lcount(P *p, const char *what)
 	ltok_need(p, t, sizeof t, what);
 	errno = 0;
 	v = strtoull(t, &end, 10);
-	if (end == t || *end || errno || t[0] == '-' || v > SIZE_MAX / 64)
+	if (!vtk_all_digits(t) || end == t || *end || errno || v > SIZE_MAX / 64)
 		vtk_fail(p, "%s: not a count: '%.30s'", what, t);
 	return (size_t)v;
 }
@@ -185,9 +185,21 @@ lcells(P *p, int binary, const char *kw)
 		if (c != m)
 			vtk_fail(p, "%s %zu %zu: the list holds %zu cells", kw, m, size, c);
 	}
+	if (!form51) {          /* the counts are not indices */
+		size_t q = 0;
+		while (q < size) {
+			for (k = q + 1; k <= q + (size_t)v[q]; k++)
+				if (v[k] < 0 || (uint64_t)v[k] >= p->np)
+					vtk_fail(p, "%s: point index %lld past the %zu points", kw,
+					    (long long)v[k], p->np);
+			q += (size_t)v[q] + 1;
+		}
+		return;
+	}
 	for (k = 0; k < size; k++)
-		if (v[k] < 0)
-			vtk_fail(p, "%s: negative point index", kw);
+		if (v[k] < 0 || (uint64_t)v[k] >= p->np)
+			vtk_fail(p, "%s: point index %lld past the %zu points", kw,
+			    (long long)v[k], p->np);
 }
 
 /* an attribute array of the POINT_DATA (or CELL_DATA: keep = 0) */
@@ -271,7 +283,7 @@ lfield(P *p, int binary, int where, size_t n)
 			if ((!strcmp(name, "CYCLE") || !strcmp(name, "TIMESTEP")) &&
 			    ncomp * ntup == 1) {
 				arr *a = &p->a[before];
-				p->step = a->isint ? a->i[0] : (long long)a->d[0];
+				p->step = vtk_step_value(p, a, name);
 				p->have_step = 1;
 			}
 			p->na = before;
@@ -351,10 +363,14 @@ vtk_parse_legacy(P *p)
 		    !strcmp(kw, "POLYGONS") || !strcmp(kw, "TRIANGLE_STRIPS")) {
 			if (!polydata)
 				vtk_fail(p, "%s in a dataset that is not POLYDATA", kw);
+			if (!p->have_points)
+				vtk_fail(p, "%s before POINTS", kw);
 			lcells(p, binary, kw);
 		} else if (!strcmp(kw, "CELLS")) {
 			if (polydata || p->isbox)
 				vtk_fail(p, "CELLS in a dataset that is not UNSTRUCTURED_GRID");
+			if (!p->have_points)
+				vtk_fail(p, "CELLS before POINTS");
 			lcells(p, binary, kw);
 		} else if (!strcmp(kw, "CELL_TYPES")) {
 			size_t m = lcount(p, "CELL_TYPES count");
@@ -379,7 +395,7 @@ vtk_parse_legacy(P *p)
 				char w[256];
 				ltok_need(p, w, sizeof w, "LOOKUP_TABLE");
 				if (strcmp(w, "LOOKUP_TABLE")) {
-					ncomp = (int)strtol(w, NULL, 10);
+					ncomp = vtk_all_digits(w) && strlen(w) < 3 ? (int)strtol(w, NULL, 10) : 0;
 					if (ncomp < 1 || ncomp > 4)
 						vtk_fail(p, "SCALARS %.60s: bad component count '%.20s'",
 						    name, w);
@@ -410,6 +426,10 @@ vtk_parse_legacy(P *p)
 			int ax = kw[0] - 'X', before = p->na;
 			size_t m = lcount(p, kw), k;
 			arr *a;
+			if (nbox >> ax & 1)
+				vtk_fail(p, "%s given twice", kw);
+			if (nbox >> ax & 1)
+				vtk_fail(p, "%s given twice", kw);
 			ltok_need(p, t, sizeof t, "the coordinates type");
 			lattr(p, binary, kw, 1, m, t, 1);
 			a = &p->a[before];

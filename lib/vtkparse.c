@@ -4,6 +4,7 @@
  * arrays read.  Shared by vtklegacy.c, xmllex.c, vtkxml.c and vtk.c. */
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -151,17 +152,26 @@ vtk_token(P *p, const vtype *t, const char *s, size_t k, double *d,
 	errno = 0;
 	if (t->kind == T_FLOAT) {
 		double v = strtod(s, &end);
-		if (end == s || *end || !isfinite(v))
+		/* decimal only: strtod also reads hex floats, which no VTK
+		 * writer emits */
+		if (end == s || *end || !isfinite(v) || strpbrk(s, "xX"))
 			vtk_fail(p, "array '%.60s': value %zu is not a finite number: "
 			    "'%.30s'", name, k, s);
+		if (t->size == 4 && fabs(v) > FLT_MAX)
+			vtk_fail(p, "array '%.60s': value %zu = %.30s out of range for a "
+			    "float (Float32)", name, k, s);
 		d[k] = v;
 	} else {
 		long long v = strtoll(s, &end, 10);
-		if (end == s || *end || errno)
+		if (end == s || *end || errno || strpbrk(s, "xX"))
 			vtk_fail(p, "array '%.60s': value %zu is not an integer: '%.30s'",
 			    name, k, s);
 		if (t->kind == T_UINT && v < 0)
 			vtk_fail(p, "array '%.60s': value %zu is negative", name, k);
+		if (t->size < 8 && (t->kind == T_UINT ? v >> (8 * t->size) != 0 :
+		    v < -(1LL << (8 * t->size - 1)) || v >= 1LL << (8 * t->size - 1)))
+			vtk_fail(p, "array '%.60s': value %zu = %lld out of range for its "
+			    "%d-byte type", name, k, v, t->size);
 		iv[k] = v;
 	}
 }
@@ -191,4 +201,32 @@ int
 vtk_is_ws(int c)
 {
 	return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
+
+/* a CYCLE or TimeStep value: an integer the timestep can hold (a cast
+ * of 1e300 to long long is undefined; -5.7 is not a step) */
+long long
+vtk_step_value(P *p, const arr *a, const char *name)
+{
+	double v;
+
+	if (a->isint)
+		return a->i[0];
+	v = a->d[0];
+	if (!(v == floor(v) && fabs(v) < 9.2e18))
+		vtk_fail(p, "%s %.17g: not an integer timestep", name, v);
+	return (long long)v;
+}
+
+/* a count or index as VTK writes it: decimal digits only (strtoull takes
+ * a sign, leading space and 0x, which no writer emits) */
+int
+vtk_all_digits(const char *s)
+{
+	if (!*s)
+		return 0;
+	for (; *s; s++)
+		if (*s < '0' || *s > '9')
+			return 0;
+	return 1;
 }

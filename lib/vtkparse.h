@@ -11,6 +11,10 @@
 
 #define MAX_ARRAYS GH_PCOLS_MAX
 #define ZLIB_MAX_RATIO 1040     /* deflate cannot beat about 1032:1 */
+/* a whole file inflates to at most this many bytes per byte of it (and
+ * 1 MiB): a packing's coordinates, random doubles, barely compress, so a
+ * real file stays far below it (gh-read(1), LIMITS) */
+#define ZLIB_FILE_RATIO 64
 
 /* ---- parser state (errors, memory: vtkparse.c) ------------------------ */
 typedef union mblk { union mblk *next; max_align_t align; } mblk;
@@ -44,6 +48,7 @@ typedef struct {
 	int na;
 	int have_step;
 	long long step;
+	uint64_t inflated;      /* zlib bytes out so far (the file's bound) */
 } P;
 
 enum { T_INT, T_UINT, T_FLOAT };
@@ -88,6 +93,8 @@ void vtk_token(P *p, const vtype *t, const char *s, size_t k, double *d,
 arr *vtk_new_array(P *p, const char *name, int ncomp, size_t ntup,
     const vtype *t);
 int vtk_is_ws(int c);
+long long vtk_step_value(P *p, const arr *a, const char *name);
+int vtk_all_digits(const char *s);   /* decimal digits only, not empty */
 
 /* vtklegacy.c */
 void vtk_parse_legacy(P *p);

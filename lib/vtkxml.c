@@ -22,6 +22,7 @@ typedef struct {
 	int fmt;                /* 0 ascii, 1 binary, 2 appended */
 	size_t c0, c1;          /* inline content */
 	size_t offset;          /* appended */
+	size_t used;            /* appended: bytes its block took */
 	arr *dst;
 	double *pts;            /* for Points: into p->xyz */
 	int kind;               /* 0 point array, 1 points, 2 coordinates, 3 field */
@@ -158,6 +159,8 @@ xdecode(P *p, xarr *a, const xfile *x, const unsigned char *app0,
 			vtk_fail(p, "truncated: array '%.60s': %zu values cannot be in the "
 			    "file", a->name, cnt);
 		raw = xml_block(&s, x, cnt * a->t->size);
+		if (a->fmt == 2)
+			a->used = (size_t)(s.s - (app0 + a->offset));
 		if (a->fmt == 1) {
 			/* inline: nothing but white space may follow */
 			while (s.ipend < s.npend || s.s < s.e) {
@@ -170,6 +173,30 @@ xdecode(P *p, xarr *a, const xfile *x, const unsigned char *app0,
 	}
 }
 
+/* the appended data is one section: no second <AppendedData> inside it,
+ * and after its end tag only </VTKFile> */
+static void
+appended_end(P *p, const unsigned char *app0, const unsigned char *app1)
+{
+	static const char tag[] = "<AppendedData";
+	const unsigned char *q;
+	size_t L = sizeof tag - 1, k;
+
+	for (q = app0; q + L <= app1; q++)
+		if (*q == '<' && !memcmp(q, tag, L))
+			vtk_fail(p, "a second AppendedData section at byte %zu",
+			    (size_t)(q - p->b));
+	k = (size_t)(app1 - p->b) + 15;
+	while (k < p->n && vtk_is_ws(p->b[k]))
+		k++;
+	if (p->n - k < 10 || memcmp(p->b + k, "</VTKFile>", 10))
+		vtk_fail(p, "text after </AppendedData> at byte %zu (only </VTKFile> "
+		    "may follow)", k);
+	for (k += 10; k < p->n; k++)
+		if (!vtk_is_ws(p->b[k]))
+			vtk_fail(p, "text after </VTKFile> at byte %zu", k);
+}
+
 void
 vtk_parse_xml(P *p)
 {
@@ -177,7 +204,7 @@ vtk_parse_xml(P *p)
 	xfile x = { 0 };
 	enum { S_NONE, S_POINTDATA, S_POINTS, S_COORDS, S_FIELD, S_OTHER } sec = S_NONE;
 	xarr xa[MAX_ARRAYS + 8];
-	int nxa = 0, pieces = 0, dataset = 0, npts_set = 0, k, ncoords = 0;
+	int nxa = 0, pieces = 0, dataset = 0, npts_set = 0, k, ncoords = 0, pcols = 0;
 	const unsigned char *app0 = NULL, *app1 = NULL;
 	int app_b64 = 0;
 	const char *v;
@@ -228,7 +255,7 @@ vtk_parse_xml(P *p)
 					vtk_fail(p, "<Piece> without NumberOfPoints");
 				errno = 0;
 				n = strtoull(v, &end, 10);
-				if (end == v || *end || errno || *v == '-' || n > SIZE_MAX / 64)
+				if (!vtk_all_digits(v) || end == v || *end || errno || n > SIZE_MAX / 64)
 					vtk_fail(p, "NumberOfPoints: not a count: '%.30s'", v);
 				p->np = (size_t)n;
 				npts_set = 1;
@@ -259,6 +286,11 @@ vtk_parse_xml(P *p)
 				if (!e)
 					vtk_fail(p, "truncated: <DataArray> without </DataArray>");
 				lt = memchr(p->b + c0, '<', (size_t)(e - p->b) - c0 + 1);
+				/* VTK writes <InformationKey> children; arrays do not nest */
+				for (const unsigned char *q = lt; q + 10 <= e; q++)
+					if (*q == '<' && !memcmp(q, "<DataArray", 10))
+						vtk_fail(p, "a <DataArray> inside another at byte %zu "
+						    "(arrays do not nest)", (size_t)(q - p->b));
 				p->pos = (size_t)(e - p->b);
 				xml_next(p, &t);   /* the end tag */
 				if (sec == S_NONE || sec == S_OTHER)
@@ -285,7 +317,7 @@ vtk_parse_xml(P *p)
 			a->t = vtk_type_xml(p, v, a->name);
 			if ((nc = xml_attr(&t, "NumberOfComponents"))) {
 				ncomp = strtol(nc, &end, 10);
-				if (end == nc || *end || ncomp < 1 || ncomp > 1024)
+				if (!vtk_all_digits(nc) || end == nc || *end || ncomp < 1 || ncomp > 1024)
 					vtk_fail(p, "array '%.60s': bad NumberOfComponents '%.20s'",
 					    a->name, nc);
 			}
@@ -307,7 +339,7 @@ vtk_parse_xml(P *p)
 					vtk_fail(p, "array '%.60s': appended without an offset", a->name);
 				errno = 0;
 				o = strtoull(v, &end, 10);
-				if (end == v || *end || errno || *v == '-')
+				if (!vtk_all_digits(v) || end == v || *end || errno || o > SIZE_MAX / 2)
 					vtk_fail(p, "array '%.60s': bad offset '%.30s'", a->name, v);
 				a->offset = (size_t)o;
 			}
@@ -316,9 +348,12 @@ vtk_parse_xml(P *p)
 				if (strcmp(nm, "CYCLE") && strcmp(nm, "TimeStep") &&
 				    strcmp(nm, "TIMESTEP") && strcmp(nm, "timestep"))
 					continue;
-				if ((v = xml_attr(&t, "NumberOfTuples")))
+				if ((v = xml_attr(&t, "NumberOfTuples"))) {
+					if (!vtk_all_digits(v) || strlen(v) > 12)
+						vtk_fail(p, "array '%.60s': bad NumberOfTuples '%.30s'",
+						    a->name, v);
 					a->ntup = strtoul(v, NULL, 10);
-				else
+				} else
 					a->ntup = 1;
 				if (a->ntup * a->ncomp != 1)
 					continue;
@@ -327,6 +362,11 @@ vtk_parse_xml(P *p)
 			} else if (sec == S_POINTDATA) {
 				if (!npts_set)
 					vtk_fail(p, "point data before <Piece>");
+				/* bounded before anything is decoded (gh-read(1), LIMITS) */
+				if ((pcols += a->ncomp) > GH_CARRY_MAX)
+					vtk_fail(p, "point arrays of more than %d components in all: "
+					    "a particle table holds 1024 columns, 6 of them the "
+					    "toolkit's", GH_CARRY_MAX);
 				a->ntup = p->np;
 				a->kind = 0;
 			} else if (sec == S_POINTS) {
@@ -383,6 +423,7 @@ vtk_parse_xml(P *p)
 					vtk_fail(p, "truncated: AppendedData without "
 					    "</AppendedData>");
 			}
+			appended_end(p, app0, app1);
 			break;
 		}
 	}
@@ -390,10 +431,32 @@ vtk_parse_xml(P *p)
 		vtk_fail(p, "no dataset <Piece>");
 	for (k = 0; k < nxa; k++)
 		xdecode(p, &xa[k], &x, app0, app1, app_b64);
+	for (k = 0; k < nxa; k++) {   /* appended blocks apart: no aliasing */
+		int j;
+		if (xa[k].fmt != 2)
+			continue;
+		for (j = 0; j < k; j++)
+			if (xa[j].fmt == 2 && xa[k].offset < xa[j].offset + xa[j].used &&
+			    xa[j].offset < xa[k].offset + xa[k].used)
+				vtk_fail(p, "arrays '%.60s' and '%.60s': appended blocks overlap "
+				    "(offsets %zu and %zu)", xa[j].name, xa[k].name,
+				    xa[j].offset, xa[k].offset);
+	}
+	for (k = 0; k < nxa; k++) {   /* appended blocks apart: no aliasing */
+		int j;
+		if (xa[k].fmt != 2)
+			continue;
+		for (j = 0; j < k; j++)
+			if (xa[j].fmt == 2 && xa[k].offset < xa[j].offset + xa[j].used &&
+			    xa[j].offset < xa[k].offset + xa[k].used)
+				vtk_fail(p, "arrays '%.60s' and '%.60s': appended blocks overlap "
+				    "(offsets %zu and %zu)", xa[j].name, xa[k].name,
+				    xa[j].offset, xa[k].offset);
+	}
 	for (k = 0; k < nxa; k++) {
 		arr *a = xa[k].dst;
 		if (xa[k].kind == 3) {
-			p->step = a->isint ? a->i[0] : (long long)a->d[0];
+			p->step = vtk_step_value(p, a, xa[k].name);
 			p->have_step = 1;
 		} else if (xa[k].kind == 2) {
 			int ax = xa[k].axis;

@@ -257,11 +257,17 @@ xml_block(src *s, const xfile *x, size_t want)
 	if (last > bs)
 		vtk_fail(p, "array '%.60s': zlib header: last block larger than the "
 		    "block size", s->name);
+	/* (nb - 1) bs + last in 64 bits can wrap round to want: every term
+	 * is bounded by want first, so the sum is exact */
+	if (nb > (uint64_t)want + 1 || (nb > 1 && bs > (uint64_t)want) ||
+	    (nb > 1 && nb - 1 > (uint64_t)want / bs))
+		vtk_fail(p, "array '%.60s': zlib header (%llu blocks of %llu bytes) does "
+		    "not give the %zu bytes expected", s->name, (unsigned long long)nb,
+		    (unsigned long long)bs, want);
 	total = nb ? (nb - 1) * bs + (last ? last : bs) : 0;
-	if (nb > (uint64_t)want + 1 || total != want)
+	if (total != want)
 		vtk_fail(p, "array '%.60s': zlib header gives %llu bytes, %zu expected",
-		    s->name, (unsigned long long)(nb > (uint64_t)want + 1 ? 0 : total),
-		    want);
+		    s->name, (unsigned long long)total, want);
 	if (nb > xml_src_left(s) / 4)
 		vtk_fail(p, "truncated: array '%.60s': zlib header", s->name);
 	cs = vtk_alloc_n(p, nb, sizeof *cs);
@@ -270,20 +276,39 @@ xml_block(src *s, const xfile *x, size_t want)
 	out = vtk_alloc(p, want ? want : 1);
 	for (k = 0; k < nb; k++) {
 		uLongf dlen = (uLongf)(k + 1 < nb || !last ? bs : last), exp = dlen;
+		uLong used;
 		unsigned char *cbuf;
 		int rc;
 		if (cs[k] > xml_src_left(s))
 			vtk_fail(p, "truncated: array '%.60s': zlib block %llu", s->name,
 			    (unsigned long long)k);
+		/* block k fills out[k bs, k bs + exp): within want, checked above */
+		if (k * bs + exp > want)
+			vtk_fail(p, "array '%.60s': zlib block %llu past the array", s->name,
+			    (unsigned long long)k);
+		if (exp / ZLIB_MAX_RATIO > cs[k])
+			vtk_fail(p, "array '%.60s': zlib block %llu: %llu bytes from %llu, "
+			    "past deflate's %d:1", s->name, (unsigned long long)k,
+			    (unsigned long long)exp, (unsigned long long)cs[k], ZLIB_MAX_RATIO);
+		p->inflated += exp;
+		if (p->inflated > p->n * ZLIB_FILE_RATIO + (1u << 20))
+			vtk_fail(p, "zlib data inflates to more than %llu bytes, %d times the "
+			    "file and 1 MiB: a compression bomb?", (unsigned long long)
+			    p->inflated, ZLIB_FILE_RATIO);
 		cbuf = vtk_alloc(p, cs[k] ? cs[k] : 1);
 		xml_src_get(s, cbuf, cs[k]);
-		rc = uncompress(out + k * bs, &dlen, cbuf, (uLong)cs[k]);
+		used = (uLong)cs[k];
+		rc = uncompress2(out + k * bs, &dlen, cbuf, &used);
 		if (rc != Z_OK || dlen != exp)
 			vtk_fail(p, "array '%.60s': zlib block %llu does not inflate (%s)",
 			    s->name, (unsigned long long)k,
 			    rc == Z_OK ? "wrong length" : rc == Z_BUF_ERROR ?
 			    "too long or truncated" : rc == Z_DATA_ERROR ? "corrupt" :
 			    "zlib error");
+		if (used != (uLong)cs[k])
+			vtk_fail(p, "array '%.60s': zlib block %llu: %llu bytes after the "
+			    "zlib stream", s->name, (unsigned long long)k,
+			    (unsigned long long)(cs[k] - used));
 	}
 	return out;
 }
