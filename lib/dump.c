@@ -14,6 +14,16 @@
 
 enum { C_OTHER, C_ID, C_TYPE, C_X, C_Y, C_Z, C_R, C_D };
 
+/* a pair of LAMMPS boundary flags, lower then upper side: p (periodic,
+ * on both sides), f, s, m */
+static int
+box_flags_ok(const char *s)
+{
+	if (strlen(s) != 2 || !strchr("pfsm", s[0]) || !strchr("pfsm", s[1]))
+		return 0;
+	return (s[0] == 'p') == (s[1] == 'p');
+}
+
 static int
 dump_item(gh_text *t, const char *want)
 {
@@ -90,11 +100,14 @@ text_dump_frame(gh_text *t, gh_frame *f)
 	}
 	if (nf > 3)
 		text_fail(t, "box bounds: more than three boundary flags");
+	if (nf == 1 || nf == 2)
+		text_fail(t, "BOX BOUNDS: three boundary flags (e.g. pp ff ff) or none, "
+		    "got %d", nf);
 	for (i = 0; i < 3; i++) {
-		if (nf == 3 && strlen(fld[i]) == 2)
-			memcpy(pairs[i], fld[i], 3);
-		else
-			memcpy(pairs[i], "pp", 3);
+		if (nf == 3 && !box_flags_ok(fld[i]))
+			text_fail(t, "BOX BOUNDS: boundary flags '%.10s': two of p f s m, "
+			    "p on both sides or neither", fld[i]);
+		memcpy(pairs[i], nf == 3 ? fld[i] : "pp", 3);
 	}
 	for (i = 0; i < 3; i++) {
 		if (text_split(need_line(t, "box bounds"), fld, 4) != 2 + tri)

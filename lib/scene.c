@@ -58,7 +58,10 @@ const gh_scene_key scene_keys[] = {
 	{ "emissivity", SK_REAL, F(emissivity), SR_IN, 0, 1, 0.9,
 	    .record = REC_ALWAYS },
 	{ "chi", SK_REAL, F(chi), SR_IN | SR_OPEN, 0, 1, 0.5, .record = REC_ALWAYS },
-	{ "cutoff", SK_REAL, F(cutoff), SR_GE, 0, 0, 0.5, .record = REC_ALWAYS },
+	/* at most GH_MAX_CUTOFF r_ij (gh-scene(5)): beyond, the pair formula
+	 * counts the gas between farther neighbours again */
+	{ "cutoff", SK_REAL, F(cutoff), SR_IN, 0, GH_MAX_CUTOFF, 0.5,
+	    .record = REC_ALWAYS },
 	{ "contact.radius", SK_WORD, F(rc_model), .dflt = RC_GEOMETRIC,
 	    .words = rc_words, .record = REC_ALWAYS },
 	{ "young.sim", SK_REAL, F(young_sim), SR_GE, 1e-300, 0, 0, "0",
@@ -335,6 +338,11 @@ parse_effects(gh_scene *s, const gh_scene_key *key, const char *val,
 		if (!bit) {
 			snprintf(err, errlen, "effects: unknown effect '%s' "
 			    "(gas, rarefaction, radiation, auto)", n);
+			free(copy);
+			return 0;
+		}
+		if ((minus ? on : off) & bit) {   /* both: which one would win? */
+			snprintf(err, errlen, "effects: '%s' both added and removed", n);
 			free(copy);
 			return 0;
 		}

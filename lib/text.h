@@ -16,6 +16,7 @@ struct gh_text {
 	char *line;             /* current line, NUL-terminated, no newline */
 	size_t cap;
 	int pushed;             /* current line not consumed yet */
+	int typed;              /* tsv: this frame has "# types" lines */
 	int eof;
 	long frames;
 	double radius;          /* default radius for dumps without one */

@@ -11,6 +11,38 @@
 #include <zlib.h>
 
 #include "text.h"
+/* A NaN as gh-cat prints it: nan, -nan (the default quiet NaN), or
+ * [-]nan(0xMANTISSA) with its bits: 1 and the value's bits in out (8 or 4
+ * bytes), else 0.  strtod cannot do it: it makes every NaN quiet. */
+static int
+tsv_nan(const char *s, int nbits, unsigned char *out)
+{
+	int mant = nbits == 64 ? 52 : 23, neg = *s == '-';
+	uint64_t m = (uint64_t)1 << (mant - 1), bits;
+	char *end;
+
+	s += neg;
+	if (strncmp(s, "nan", 3))
+		return 0;
+	s += 3;
+	if (*s == '(') {
+		if (strncmp(s + 1, "0x", 2) || !isxdigit((unsigned char)s[3]))
+			return 0;
+		errno = 0;
+		m = strtoull(s + 3, &end, 16);
+		if (errno || strcmp(end, ")") || !m || m >> mant)
+			return 0;
+	} else if (*s)
+		return 0;
+	bits = (uint64_t)neg << (nbits - 1) | (((uint64_t)1 << (nbits - 1 - mant)) - 1) << mant | m;
+	if (nbits == 64)
+		memcpy(out, &bits, 8);
+	else {
+		uint32_t b = (uint32_t)bits;
+		memcpy(out, &b, 4);
+	}
+	return 1;
+}
 
 static int
 tsv_meta_line(char *s, char **key, char **val)
@@ -30,6 +62,7 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 {
 	char *fld[1024], *types[1024];
 	int ntypes = -1, nf, i, typ[1024];
+	unsigned long long rows0 = 0;
 	char *tline = NULL;
 	size_t n = 0, cap = 0;
 	unsigned char **data;
@@ -40,8 +73,19 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 	if (!text_line(t))
 		text_fail(t, "table '%s': missing header line", name);
 	if (!strncmp(t->line, "# types", 7)) {
+		t->typed = 1;
 		tline = text_hold(t, estrdup(t->line + 7));
 		ntypes = text_split(tline, types, 1024);
+		if (!text_line(t))
+			text_fail(t, "table '%s': missing header line", name);
+	}
+	/* a table without columns: gh-cat gives its row count, "# rows N" */
+	if (ntypes == 0 && !strncmp(t->line, "# rows ", 7)) {
+		char *end;
+		errno = 0;
+		rows0 = strtoull(t->line + 7, &end, 10);
+		if (!isdigit((unsigned char)t->line[7]) || *end || errno)
+			text_fail(t, "table '%s': bad row count '%.30s'", name, t->line + 7);
 		if (!text_line(t))
 			text_fail(t, "table '%s': missing header line", name);
 	}
@@ -49,7 +93,7 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 		text_fail(t, "table '%s': expected a header line of column names", name);
 	tab = text_table_add(t, f, name, 0);
 	nf = text_split(t->line, fld, 1024);
-	if (nf < 1 || nf > 1024)
+	if ((nf < 1 && ntypes != 0) || nf > 1024)
 		text_fail(t, "table '%s': bad header line", name);
 	if (ntypes >= 0 && ntypes != nf)
 		text_fail(t, "table '%s': %d types for %d columns", name, ntypes, nf);
@@ -89,15 +133,20 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 			int64_t iv;
 			switch (typ[i]) {
 			case GH_F64:
-				if (!parse_double(fld[i], &dv) && strcmp(fld[i], "inf") &&
-				    strcmp(fld[i], "-inf"))
-					text_fail(t, "column '%s': not a number: '%.40s'", cn, fld[i]);
-				dv = strtod(fld[i], NULL);
-				memcpy(d, &dv, 8);
+				if (!tsv_nan(fld[i], 64, d)) {
+					if (!parse_double(fld[i], &dv) && strcmp(fld[i], "inf") &&
+					    strcmp(fld[i], "-inf"))
+						text_fail(t, "column '%s': not a number: '%.40s'", cn, fld[i]);
+					dv = strtod(fld[i], NULL);
+					memcpy(d, &dv, 8);
+				}
 				break;
 			case GH_F32: {
 				float fv;
-				if (!parse_double(fld[i], &dv))
+				if (tsv_nan(fld[i], 32, d))
+					break;
+				if (!parse_double(fld[i], &dv) && strcmp(fld[i], "inf") &&
+				    strcmp(fld[i], "-inf"))
 					text_fail(t, "column '%s': not a number: '%.40s'", cn, fld[i]);
 				fv = strtof(fld[i], NULL);
 				memcpy(d, &fv, 4);
@@ -115,7 +164,7 @@ tsv_table(gh_text *t, gh_frame *f, const char *name)
 		}
 		n++;
 	}
-	tab->nrows = n;
+	tab->nrows = nf ? n : (size_t)rows0;
 	for (i = 0; i < nf; i++) {
 		free(tab->cols[i].data);
 		tab->cols[i].data = data[i] ? data[i] : emalloc(1);
@@ -147,6 +196,11 @@ text_tsv_frame(gh_text *t, gh_frame *f)
 			text_release(t, name);
 		} else if (tsv_meta_line(t->line, &key, &val)) {
 			started = 1;
+			/* the binary's rules (gh-format(5)): each key once, 4096 */
+			if (gh_meta_get(f, key))
+				text_fail(t, "malformed metadata (a key given twice): '%.40s'", key);
+			if (f->nmeta >= GH_MAX_META_KEYS)
+				text_fail(t, "too many metadata keys (at most %d)", GH_MAX_META_KEYS);
 			gh_meta_set(f, key, val);
 		} else if (t->line[0] != '#') {
 			text_fail(t, "row outside a table (missing '# table NAME' line)");
@@ -154,7 +208,11 @@ text_tsv_frame(gh_text *t, gh_frame *f)
 	}
 	if (!started)
 		return 0;
-	if (gh_table_get(f, GH_PARTICLES))
+	/* gh-cat's view (typed columns) holds what a stream held, and the
+	 * tools check it as they check a stream; a hand-made tsv is checked
+	 * as a dump is */
+	if (gh_table_get(f, GH_PARTICLES) && !t->typed)
 		text_check_particles(t, gh_table_get(f, GH_PARTICLES), t->prow0);
+	t->typed = 0;
 	return 1;
 }
