@@ -2,7 +2,8 @@
 # with 0 or 1 (an error message), never a signal or a sanitizer report.
 . "$top/tests/lib.sh"
 F=$top/tests/fuzz
-for f in "$F"/dump/* "$F"/xyzr/* "$F"/tsv/* "$F"/stream/* "$F"/crashes/*; do
+for f in "$F"/dump/* "$F"/xyzr/* "$F"/tsv/* "$F"/stream/* "$F"/vtk/* "$F"/vtkz/* \
+    "$F"/legacy/* "$F"/csv/* "$F"/crashes/*; do
 	[ -f "$f" ] || continue
 	for cmd in "gh-read" "gh-cat" "gh-neighbors" "gh-resist" "gh-solve -a" "gh-directed -a" "gh-stats --all" \
 	    "gh-vtk -o $T/v" "gh-transient --times 0:1:3 -z"; do

@@ -110,7 +110,12 @@ expect_error "tsv: short row" 1 "b.tsv:5: table 't': expected 2 columns" gh-read
 printf '# frame 0\n1\t2\n' > "$T/b.tsv"
 expect_error "tsv: row outside a table" 1 "b.tsv:2: row outside a table" gh-read -f tsv "$T/b.tsv"
 printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n1\t1\t0\t0\t0\t1\n1\t1\t3\t0\t0\t1\n' > "$T/b.tsv"
-expect_error "tsv: duplicate ids" 1 "duplicate particle id 1" gh-read -f tsv "$T/b.tsv"
+# gh-cat's typed view carries what the binary stream carries (issue 23):
+# duplicate ids pass as they pass gh-cat, the text back the same bytes
+if gh-read -f tsv "$T/b.tsv" | gh-cat | cmp -s - "$T/b.tsv"; then ok "tsv: the typed view carries duplicate ids as the stream does"
+else fail "tsv: the typed view carries duplicate ids as the stream does" "$(gh-read -f tsv "$T/b.tsv" 2>&1 | head -c 200)"; fi
+printf '# frame 0\n# table particles\nid\ttype\tx\ty\tz\tr\n1\t1\t0\t0\t0\t1\n1\t1\t3\t0\t0\t1\n' > "$T/b.tsv"
+expect_error "tsv without types: r = 0 refused as in a dump" 1 "radius must be positive" sh -c "sed 's/\t1\$/\t0/' '$T/b.tsv' | gh-read -f tsv"
 
 # usage errors exit 2
 expect_error "gh-read -f unknown" 2 "unknown format" gh-read -f pdb "$T/s5.dump"

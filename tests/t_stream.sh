@@ -95,8 +95,11 @@ for t in gh-neighbors gh-resist "gh-solve -x" "gh-directed -x" "gh-stats --coord
 done
 expect_error "gh-resist FILE FILE: one input at most" 2 "one input FILE at most" gh-resist "$T/net1.gh" "$T/net1.gh"
 expect_error "gh-resist NOFILE: cannot open" 1 "nofile.gh: cannot open" gh-resist "$T/nofile.gh"
-printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n' > "$T/zero.tsv"
+printf '# frame 0\n# table particles\nid\ttype\tx\ty\tz\tr\n' > "$T/zero.tsv"
 expect_error "zero-particle frame (tsv)" 1 "zero.tsv:.*a frame with no particles" gh-read -f tsv "$T/zero.tsv"
+# gh-cat's typed view carries it as the stream does; the stage refuses it
+printf '# frame 0\n# table particles\n# types i64 i32 f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n' > "$T/zero.tsv"
+expect_error "zero-particle frame (typed tsv): the stage refuses it" 1 "no particles" sh -c "gh-read -f tsv '$T/zero.tsv' | gh-neighbors"
 printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n' > "$T/zero.dump"
 expect_error "zero-particle frame (dump)" 1 "zero.dump:4: a frame with no particles" gh-read "$T/zero.dump"
 # a column of an unknown type in the binary stream: header CRC made right

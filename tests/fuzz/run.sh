@@ -1,6 +1,6 @@
 #!/bin/sh
 # make fuzz: AFL++ on every reader and every tool that reads edges, each for
-# FUZZ_SECONDS (default 60; issue 14 asks 600), on instrumented ASan+UBSan
+# FUZZ_SECONDS (default 60; issues 14 and 23 ask 600), on instrumented ASan+UBSan
 # builds of the real tools.  The readers exit 1 on bad input, which AFL takes
 # as a normal end; a crash is a signal (ASan aborts, UBSan traps).
 #
@@ -77,7 +77,7 @@ run() {  # NAME SEEDS STDIN(0|1) CMD...
 	return 0
 }
 n=0
-targets=${FUZZ_TARGETS:-dump xyzr tsv vtk csv stream neighbors resist solve directed stats ghvtk transient}
+targets=${FUZZ_TARGETS:-dump xyzr tsv vtk vtkz legacy csv stream neighbors resist solve directed stats tensor ghvtk transient}
 for name in $targets; do
 	case $name in
 	dump) t="dump dump 0 $F/gh-read -f dump" ;;
@@ -91,6 +91,8 @@ for name in $targets; do
 	stats) t="stats stream 1 $F/gh-stats --all" ;;
 	tensor) t="tensor stream 1 $F/gh-solve --tensor" ;;
 	vtk) t="vtk vtk 0 $F/gh-read -f vtk" ;;
+	vtkz) t="vtkz vtkz 0 $F/gh-read -f vtk" ;;     # zlib blocks, UInt64 headers (#23)
+	legacy) t="legacy legacy 0 $F/gh-read -f vtk" ;; # legacy VTK, boxes (#23)
 	csv) t="csv csv 0 $F/gh-read -f csv" ;;
 	ghvtk) mkdir -p "$out/ghvtk.files"; t="ghvtk stream 1 $F/gh-vtk -o $out/ghvtk.files/f" ;;
 	transient) t="transient stream 1 $F/gh-transient --times 0:1:3 -z" ;;
