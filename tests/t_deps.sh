@@ -15,8 +15,10 @@ PATH=$T/bin "$T/bin/sh" "$top/tests/deps.sh" liggghts > "$T/out" 2> "$T/err"; rc
 # not root: one line with the sudo command
 printf '#!/bin/sh\nexit 0\n' > "$T/bin/apt-get"; chmod +x "$T/bin/apt-get"
 if [ "$(id -u)" = 0 ] && command -v setpriv > /dev/null 2>&1; then
+	# a copy the user can read (the tree may be in a folder only root reads)
 	chmod 755 "$T" "$T/bin"
-	PATH=$T/bin "$(command -v setpriv)" --reuid=65534 --regid=65534 --clear-groups "$T/bin/sh" "$top/tests/deps.sh" liggghts \
+	cp "$top/tests/deps.sh" "$T/deps.sh"; chmod 644 "$T/deps.sh"
+	PATH=$T/bin "$(command -v setpriv)" --reuid=65534 --regid=65534 --clear-groups "$T/bin/sh" "$T/deps.sh" liggghts \
 		> "$T/out" 2> "$T/err"; rc=$?
 	[ $rc = 1 ] && [ "$(wc -l < "$T/err")" = 1 ] && grep -q 'needs liggghts: run `sudo apt-get install liggghts`' "$T/err" \
 		&& ok "not root: one line with the sudo command" \
