@@ -668,6 +668,34 @@ frame_physics(gh_frame *f, const gh_scene_args *a, gh_scene *s, gh_physics *p)
 	return scene_resolve(s, mean_radius(f), p);
 }
 
+/* tools/tool.c's frame_tilt and refuse_tilt: a tilted (triclinic) cell,
+ * which the API does not take where a tool refuses it or has its own code
+ * (gh-neighbors' periodic images with tilt): -1 with the message */
+static int
+refuse_tilt(const gh_frame *f, const char *what)
+{
+	const char *s = gh_meta_get(f, "tilt");
+	double t[3];
+	char *end;
+	int a;
+
+	if (!s)
+		return 0;
+	for (a = 0; a < 3; a++) {
+		t[a] = strtod(s, &end);
+		if (end == s || !isfinite(t[a]))
+			return gh_fail("metadata tilt '%.60s': three numbers xy xz yz expected", s);
+		s = end;
+	}
+	if (*s)
+		return gh_fail("metadata tilt: junk after xy xz yz");
+	if (t[0] != 0 || t[1] != 0 || t[2] != 0)
+		return gh_fail("a tilted (triclinic) cell, tilt xy xz yz = %g %g %g: %s "
+		    "supports only orthogonal boxes (gh-format(5), TILTED CELLS)", t[0],
+		    t[1], t[2], what);
+	return 0;
+}
+
 static const char *const nb_keys[] = { "cutoff", "contacts-only", "periodic", NULL };
 
 static int
@@ -699,6 +727,9 @@ neighbors(gh_frame *f, const gh_scene_args *sa, int contacts_only, int periodic)
 		pmask = periodic;
 	for (a = 0; a < 3; a++)
 		per[a] = pmask >> a & 1;
+	if (pmask && refuse_tilt(f, "the API's neighbour search (gh-neighbors searches "
+	    "tilted periodic cells)"))
+		return -1;
 	if (gh_search_box(f, per, N.np, N.xyz, lo, hi) ||
 	    gh_neighbors(N.np, N.xyz, N.r, lo, hi, per, cut, &E))
 		return -1;
@@ -878,12 +909,13 @@ granheat_resist(const granheat_frame *in, const char *const *opts,
 /* ---- gh-solve -------------------------------------------------------------- */
 typedef struct {
 	int axes[3], temps, tensor, periodic, tol_given;
+	double area;            /* area=: the container's cross-section, else 0 */
 	gh_conduct_opts co;
 } solve_ctx;
 
 static const char *const solve_keys[] = { "axes", "tensor", "periodic", "walls",
 	"boundary", "box", "length", "tin", "tout", "gradient", "solver", "tol",
-	"maxit", "ordering", "mem-limit", "temps", NULL };
+	"maxit", "ordering", "mem-limit", "temps", "area", NULL };
 
 /* gh-solve's main(): the options and their checks */
 static int
@@ -953,6 +985,13 @@ solve_options(const char *const *o, solve_ctx *c)
 		return -1;
 	if (opt_flag(o, "walls"))
 		c->periodic = 0;
+	if ((n = opt_num(o, "area", &c->area)) < 0)
+		return -1;
+	if (n && !(c->area > 0))
+		return gh_fail("area: a cross-section in m2 > 0, not '%s'", opt(o, "area"));
+	if (c->area && (c->tensor || c->axes[0] + c->axes[1] + c->axes[2] != 1))
+		return gh_fail("area goes with one axis (x, y or z): each axis has its own "
+		    "cross-section");
 	if (!(c->co.solve.tol > 0 && c->co.solve.tol < 1))
 		return gh_fail("tol: a relative residual in (0, 1)");
 	if (c->co.have_tout ? !(c->co.tout < c->co.tin) : !(c->co.gradient > 0))
@@ -1124,6 +1163,8 @@ solve(gh_frame *f, gh_frame *out, solve_ctx *c)
 
 	if ((pmask = frame_mask(c, f)) < 0)
 		return -1;
+	if (pmask && pmask != 7 && refuse_tilt(f, "a sample periodic along some axes only"))
+		return -1;
 	if (gh_net_view(f, NET_R | (c->tensor || pmask ? NET_GEOM | NET_NORMAL : 0), &N))
 		return -1;
 	spd_choose(&co.solve, N.np, c->tol_given);
@@ -1192,6 +1233,11 @@ solve(gh_frame *f, gh_frame *out, solve_ctx *c)
 			if (!c->temps)
 				free(T);
 			goto done;
+		}
+		if (c->area) {  /* the container's cross-section, not the box's */
+			res.k *= res.area / c->area;
+			res.kbulk *= res.area / c->area;
+			res.area = c->area;
 		}
 		if (c->temps) {
 			int32_t *rcol;
@@ -1349,6 +1395,8 @@ directed(gh_frame *f, gh_frame *out, const int axes[3], int mode, int paths,
 	size_t row = 0;
 	gh_table *t = NULL;
 
+	if (pmask && refuse_tilt(f, "gh-directed on a periodic cell"))
+		return -1;
 	if (gh_net_view(f, NET_R | NET_GEOM | NET_NORMAL, &N))
 		return -1;
 	for (ax = 0; ax < 3; ax++)

@@ -88,7 +88,7 @@ GRANHEAT_API int granheat_resist(const granheat_frame *, const char *const *opts
 /* gh-solve.  opts: axes=xyz (or x, xz, a) | tensor=1 [periodic=AXES|none
  * walls=1], boundary=touch:SKIN|layer:DEPTH box=xlo,xhi,ylo,yhi,zlo,zhi
  * length=box|centres tin=T tout=T gradient=G solver=auto|cholmod|cg tol=T
- * maxit=N ordering=auto|amd|metis mem-limit=BYTES temps=1.
+ * maxit=N ordering=auto|amd|metis mem-limit=BYTES temps=1 area=A.
  * *out: a frame with the table "solve" (one row an axis: the columns of
  * gh-solve's TSV, axis 0..2, solver and status as numbers) or "tensor";
  * with temps=1 the input's tables too, with T_a, q_a and role_a. */

@@ -121,6 +121,9 @@ for opts, kw in [("-a", {}), ("-z --solver cg --tol 1e-9", dict(axes="z", solver
     res = gh.solve(net, **kw)
     same_rows("solve %s == gh-solve %s" % (kw, opts), res, tool("gh-solve " + opts, net0),
               KCOLS)
+res = gh.solve(net, axes="z", area=2.5e-4)
+same_rows("solve area == gh-solve -z --area", res, tool("gh-solve -z --area 2.5e-4 2>/dev/null",
+                                                         net0), KCOLS)
 res = gh.solve(net, tensor=True)
 same_rows("solve tensor == gh-solve --tensor", res, tool("gh-solve --tensor", net0),
           ["method", "k_xx", "k_xy", "k_xz", "k_yy", "k_yz", "k_zz", "k_1", "k_2", "k_3",
@@ -213,6 +216,10 @@ raises("a bad scene key raises", lambda: gh.resist(n, scene={"gas.nosuch": 1}),
        "gas.nosuch")
 raises("a bad scene value raises", lambda: gh.resist(n, scene={"gas": "plasma"}), "plasma")
 raises("a bad option raises", lambda: gh.solve(net, axes="q"), "axes")
+tilted = gh.StreamFrame(dict(f.meta, tilt="0.001 0 0", boundary="pp pp pp"),
+                        {"particles": dict(f.particles)})
+raises("a tilted periodic cell is refused, not searched as a box",
+       lambda: gh.neighbors(tilted), "tilted (triclinic)")
 raises("an unknown solver raises", lambda: gh.solve(net, solver="lu"), "solver")
 raises("solve without resistances raises", lambda: gh.solve(n), "R")
 ok("the interpreter survives: a solve after the errors",

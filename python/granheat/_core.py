@@ -522,7 +522,8 @@ _DIRECTED_COLS = ["frame", "timestep", "axis", "R", "n_resistors", "n_inlet",
 
 def solve(frame, axes="xyz", tensor=False, boundary=None, box=None, length=None,
           tin=None, tout=None, gradient=None, solver=None, tol=None, maxit=None,
-          ordering=None, mem_limit=None, periodic=None, walls=False, temps=False):
+          ordering=None, mem_limit=None, periodic=None, walls=False, temps=False,
+          area=None):
     """gh-solve: k_eff along axes ("x", "xz", "xyz") between the plates, or
     the tensor (tensor=True); the options are gh-solve's.  Returns a
     Result, gh-solve's TSV columns as arrays (one row an axis);
@@ -534,7 +535,7 @@ def solve(frame, axes="xyz", tensor=False, boundary=None, box=None, length=None,
                                length=length, tin=tin, tout=tout, gradient=gradient,
                                solver=solver, tol=tol, maxit=maxit, ordering=ordering,
                                mem_limit=mem_limit, periodic=periodic, walls=walls,
-                               temps=temps))
+                               temps=temps, area=area))
     if tensor:
         return _result(h, f, "tensor", _TENSOR_COLS)
     return _result(h, f, "solve", _SOLVE_COLS)
