@@ -15,7 +15,7 @@ else
 fi
 Q=$top/examples/data/quick_iso.dump.gz
 "$T/api_driver" "$Q" -- gas=helium temperature=600 > "$T/api.txt" 2> "$T/err"
-gh-read "$Q" | gh-neighbors --set gas=helium --set temperature=600 |
+gh-read "$Q" 2> /dev/null | gh-neighbors --set gas=helium --set temperature=600 |
 	gh-resist --set gas=helium --set temperature=600 > "$T/net.gh"
 gh-solve -z -H < "$T/net.gh" | cut -f1,4 > "$T/k.tsv"
 gh-directed -z -H < "$T/net.gh" | cut -f4 > "$T/R.tsv"
