@@ -2,8 +2,8 @@
 # findings.sh [OUT.tsv]: what the model error does to the paper's findings.
 # The network only (seconds): the bundled paper-scale samples (isotropic and
 # K0 compression, every frame) through the paper's model and the variants
-# of bench/fem (scene keys) and the element model (network=element,
-# vacuum only), in vacuum and in air, k and k_bulk along x and
+# of bench/fem (scene keys) and the element model (network=element),
+# in vacuum and in air, k and k_bulk along x and
 # z. With the FEM rows of fem.tsv this says which findings survive the
 # model error: the ratio k_z / k_x (anisotropy) and the rise of k with
 # stress (frame 0 to the last). Writes bench/results/fem_findings.tsv.
@@ -13,7 +13,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 B=${GH_BIN:-$top/build}
 out=${1:-$top/bench/results/fem_findings.tsv}
-chip=$(sed -n 's/.*"chi_p": \([0-9.e+-]*\).*/\1/p' "${FEMTMP:-${TMPDIR:-/tmp}/granheat-fem}/pchi_fit.json" 2>/dev/null)
+chip=$(sed -n 's/.*"chi_p": \([0-9.e+-]*\).*/\1/p' "${FEMTMP:-${TMPDIR:-/tmp}/granheat-fem}/pchi_fit.json" 2>/dev/null || true)
 [ -n "$chip" ] || chip=$(awk -F'\t' 'NR > 1 && $6 == "pchi" { sub(/.*particle.chi=/, "", $19); sub(/ .*/, "", $19); print $19; exit }' "$top/bench/results/fem.tsv")
 [ -n "$chip" ] || { echo "findings.sh: no fitted chi_p (fem.tsv has no pchi row)" >&2; exit 1; }
 tmp=${TMPDIR:-/tmp}/gh-findings.$$
@@ -24,7 +24,8 @@ for s in paper_iso paper_k0; do
 		for m in "paper|" "chi0.71|--set chi=0.71" "rp0|--set particle.model=none" "pchi|--set particle.chi=$chip" \
 		    "element|--set network=element"; do
 			name=${m%%|*} keys=${m#*|}
-			# the element model has no gas in C yet (gh-physics(7))
+			# the element model in air: minutes a frame on these samples (the
+			# gas bands' series), not yet run here (gh-physics(7), cost)
 			[ "$name" = element ] && [ "$gas" != vacuum ] && continue
 			"$B/gh-read" "$top/examples/data/$s.dump.gz" | "$B/gh-neighbors" --set gas=$gas $keys |
 				"$B/gh-resist" --set gas=$gas $keys 2>/dev/null | "$B/gh-solve" -xz 2>/dev/null > "$tmp"
