@@ -115,7 +115,7 @@ def main():
                         k_fem=d["k_fem"], k_fem_err=d["k_fem_err"], fem_s=d["fem_s"],
                         elements=d["elements"][-1], sample=d["name"],
                         k_fem_bulk=d["k_fem_bulk"], k_fem_bulk_err=d["k_fem_bulk_err"])
-            kp, kbp, tp, n = random_k(d["spec"], d["kf"], d["ks"], [], d.get("dump"))
+            kp, kbp, tp, n = random_k(d["spec"], d["kf"], d["ks"], [], os.path.join(HERE, "..", "..", d["dump"]))
             rows.append(dict(base, model="paper", k_tnm=kp, ratio=kp / d["k_fem"], tnm_s=tp,
                              k_tnm_bulk=kbp, particles=n, source="gh-solve (fem_new)"))
     # every case, the element model
@@ -144,7 +144,7 @@ def main():
         else:
             d = next((x for x in new if x.get("name") == r["sample"]), None)
             sp = d["spec"] if d else spec[r["sample"]]
-            k, kb, dt, n = random_k(sp, kf, ks, KEY, d.get("dump") if d else None)
+            k, kb, dt, n = random_k(sp, kf, ks, KEY, os.path.join(HERE, "..", "..", d["dump"]) if d else None)
             e.update(k_tnm=k, ratio=k / float(r["k_fem"]), tnm_s=dt, k_tnm_bulk=kb,
                      particles=n, source="gh-solve network=element")
         if "fem_new" in r.get("source", ""):
