@@ -54,6 +54,8 @@ def proto_gas_k(lat, case, value, ks, kf):
 def random_k(spec, kf, ks, keys, dump=None):
     if dump:
         os.environ["GH_FEM_DUMP"] = dump
+    else:                     # the bundled sample
+        os.environ.pop("GH_FEM_DUMP", None)
     import importlib
     import random_pack as rp
     importlib.reload(rp)
