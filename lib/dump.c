@@ -12,7 +12,10 @@
 
 #include "text.h"
 
-enum { C_OTHER, C_ID, C_TYPE, C_X, C_Y, C_Z, C_R, C_D };
+/* the columns' roles: particles.c's, by name */
+enum { C_OTHER = GH_ROLE_OTHER, C_ID = GH_ROLE_ID, C_TYPE = GH_ROLE_TYPE,
+	C_X = GH_ROLE_X, C_Y = GH_ROLE_Y, C_Z = GH_ROLE_Z, C_R = GH_ROLE_R,
+	C_D = GH_ROLE_D };
 
 /* a pair of LAMMPS boundary flags, lower then upper side: p (periodic,
  * on both sides), f, s, m */
@@ -160,12 +163,9 @@ text_dump_frame(gh_text *t, gh_frame *f)
 		role[i] = C_OTHER;
 		if (skip)
 			continue;
-		if (!strcmp(fld[i], "id")) role[i] = C_ID;
-		else if (!strcmp(fld[i], "type")) role[i] = C_TYPE;
-		else if (!strcmp(fld[i], "radius")) role[i] = C_R;
-		else if (!strcmp(fld[i], "diameter")) role[i] = C_D;
-		for (a = 0; a < 3; a++) {
-			if (!strcmp(fld[i], names[a][0]) || !strcmp(fld[i], names[a][2]))
+		role[i] = gh_particle_role(fld[i]);
+		for (a = 0; a < 3; a++) {      /* and the dump's xs (scaled), xu */
+			if (!strcmp(fld[i], names[a][2]))
 				role[i] = C_X + a;
 			if (!strcmp(fld[i], names[a][1])) {
 				role[i] = C_X + a;
@@ -237,7 +237,13 @@ text_dump_frame(gh_text *t, gh_frame *f)
 			for (i = 0; i < nf; i++) {
 				switch (role[i]) {
 				case C_ID: id[k] = text_int(t, fld[i], "id"); break;
-				case C_TYPE: type[k] = (int32_t)text_int(t, fld[i], "type"); break;
+				case C_TYPE: {
+					int64_t v = text_int(t, fld[i], "type");
+					if (!gh_particle_type((double)v, &type[k]))
+						text_fail(t, "type %.17g is not a 32-bit integer",
+						    (double)v);
+					break;
+				}
 				case C_R: r[k] = text_double(t, fld[i], names[i]); break;
 				case C_D: r[k] = 0.5 * text_double(t, fld[i], names[i]); break;
 				case C_OTHER: col[i][k] = text_double(t, fld[i], names[i]); break;

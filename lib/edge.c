@@ -198,12 +198,11 @@ particle_types(gh_table *t)
 
 	for (i = 0; i < t->nrows; i++) {
 		double v = c ? gh_col_value(c, i) : 1;
-		if (!(v == floor(v) && v >= INT32_MIN && v <= INT32_MAX)) {
+		if (!gh_particle_type(v, &type[i])) {   /* the readers' rule */
 			free(type);
 			gh_fail("particle %zu: type %g is not an integer", i, v);
 			return NULL;
 		}
-		type[i] = (int32_t)v;
 	}
 	return type;
 }

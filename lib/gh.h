@@ -169,6 +169,18 @@ int gh_text_next(gh_text *, gh_frame *);  /* 1 frame, 0 end, -1 gh_error() */
 int gh_text_close(gh_text *);             /* 0, -1 gh_error() */
 void gh_text_set_radius(gh_text *, double r);
 
+/* ---- particles.c: the rules every reader shares ------------------------ */
+/* the role of a column of particles by its name (id, type, x, y, z,
+ * radius or r, diameter); GH_ROLE_OTHER: carried along as it is */
+enum { GH_ROLE_OTHER, GH_ROLE_ID, GH_ROLE_TYPE, GH_ROLE_X, GH_ROLE_Y,
+	GH_ROLE_Z, GH_ROLE_R, GH_ROLE_D };
+int gh_particle_role(const char *name);
+/* a type value as a 32-bit integer: 1, or 0 when it is not one (the
+ * message everywhere: "type V is not a 32-bit integer") */
+int gh_particle_type(double v, int32_t *type);
+/* the row of the second of the smallest id given twice, n when none */
+size_t gh_duplicate_id(const int64_t *id, size_t n);
+
 /* ---- cells.c --------------------------------------------------------- */
 /* a hashed grid: only occupied cells are stored, O(n) whatever the extent */
 typedef struct {

@@ -1,6 +1,8 @@
-/* The particles table: built and checked from the named arrays of a VTK
- * or CSV file (gh_particles_make), and checked once a text reader has
- * built it (text_check_particles: radii positive, ids unique). */
+/* The particles table of every reader: the rules they share (the roles of
+ * the columns by name, a type as a 32-bit integer, the duplicate-id
+ * check), the table built and checked from the named arrays of a VTK or
+ * CSV file (gh_particles_make), and the check of a table a text reader
+ * has built (text_check_particles). */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -16,31 +18,69 @@
 
 #define MAX_ARRAYS GH_PCOLS_MAX
 
-enum { R_OTHER, R_ID, R_TYPE, R_X, R_Y, R_Z, R_R, R_D, R_SKIP };
+enum { R_OTHER = GH_ROLE_OTHER, R_ID = GH_ROLE_ID, R_TYPE = GH_ROLE_TYPE,
+	R_X = GH_ROLE_X, R_Y = GH_ROLE_Y, R_Z = GH_ROLE_Z, R_R = GH_ROLE_R,
+	R_D = GH_ROLE_D, R_SKIP };
 
-static int
-role_of(const char *s)
+/* the columns the particles table takes by name; every other is carried */
+static const struct { const char *name; int role; } roles[] = {
+	{ "id", GH_ROLE_ID }, { "type", GH_ROLE_TYPE }, { "x", GH_ROLE_X },
+	{ "y", GH_ROLE_Y }, { "z", GH_ROLE_Z }, { "radius", GH_ROLE_R },
+	{ "r", GH_ROLE_R }, { "diameter", GH_ROLE_D },
+};
+
+int
+gh_particle_role(const char *name)
 {
-	if (!strcmp(s, "id")) return R_ID;
-	if (!strcmp(s, "type")) return R_TYPE;
-	if (!strcmp(s, "x")) return R_X;
-	if (!strcmp(s, "y")) return R_Y;
-	if (!strcmp(s, "z")) return R_Z;
-	if (!strcmp(s, "radius") || !strcmp(s, "r")) return R_R;
-	if (!strcmp(s, "diameter")) return R_D;
-	return R_OTHER;
+	size_t k;
+
+	for (k = 0; k < sizeof roles / sizeof *roles; k++)
+		if (!strcmp(name, roles[k].name))
+			return roles[k].role;
+	return GH_ROLE_OTHER;
 }
 
-static const int64_t *sort_key;
+int
+gh_particle_type(double v, int32_t *type)
+{
+	if (!(v == floor(v) && v >= INT32_MIN && v <= INT32_MAX))
+		return 0;
+	*type = (int32_t)v;
+	return 1;
+}
+
+/* ids with their rows, sorted by id then row: no file-global key */
+typedef struct { int64_t id; size_t row; } idrow;
 
 static int
-cmp_id(const void *a, const void *b)
+cmp_idrow(const void *a, const void *b)
 {
-	size_t i = *(const size_t *)a, j = *(const size_t *)b;
+	const idrow *x = a, *y = b;
 
-	if (sort_key[i] != sort_key[j])
-		return (sort_key[i] > sort_key[j]) - (sort_key[i] < sort_key[j]);
-	return (i > j) - (i < j);
+	if (x->id != y->id)
+		return (x->id > y->id) - (x->id < y->id);
+	return (x->row > y->row) - (x->row < y->row);
+}
+
+size_t
+gh_duplicate_id(const int64_t *id, size_t n)
+{
+	idrow *o;
+	size_t i, dup = n;
+
+	if (n < 2)
+		return n;
+	o = ereallocarray(NULL, n, sizeof *o);
+	for (i = 0; i < n; i++) {
+		o[i].id = id[i];
+		o[i].row = i;
+	}
+	qsort(o, n, sizeof *o, cmp_idrow);
+	for (i = 1; i < n && dup == n; i++)
+		if (o[i].id == o[i - 1].id)
+			dup = o[i].row;
+	free(o);
+	return dup;
 }
 
 static void
@@ -71,7 +111,7 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 {
 	int role[MAX_ARRAYS + 1], have[R_SKIP + 1] = { 0 }, k, a, m;
 	char w[300];
-	size_t i, *ord;
+	size_t i;
 	int64_t *ids = NULL;
 	char (*names)[260];
 	int nnames = 0;
@@ -86,7 +126,7 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 		return GH_PREAD_ERR;
 	}
 	for (k = 0; k < nc; k++) {
-		role[k] = c[k].ncomp == 1 ? role_of(c[k].name) : R_OTHER;
+		role[k] = c[k].ncomp == 1 ? gh_particle_role(c[k].name) : R_OTHER;
 		if (xyz && role[k] >= R_X && role[k] <= R_Z) {
 			snprintf(msg, msglen, "%s: array '%.60s' clashes with the points",
 			    file, c[k].name);
@@ -149,7 +189,7 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 			for (j = 0; j < nnames; j++)
 				if (!strcmp(names[j], names[nnames]))
 					break;
-			if (j < nnames || role_of(names[nnames]) != R_OTHER ||
+			if (j < nnames || gh_particle_role(names[nnames]) != R_OTHER ||
 			    !names[nnames][0]) {
 				snprintf(msg, msglen, "%s: column '%.60s' %s", file,
 				    names[nnames], names[nnames][0] ? (j < nnames ?
@@ -172,8 +212,7 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 				free(names);
 				return GH_PREAD_ERR;
 			}
-			if (role[k] == R_TYPE && ((!c[k].isint && v != floor(v)) ||
-			    v < INT32_MIN || v > INT32_MAX)) {
+			if (role[k] == R_TYPE && !gh_particle_type(v, &(int32_t){ 0 })) {
 				snprintf(msg, msglen, "%s: type %.17g is not a 32-bit integer",
 				    w, v);
 				free(names);
@@ -195,32 +234,17 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 	}
 	for (k = 0; k < nc; k++)
 		if (role[k] == R_ID) {
-			ids = malloc(n * sizeof *ids);
-			ord = malloc(n * sizeof *ord);
-			if (!ids || !ord) {
+			ids = ereallocarray(NULL, n, sizeof *ids);
+			for (i = 0; i < n; i++)
+				ids[i] = c[k].isint ? c[k].i[i] : (int64_t)c[k].d[i];
+			if ((i = gh_duplicate_id(ids, n)) < n) {
+				where(w, sizeof w, file, rowline, i);
+				snprintf(msg, msglen, "%s: duplicate particle id %lld", w,
+				    (long long)ids[i]);
 				free(ids);
-				free(ord);
 				free(names);
-				snprintf(msg, msglen, "%s: out of memory", file);
 				return GH_PREAD_ERR;
 			}
-			for (i = 0; i < n; i++) {
-				ids[i] = c[k].isint ? c[k].i[i] : (int64_t)c[k].d[i];
-				ord[i] = i;
-			}
-			sort_key = ids;
-			qsort(ord, n, sizeof *ord, cmp_id);
-			for (i = 1; i < n; i++)
-				if (ids[ord[i]] == ids[ord[i - 1]]) {
-					where(w, sizeof w, file, rowline, ord[i]);
-					snprintf(msg, msglen, "%s: duplicate particle id %lld", w,
-					    (long long)ids[ord[i]]);
-					free(ids);
-					free(ord);
-					free(names);
-					return GH_PREAD_ERR;
-				}
-			free(ord);
 			free(ids);
 		}
 	if (domain)
@@ -302,26 +326,14 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 	return GH_PREAD_OK;
 }
 
-static const int64_t *id_key;
-
-static int
-cmp_by_id(const void *a, const void *b)
-{
-	size_t i = *(const size_t *)a, j = *(const size_t *)b;
-	int64_t x = id_key[i], y = id_key[j];
-
-	if (x != y)
-		return (x > y) - (x < y);
-	return (i > j) - (i < j);
-}
-
-/* radius > 0 and ids unique; errors name the row's line (line0 + row) */
+/* radius > 0, types 32-bit integers (stored as i32), ids unique; errors
+ * name the row's line (line0 + row) */
 void
 text_check_particles(gh_text *t, gh_table *p, long line0)
 {
 	double *r = gh_f64(p, "r");
-	gh_col *idc = gh_col_get(p, "id");
-	size_t i, *ord;
+	gh_col *idc = gh_col_get(p, "id"), *tc = gh_col_get(p, "type");
+	size_t i;
 
 	if (!p->nrows)
 		text_fail(t, "a frame with no particles");
@@ -332,18 +344,24 @@ text_check_particles(gh_text *t, gh_table *p, long line0)
 			t->lineno = line0 + (long)i;
 			text_fail(t, "radius must be positive, got %g", r[i]);
 		}
-	if (!idc || idc->type != GH_I64 || p->nrows < 2)
+	if (tc && tc->type != GH_I32) {   /* a tsv's type column: as i32 */
+		int32_t *ty = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *ty));
+		for (i = 0; i < p->nrows; i++)
+			if (!gh_particle_type(gh_col_value(tc, i), &ty[i])) {
+				t->lineno = line0 + (long)i;
+				text_fail(t, "type %.17g is not a 32-bit integer",
+				    gh_col_value(tc, i));
+			}
+		text_unhold(t, ty);
+		free(tc->data);
+		tc->data = ty;
+		tc->type = GH_I32;
+	}
+	if (!idc || idc->type != GH_I64)
 		return;
-	ord = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *ord));
-	for (i = 0; i < p->nrows; i++)
-		ord[i] = i;
-	id_key = idc->data;
-	qsort(ord, p->nrows, sizeof *ord, cmp_by_id);
-	for (i = 1; i < p->nrows; i++)
-		if (id_key[ord[i]] == id_key[ord[i - 1]]) {
-			long long dup = id_key[ord[i]];
-			t->lineno = line0 + (long)ord[i];
-			text_fail(t, "duplicate particle id %lld", dup);
-		}
-	text_release(t, ord);
+	if ((i = gh_duplicate_id(idc->data, p->nrows)) < p->nrows) {
+		t->lineno = line0 + (long)i;
+		text_fail(t, "duplicate particle id %lld",
+		    (long long)((int64_t *)idc->data)[i]);
+	}
 }

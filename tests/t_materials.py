@@ -134,9 +134,10 @@ ok("no type column: the particles are of type 1 (solid.k.1 = 20 is solid.k = 20)
    Rcol("gh-read -f xyzr %s | gh-neighbors | gh-resist --set solid.k.1=20" % xyzr)
    == Rcol("gh-read -f xyzr %s | gh-neighbors | gh-resist --set solid.k=20" % xyzr))
 
-# a type that is not an integer (a tsv column of doubles) is an error naming frame and particle
+# a type that is not an integer (a tsv column of doubles) is refused where
+# it is read, naming its line, as every reader does (lib/particles.c)
 text = "# frame 0\n# timestep = 1\n# table particles\nx\ty\tz\tr\ttype\n0\t0\t0\t1\t1\n1.9\t0\t0\t1\t1.5\n"
 out, err = run("gh-read -f tsv | gh-neighbors | gh-resist > /dev/null", text, check=False)
-ok("a non-integer type is refused naming frame and particle",
-   err.strip() == "gh-resist: frame 0: particle 1: type 1.5 is not an integer", err)
+ok("a non-integer type is refused naming its line",
+   err.strip() == "gh-read: <stdin>:6: type 1.5 is not a 32-bit integer", err)
 finish()

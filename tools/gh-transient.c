@@ -265,22 +265,18 @@ process(gh_frame *f, long frameno, void *arg)
 	np = N.np;
 	frame_physics(f, frameno, &c->sargs, &sc, &ph);
 	pt = need_table(f, frameno, GH_PARTICLES);
-	type = gh_i32(pt, "type");
-	{
-		int32_t *ty = particle_types(pt);
-		if (!ty)
-			eprintf("frame %ld: %s", frameno, gh_error());
-		check_types(&ph, ty, np, gh_col_get(pt, "type") != NULL, frameno, "rc");
-		free(ty);
-	}
+	if (!(type = particle_types(pt)))      /* any integer column, as gh-resist */
+		eprintf("frame %ld: %s", frameno, gh_error());
+	check_types(&ph, type, np, gh_col_get(pt, "type") != NULL, frameno, "rc");
 	C = c->wC = ereallocarray(c->wC, np ? np : 1, sizeof *C);
 	for (i = 0; i < np; i++) {
-		int ty = type ? type[i] : 1;
+		int ty = type[i];
 		C[i] = particle_capacity(&ph, ty, N.r[i]);
 		if (!(C[i] > 0) || !isfinite(C[i]))
 			eprintf("frame %ld: particle %zu (type %d): heat capacity %g: solid.rho "
 			    "and solid.cp must be positive", frameno, i, ty, C[i]);
 	}
+	free(type);
 	T = c->wT = ereallocarray(c->wT, np ? np : 1, sizeof *T);
 	T0 = c->wT0 = ereallocarray(c->wT0, np ? np : 1, sizeof *T0);
 	held = c->wheld = ereallocarray(c->wheld, np ? np : 1, 1);
