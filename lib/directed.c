@@ -456,7 +456,7 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 			paired[u] = 1;
 			gh_forest_claim(&F, end);
 		}
-		if (getenv("GH_DEBUG"))
+		if (gh_debug)
 			weprintf("paired: %zu particles recomputed for %zu claims", F.visited, P->n);
 		gh_forest_free(&F);
 		nres = P->n;

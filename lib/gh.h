@@ -54,6 +54,9 @@ extern const char *const gh_normal_col[3]; /* "nx" "ny" "nz" */
 
 /* ---- util.c ---------------------------------------------------------- */
 extern _Thread_local const char *argv0; /* program name for messages, history */
+/* timings on stderr: the tools set it from the environment's GH_DEBUG
+ * (lib/ reads no environment) */
+extern int gh_debug;
 void setprogname(const char *);
 _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */

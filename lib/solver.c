@@ -248,7 +248,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	if (!X || gh_cholmod_check(&c, "cholmod_solve"))
 		goto done;
 	memcpy(x, X->x, n * nrhs * sizeof(double));
-	if (getenv("GH_DEBUG"))
+	if (gh_debug)
 		weprintf("analyze %.3f s, factorize %.3f s, solve %.3f s", t1 - t0, t2 - t1,
 		    now_seconds() - t2);
 	o->iterations = 0;

@@ -522,7 +522,7 @@ gh_transient(const gh_net *N, const double *C, const unsigned char *fixed,
 	if (!rc)
 		rc = op->dt > 0 ? run_fixed(&s, op, u, &o) : run_adaptive(&s, op, u, &o);
 	st->seconds = now_seconds() - t0;
-	if (getenv("GH_DEBUG"))
+	if (gh_debug)
 		weprintf("transient: factorisations %.3f s, solves %.3f s", s.tfac, s.tsolve);
 	sys_free(&s);
 	free(role); free(keep); free(fi); free(Ts); free(u);

@@ -14,6 +14,7 @@
 #include "gh.h"
 
 _Thread_local const char *argv0 = "granheat";  /* per thread: the API names its stage */
+int gh_debug;
 
 void
 setprogname(const char *s)

@@ -38,6 +38,7 @@ opt_init(gh_args *a, int argc, char **argv, const gh_option *table, const char *
 {
 	memset(a, 0, sizeof *a);
 	setprogname(argv[0]);
+	gh_debug = getenv("GH_DEBUG") != NULL;
 	a->argc = argc;
 	a->argv = argv;
 	a->i = 1;
