@@ -2,9 +2,10 @@
 #
 # A tool is tools/NAME.c, listed in TOOLS (and in CHOLMOD_TOOLS if it
 # solves); a library file is lib/NAME.c, listed in LIBSRC.  The rules of
-# the build directory $(B) are written from these lists into $(B)/rules.mk
-# (every object with the headers its source includes), so `make` rebuilds
-# what changed and nothing else.
+# the build directory $(B) are written from these lists into $(B)/rules.mk;
+# the compiler writes the headers each file includes beside its object
+# (-MMD -MP: $(B)/NAME.d, read by rules.mk), so `make` rebuilds what
+# changed and nothing else.
 .POSIX:
 
 PREFIX = /usr/local
@@ -65,34 +66,32 @@ tools: $(B)/rules.mk
 	@$(MAKE) -s -f $(B)/rules.mk B="$(B)" CC="$(CC)" GH_CFLAGS="$(GH_CFLAGS)" \
 	  SS_LIBS="$(SS_LIBS)" LDLIBS="$(LDLIBS)" all
 
-$(B)/rules.mk: Makefile $(LIBSRC) $(TOOLSRC)
+$(B)/rules.mk: Makefile
 	@mkdir -p $(B)
 	@{ echo '# written by make from the Makefile: do not edit'; \
 	  echo '.POSIX:'; \
 	  printf 'all:'; for t in $(TOOLS); do printf ' $$(B)/%s' $$t; done; echo; \
-	  objs=""; \
-	  incs() { for x in "$$@"; do sed -n 's/^#include "\(.*\)".*/\1/p' $$x; done | \
-	    while read i; do for d in lib tools; do if [ -f $$d/$$i ]; then echo $$d/$$i; fi; done; done; }; \
-	  deps() { h1=`incs $$1`; { echo $$h1; [ -z "$$h1" ] || incs $$h1; } | tr ' ' '\n' | \
-	    sed '/^$$/d' | sort -u | tr '\n' ' '; }; \
+	  objs=""; deps=""; \
 	  for f in $(LIBSRC) $(TOOLSRC); do \
 	    o=$(B)/`basename $$f .c`.o; \
 	    case $$f in lib/*) objs="$$objs $$o" ;; esac; \
-	    h=`deps $$f`; \
-	    echo "$$o: $$f $$h"; \
-	    echo "	@echo cc -c $$f; \$$(CC) \$$(GH_CFLAGS) -c $$f -o $$o"; \
+	    deps="$$deps $(B)/`basename $$f .c`.d"; \
+	    echo "$$o: $$f"; \
+	    echo "	@echo cc -c $$f; \$$(CC) \$$(GH_CFLAGS) -MMD -MP -MF $(B)/`basename $$f .c`.d -c $$f -o $$o"; \
 	  done; \
 	  echo "$(B)/libgh.a:$$objs"; \
 	  echo "	@rm -f \$$@; ar rcs \$$@$$objs"; \
 	  for t in $(TOOLS); do \
-	    h=`deps tools/$$t.c`; \
 	    ss=""; for c in $(CHOLMOD_TOOLS); do [ $$c = $$t ] && ss=' $$(SS_LIBS)'; done; \
-	    echo "$(B)/$$t: tools/$$t.c $(B)/tool.o $(B)/libgh.a $$h"; \
-	    echo "	@echo cc tools/$$t.c; \$$(CC) \$$(GH_CFLAGS) tools/$$t.c $(B)/tool.o $(B)/libgh.a$$ss \$$(LDLIBS) -o \$$@"; \
+	    deps="$$deps $(B)/$$t.d"; \
+	    echo "$(B)/$$t: tools/$$t.c $(B)/tool.o $(B)/libgh.a"; \
+	    echo "	@echo cc tools/$$t.c; \$$(CC) \$$(GH_CFLAGS) -MMD -MP -MF $(B)/$$t.d -MT $(B)/$$t tools/$$t.c $(B)/tool.o $(B)/libgh.a$$ss \$$(LDLIBS) -o \$$@"; \
 	  done; \
-	  echo "$(B)/unit: tests/unit.c $(B)/tool.o $(B)/libgh.a lib/gh.h tools/tool.h"; \
-	  echo "	@\$$(CC) \$$(GH_CFLAGS) tests/unit.c $(B)/tool.o $(B)/libgh.a \$$(SS_LIBS) \$$(LDLIBS) -o \$$@"; \
-	} > $(B)/rules.mk
+	  echo "$(B)/unit: tests/unit.c $(B)/tool.o $(B)/libgh.a"; \
+	  echo "	@\$$(CC) \$$(GH_CFLAGS) -MMD -MP -MF $(B)/unit.d -MT $(B)/unit tests/unit.c $(B)/tool.o $(B)/libgh.a \$$(SS_LIBS) \$$(LDLIBS) -o \$$@"; \
+	  echo "# the headers each file includes, as the compiler found them"; \
+	  echo "-include$$deps $(B)/unit.d"; \
+} > $(B)/rules.mk
 
 # Install on Debian (apt-get) what the build, the tests, the demo, the
 # README's commands and the examples use, when missing (tests/deps.sh lists
