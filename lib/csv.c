@@ -46,52 +46,6 @@ cerr(C *c, const char *fmt, ...)
 	return GH_PREAD_ERR;
 }
 
-static char *
-slurp(C *c, const char *path, size_t *n)
-{
-	gzFile gz = gzopen(path, "rb");
-	char *b = NULL, *nb;
-	size_t cap = 0, len = 0;
-	int got, errnum;
-
-	if (!gz) {
-		cerr(c, "cannot open: %s", strerror(errno));
-		return NULL;
-	}
-	for (;;) {
-		if (cap - len < 65537) {
-			cap = cap ? 2 * cap : 1 << 20;
-			if (!(nb = realloc(b, cap))) {
-				free(b);
-				gzclose(gz);
-				cerr(c, "out of memory");
-				return NULL;
-			}
-			b = nb;
-		}
-		got = gzread(gz, b + len, (unsigned)(cap - len - 1 > (1u << 30) ?
-		    1u << 30 : cap - len - 1));
-		if (got < 0) {
-			const char *e = gzerror(gz, &errnum);
-			cerr(c, "read error: %s", errnum == Z_ERRNO ? strerror(errno) : e);
-			free(b);
-			gzclose(gz);
-			return NULL;
-		}
-		if (got == 0)
-			break;
-		len += (size_t)got;
-	}
-	if (gzclose(gz) != Z_OK) {
-		cerr(c, "truncated or corrupt compressed data");
-		free(b);
-		return NULL;
-	}
-	b[len] = 0;
-	*n = len;
-	return b;
-}
-
 /* split one line in place into fields; -1: a quote does not close */
 static int
 split(char *s, int sep, char **f, int max, int *quoted)
@@ -219,7 +173,7 @@ gh_csv_read(const char *path, const gh_pread_opts *o, gh_frame *f, char *msg,
 	char step[32];
 
 	gh_frame_init(f);
-	if (!(b = slurp(&c, path, &n)))
+	if (!(b = (char *)gh_slurp(path, &n, msg, msglen)))
 		return GH_PREAD_ERR;
 	if (memchr(b, 0, n)) {
 		free(b);

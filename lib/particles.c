@@ -1,6 +1,6 @@
 /* The particles table of every reader: the rules they share (the roles of
  * the columns by name, a type as a 32-bit integer, the duplicate-id
- * check), the table built and checked from the named arrays of a VTK or
+ * check, the whole file read, the timestep from the file's name), the table built and checked from the named arrays of a VTK or
  * CSV file (gh_particles_make), and the check of a table a text reader
  * has built (text_check_particles). */
 #include <ctype.h>
@@ -11,6 +11,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include "vtk.h"
@@ -47,6 +48,81 @@ gh_particle_type(double v, int32_t *type)
 		return 0;
 	*type = (int32_t)v;
 	return 1;
+}
+
+/* A whole file (plain or gzip; "-" standard input) into memory, with a NUL
+ * after its n bytes; NULL with "FILE: what is wrong" in msg */
+unsigned char *
+gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
+{
+	int in = !strcmp(path, "-");
+	const char *name = in ? "<stdin>" : path;
+	gzFile gz = in ? gzdopen(dup(0), "rb") : gzopen(path, "rb");
+	unsigned char *b = NULL, *nb;
+	size_t cap = 0, len = 0;
+	int got, errnum;
+
+	if (!gz) {
+		snprintf(msg, msglen, "%s: cannot open: %s", name, strerror(errno));
+		return NULL;
+	}
+	for (;;) {
+		if (cap - len < 65537) {
+			cap = cap ? 2 * cap : 1 << 20;
+			if (!(nb = realloc(b, cap))) {
+				free(b);
+				gzclose(gz);
+				snprintf(msg, msglen, "%s: out of memory", name);
+				return NULL;
+			}
+			b = nb;
+		}
+		got = gzread(gz, b + len, (unsigned)(cap - len - 1 > (1u << 30) ?
+		    1u << 30 : cap - len - 1));
+		if (got < 0) {
+			const char *e = gzerror(gz, &errnum);
+			snprintf(msg, msglen, "%s: read error: %s", name,
+			    errnum == Z_ERRNO ? strerror(errno) : e);
+			free(b);
+			gzclose(gz);
+			return NULL;
+		}
+		if (got == 0)
+			break;
+		len += (size_t)got;
+	}
+	if (gzclose(gz) != Z_OK) {
+		snprintf(msg, msglen, "%s: truncated or corrupt compressed data", name);
+		free(b);
+		return NULL;
+	}
+	b[len] = 0;
+	*n = len;
+	return b;
+}
+
+void
+gh_step_from_name(const char *path, char *step, size_t len)
+{
+	const char *base = strrchr(path, '/'), *e, *d;
+
+	base = base ? base + 1 : path;
+	e = base + strlen(base);
+	if (e - base > 3 && !strcmp(e - 3, ".gz"))
+		e -= 3;
+	for (d = e; d > base && *(d - 1) != '.'; d--)
+		;
+	if (d > base)
+		e = d - 1;      /* before the extension */
+	for (d = e; d > base && isdigit((unsigned char)d[-1]); d--)
+		;
+	if (d == e || e - d > 18)
+		snprintf(step, len, "0");
+	else
+		snprintf(step, len, "%.*s", (int)(e - d), d);
+	/* strip leading zeros, keep one digit */
+	while (step[0] == '0' && step[1])
+		memmove(step, step + 1, strlen(step));
 }
 
 /* ids with their rows, sorted by id then row: no file-global key */

@@ -41,12 +41,19 @@ gh_vtk_sniff(const unsigned char *h, size_t n)
 	return 0;
 }
 
-/* parse a whole file; 0 ok, -1 error (message set) */
+/* parse a whole file into p; 0 ok, -1 error (message set) */
 static int
-parse_any(P *p)
+parse_any(P *p, const char *file, const unsigned char *b, size_t n, char *msg,
+    size_t msglen)
 {
-	int kind = gh_vtk_sniff(p->b, p->n);
+	int kind = gh_vtk_sniff(b, n);
 
+	memset(p, 0, sizeof *p);
+	p->file = file;
+	p->b = b;
+	p->n = n;
+	p->msg = msg;
+	p->msglen = msglen;
 	if (setjmp(p->jb))
 		return -1;
 	if (kind == 1)
@@ -59,76 +66,6 @@ parse_any(P *p)
 		vtk_fail(p, "not a VTK file (neither '# vtk DataFile Version' nor "
 		    "<VTKFile>)");
 	return 0;
-}
-
-void
-gh_step_from_name(const char *path, char *step, size_t len)
-{
-	const char *base = strrchr(path, '/'), *e, *d;
-
-	base = base ? base + 1 : path;
-	e = base + strlen(base);
-	if (e - base > 3 && !strcmp(e - 3, ".gz"))
-		e -= 3;
-	for (d = e; d > base && *(d - 1) != '.'; d--)
-		;
-	if (d > base)
-		e = d - 1;      /* before the extension */
-	for (d = e; d > base && isdigit((unsigned char)d[-1]); d--)
-		;
-	if (d == e || e - d > 18)
-		snprintf(step, len, "0");
-	else
-		snprintf(step, len, "%.*s", (int)(e - d), d);
-	/* strip leading zeros, keep one digit */
-	while (step[0] == '0' && step[1])
-		memmove(step, step + 1, strlen(step));
-}
-
-static unsigned char *
-slurp(const char *path, size_t *n, char *msg, size_t msglen)
-{
-	gzFile gz = gzopen(path, "rb");
-	unsigned char *b = NULL, *nb;
-	size_t cap = 0, len = 0;
-	int got, errnum;
-
-	if (!gz) {
-		snprintf(msg, msglen, "%s: cannot open: %s", path, strerror(errno));
-		return NULL;
-	}
-	for (;;) {
-		if (cap - len < 65536) {
-			cap = cap ? 2 * cap : 1 << 20;
-			if (!(nb = realloc(b, cap))) {
-				free(b);
-				gzclose(gz);
-				snprintf(msg, msglen, "%s: out of memory", path);
-				return NULL;
-			}
-			b = nb;
-		}
-		got = gzread(gz, b + len, (unsigned)(cap - len > (1u << 30) ?
-		    1u << 30 : cap - len));
-		if (got < 0) {
-			const char *e = gzerror(gz, &errnum);
-			snprintf(msg, msglen, "%s: read error: %s", path,
-			    errnum == Z_ERRNO ? strerror(errno) : e);
-			free(b);
-			gzclose(gz);
-			return NULL;
-		}
-		if (got == 0)
-			break;
-		len += (size_t)got;
-	}
-	if (gzclose(gz) != Z_OK) {
-		snprintf(msg, msglen, "%s: truncated or corrupt compressed data", path);
-		free(b);
-		return NULL;
-	}
-	*n = len;
-	return b;
 }
 
 static int
@@ -162,35 +99,6 @@ finish(P *p, const char *name, const gh_pread_opts *o, const double *domain,
 	    o, NULL, p->msg, p->msglen);
 	if (rc == GH_PREAD_OK && flags && p->single)
 		*flags |= GH_PREAD_SINGLE;
-	return rc;
-}
-
-int
-gh_vtk_parse(const char *name, const unsigned char *buf, size_t n,
-    const gh_pread_opts *o, gh_frame *f, int *flags, char *msg, size_t msglen)
-{
-	P p;
-	int rc;
-
-	memset(&p, 0, sizeof p);
-	p.file = name;
-	p.b = buf;
-	p.n = n;
-	p.msg = msg;
-	p.msglen = msglen;
-	gh_frame_init(f);
-	if (flags)
-		*flags = 0;
-	if (parse_any(&p)) {
-		vtk_free_all(&p);
-		return GH_PREAD_ERR;
-	}
-	if (p.isbox) {
-		vtk_free_all(&p);
-		return GH_PREAD_SKIP;
-	}
-	rc = finish(&p, name, o, NULL, f, flags);
-	vtk_free_all(&p);
 	return rc;
 }
 
@@ -235,17 +143,11 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 			if (!(fp = fopen(cand, "rb")))
 				continue;
 			fclose(fp);
-			if (!(b = slurp(cand, &n, msg, msglen))) {
+			if (!(b = gh_slurp(cand, &n, msg, msglen))) {
 				free(cand);
 				return -1;
 			}
-			memset(&p, 0, sizeof p);
-			p.file = cand;
-			p.b = b;
-			p.n = n;
-			p.msg = msg;
-			p.msglen = msglen;
-			if (parse_any(&p) || !p.isbox) {
+			if (parse_any(&p, cand, b, n, msg, msglen) || !p.isbox) {
 				char inner[600];
 				if (!p.isbox && !msg[0])
 					snprintf(inner, sizeof inner, "%s: not a bounding box", cand);
@@ -274,12 +176,13 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 	return 0;
 }
 
-int
-gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags,
+/* a file's bytes into f; companion: the file whose bounding box to look
+ * for, or NULL */
+static int
+read_bytes(const char *name, const unsigned char *b, size_t n,
+    const char *companion, const gh_pread_opts *o, gh_frame *f, int *flags,
     char *msg, size_t msglen)
 {
-	unsigned char *b;
-	size_t n;
 	P p;
 	double box[6];
 	int rc, hb = 0;
@@ -287,32 +190,46 @@ gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags,
 	gh_frame_init(f);
 	if (flags)
 		*flags = 0;
-	msg[0] = 0;
-	if (!(b = slurp(path, &n, msg, msglen)))
-		return GH_PREAD_ERR;
-	memset(&p, 0, sizeof p);
-	p.file = path;
-	p.b = b;
-	p.n = n;
-	p.msg = msg;
-	p.msglen = msglen;
-	if (parse_any(&p)) {
+	if (parse_any(&p, name, b, n, msg, msglen)) {
 		vtk_free_all(&p);
-		free(b);
 		return GH_PREAD_ERR;
 	}
 	if (p.isbox) {
 		vtk_free_all(&p);
-		free(b);
 		return GH_PREAD_SKIP;
 	}
-	if (!(o && o->have_domain) && (hb = companion_box(path, box, msg, msglen)) < 0) {
+	if (companion && !(o && o->have_domain) &&
+	    (hb = companion_box(companion, box, msg, msglen)) < 0) {
 		vtk_free_all(&p);
-		free(b);
 		return GH_PREAD_ERR;
 	}
-	rc = finish(&p, path, o, hb > 0 ? box : NULL, f, flags);
+	rc = finish(&p, name, o, hb > 0 ? box : NULL, f, flags);
 	vtk_free_all(&p);
+	return rc;
+}
+
+int
+gh_vtk_parse(const char *name, const unsigned char *buf, size_t n,
+    const gh_pread_opts *o, gh_frame *f, int *flags, char *msg, size_t msglen)
+{
+	return read_bytes(name, buf, n, NULL, o, f, flags, msg, msglen);
+}
+
+int
+gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags,
+    char *msg, size_t msglen)
+{
+	unsigned char *b;
+	size_t n;
+	int rc;
+
+	gh_frame_init(f);
+	if (flags)
+		*flags = 0;
+	msg[0] = 0;
+	if (!(b = gh_slurp(path, &n, msg, msglen)))
+		return GH_PREAD_ERR;
+	rc = read_bytes(path, b, n, path, o, f, flags, msg, msglen);
 	free(b);
 	return rc;
 }

@@ -68,6 +68,11 @@ int gh_particles_make(gh_frame *f, const char *file, size_t n,
     const double *domain, const gh_pread_opts *, const long *rowline,
     char *msg, size_t msglen);
 
+/* A whole file (plain or gzip; "-" standard input, named <stdin>) into
+ * memory with a NUL after its n bytes: the one whole-file reader of the
+ * particle readers; NULL with "FILE: what is wrong" in msg. */
+unsigned char *gh_slurp(const char *path, size_t *n, char *msg, size_t msglen);
+
 /* The timestep in a file name NAME_STEP.ext (the digits before the
  * extension); "0" when there are none. */
 void gh_step_from_name(const char *path, char *step, size_t len);

@@ -280,26 +280,6 @@ read_text(const char *path, int fmt)
 	return 0;
 }
 
-static unsigned char *
-slurp_stdin(size_t *n)
-{
-	unsigned char *b = NULL;
-	size_t cap = 0, got;
-
-	*n = 0;
-	for (;;) {
-		if (cap - *n < 65536)
-			b = ereallocarray(b, cap = cap ? 2 * cap : 1 << 20, 1);
-		got = fread(b + *n, 1, cap - *n, stdin);
-		*n += got;
-		if (got == 0)
-			break;
-	}
-	if (ferror(stdin))
-		eprintf("<stdin>: read error:");
-	return b;
-}
-
 /* A VTK file read without --periodic whose spheres cross both faces of the
  * domain along an axis, each by more than a tenth of their radius: the sign
  * of a periodic run (walls are at or outside the faces, a sphere's overlap
@@ -359,7 +339,9 @@ read_particles(const char *path, int fmt)
 		    sizeof msg);
 	else if (!strcmp(path, "-")) {
 		size_t n;
-		unsigned char *buf = slurp_stdin(&n);
+		unsigned char *buf = gh_slurp("-", &n, msg, sizeof msg);
+		if (!buf)
+			eprintf("%s", msg);
 		rc = gh_vtk_parse("<stdin>", buf, n, &po, &f, &flags, msg, sizeof msg);
 		free(buf);
 	} else
