@@ -131,7 +131,7 @@ phys_bytes(void)
 void
 gh_cholmod_start(cholmod_common *c)
 {
-	cholmod_start(c);
+	cholmod_l_start(c);
 	SuiteSparse_config.printf_func = to_stderr;
 	SuiteSparse_config.malloc_func = ss_malloc;
 	SuiteSparse_config.calloc_func = ss_calloc;
@@ -159,14 +159,15 @@ ss_start(cholmod_common *c, const gh_spd *A, const gh_solve_opts *o)
 		c->method[0].ordering = o->ordering ? CHOLMOD_METIS : CHOLMOD_AMD;
 	}
 	c->postorder = 1;
-	S = cholmod_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, c);
+	S = cholmod_l_allocate_sparse(n, n, A->colp[n], 1, 1, -1, CHOLMOD_REAL, c);
 	if (!S || gh_cholmod_check(c, "cholmod_allocate_sparse")) {
-		cholmod_finish(c);
+		cholmod_l_finish(c);
 		return NULL;
 	}
 	for (j = 0; j <= n; j++)
-		((int *)S->p)[j] = (int)A->colp[j];
-	memcpy(S->i, A->rowi, A->colp[n] * sizeof(int));
+		((SuiteSparse_long *)S->p)[j] = (SuiteSparse_long)A->colp[j];
+	for (j = 0; j < A->colp[n]; j++)
+		((SuiteSparse_long *)S->i)[j] = A->rowi[j];
 	memcpy(S->x, A->val, A->colp[n] * sizeof(double));
 	return S;
 }
@@ -181,20 +182,22 @@ spd_order(const gh_spd *A, const gh_solve_opts *o)
 	cholmod_sparse *S = ss_start(&c, A, o);
 	cholmod_factor *L;
 	int32_t *perm;
+	size_t j;
 
 	if (!S)
 		return NULL;
-	L = cholmod_analyze(S, &c);
+	L = cholmod_l_analyze(S, &c);
 	if (!L || gh_cholmod_check(&c, "cholmod_analyze")) {
-		cholmod_free_sparse(&S, &c);
-		cholmod_finish(&c);
+		cholmod_l_free_sparse(&S, &c);
+		cholmod_l_finish(&c);
 		return NULL;
 	}
 	perm = emalloc((A->n ? A->n : 1) * sizeof *perm);
-	memcpy(perm, L->Perm, A->n * sizeof *perm);
-	cholmod_free_factor(&L, &c);
-	cholmod_free_sparse(&S, &c);
-	cholmod_finish(&c);
+	for (j = 0; j < A->n; j++)
+		perm[j] = (int32_t)((SuiteSparse_long *)L->Perm)[j];
+	cholmod_l_free_factor(&L, &c);
+	cholmod_l_free_sparse(&S, &c);
+	cholmod_l_finish(&c);
 	return perm;
 }
 
@@ -207,7 +210,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	cholmod_factor *L = NULL;
 	cholmod_dense *B = NULL, *X = NULL;
 	double need, limit, t0, t1, t2;
-	size_t n = A->n;
+	size_t j, n = A->n;
 	int rc = -1;
 
 	if (!(S = ss_start(&c, A, o)))
@@ -216,22 +219,26 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	if (o->perm) {             /* an ordering computed once for the frame */
 		c.nmethods = 1;
 		c.method[0].ordering = CHOLMOD_GIVEN;
-		L = cholmod_analyze_p(S, (int *)o->perm, NULL, 0, &c);
+		SuiteSparse_long *p = emalloc((n ? n : 1) * sizeof *p);
+		for (j = 0; j < n; j++)
+			p[j] = o->perm[j];
+		L = cholmod_l_analyze_p(S, p, NULL, 0, &c);
+		free(p);
 	} else {
-		L = cholmod_analyze(S, &c);
+		L = cholmod_l_analyze(S, &c);
 	}
 	if (!L || gh_cholmod_check(&c, "cholmod_analyze"))
 		goto done;
 	t1 = now_seconds();
 	/* the factor: lnz doubles and about as many row indices */
-	need = c.lnz * (sizeof(double) + sizeof(int)) + 64.0 * n;
+	need = c.lnz * (sizeof(double) + sizeof(SuiteSparse_long)) + 64.0 * n;
 	limit = o->mem_limit > 0 ? o->mem_limit : 0.8 * phys_bytes();
 	if (need > limit) {
 		gh_fail("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
 		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
 		goto done;
 	}
-	cholmod_factorize(S, L, &c);
+	cholmod_l_factorize(S, L, &c);
 	if (gh_cholmod_check(&c, "cholmod_factorize"))
 		goto done;
 	t2 = now_seconds();
@@ -240,11 +247,11 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 		    "unconnected particles should have been removed)", (size_t)L->minor);
 		goto done;
 	}
-	B = cholmod_allocate_dense(n, nrhs, n, CHOLMOD_REAL, &c);
+	B = cholmod_l_allocate_dense(n, nrhs, n, CHOLMOD_REAL, &c);
 	if (!B || gh_cholmod_check(&c, "cholmod_allocate_dense"))
 		goto done;
 	memcpy(B->x, b, n * nrhs * sizeof(double));
-	X = cholmod_solve(CHOLMOD_A, L, B, &c);
+	X = cholmod_l_solve(CHOLMOD_A, L, B, &c);
 	if (!X || gh_cholmod_check(&c, "cholmod_solve"))
 		goto done;
 	memcpy(x, X->x, n * nrhs * sizeof(double));
@@ -254,11 +261,11 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	o->iterations = 0;
 	rc = GH_CONVERGED;
 done:
-	cholmod_free_dense(&X, &c);
-	cholmod_free_dense(&B, &c);
-	cholmod_free_factor(&L, &c);
-	cholmod_free_sparse(&S, &c);
-	cholmod_finish(&c);
+	cholmod_l_free_dense(&X, &c);
+	cholmod_l_free_dense(&B, &c);
+	cholmod_l_free_factor(&L, &c);
+	cholmod_l_free_sparse(&S, &c);
+	cholmod_l_finish(&c);
 	return rc;
 }
 

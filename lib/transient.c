@@ -51,27 +51,27 @@ static int
 sys_start(tr_sys *s)
 {
 	size_t j, k, n = s->A.n;
-	int *p, *ri;
+	SuiteSparse_long *p, *ri;
 	double *v;
 
 	gh_cholmod_start(&s->cm);
 	s->cm_started = 1;
 	s->cm.nmethods = 0;
 	s->cm.postorder = 1;
-	s->S = cholmod_allocate_sparse(n, n, s->A.colp[n], 1, 1, -1, CHOLMOD_REAL, &s->cm);
+	s->S = cholmod_l_allocate_sparse(n, n, s->A.colp[n], 1, 1, -1, CHOLMOD_REAL, &s->cm);
 	if (!s->S || gh_cholmod_check(&s->cm, "cholmod_allocate_sparse"))
 		return -1;
 	p = s->S->p;
 	ri = s->S->i;
 	v = s->S->x;
 	for (j = 0; j <= n; j++)
-		p[j] = (int)s->A.colp[j];
+		p[j] = (SuiteSparse_long)s->A.colp[j];
 	for (j = 0; j < n; j++)
 		for (k = s->A.colp[j]; k < s->A.colp[j + 1]; k++) {
 			ri[k] = s->A.rowi[k];
 			v[k] = s->A.val[k] * s->isq[j] * s->isq[s->A.rowi[k]];
 		}
-	s->L0 = cholmod_analyze(s->S, &s->cm);
+	s->L0 = cholmod_l_analyze(s->S, &s->cm);
 	if (!s->L0 || gh_cholmod_check(&s->cm, "cholmod_analyze"))
 		return -1;
 	return 0;
@@ -81,7 +81,7 @@ static void
 factor_free(tr_sys *s, tr_factor *F)
 {
 	if (F->L)
-		cholmod_free_factor(&F->L, &s->cm);
+		cholmod_l_free_factor(&F->L, &s->cm);
 	if (F->M.colp)
 		gh_spd_free(&F->M);
 	memset(F, 0, sizeof *F);
@@ -110,10 +110,10 @@ get_factor(tr_sys *s, double beta)
 	s->st->factorisations++;
 	if (s->method == SOLVE_CHOLMOD) {
 		double b[2] = { beta, 0 }, t0 = now_seconds();
-		F->L = cholmod_copy_factor(s->L0, &s->cm);
+		F->L = cholmod_l_copy_factor(s->L0, &s->cm);
 		if (!F->L || gh_cholmod_check(&s->cm, "cholmod_copy_factor"))
 			goto fail;
-		cholmod_factorize_p(s->S, b, NULL, 0, F->L, &s->cm);
+		cholmod_l_factorize_p(s->S, b, NULL, 0, F->L, &s->cm);
 		if (gh_cholmod_check(&s->cm, "cholmod_factorize_p"))
 			goto fail;
 		if (s->cm.status == CHOLMOD_NOT_POSDEF || F->L->minor < n) {
@@ -164,12 +164,12 @@ sys_solve(tr_sys *s, double beta, const double *rhs, double *x)
 		B.x = s->y;
 		B.xtype = CHOLMOD_REAL;
 		B.dtype = CHOLMOD_DOUBLE;
-		X = cholmod_solve(CHOLMOD_A, F->L, &B, &s->cm);
+		X = cholmod_l_solve(CHOLMOD_A, F->L, &B, &s->cm);
 		if (!X || gh_cholmod_check(&s->cm, "cholmod_solve"))
 			return -1;
 		for (i = 0; i < n; i++)
 			x[i] = ((double *)X->x)[i] * s->isq[i];
-		cholmod_free_dense(&X, &s->cm);
+		cholmod_l_free_dense(&X, &s->cm);
 		s->tsolve += now_seconds() - t0;
 	} else {
 		gh_solve_opts o;
@@ -198,10 +198,10 @@ sys_free(tr_sys *s)
 		factor_free(s, &s->cache[q]);
 	if (s->cm_started) {
 		if (s->L0)
-			cholmod_free_factor(&s->L0, &s->cm);
+			cholmod_l_free_factor(&s->L0, &s->cm);
 		if (s->S)
-			cholmod_free_sparse(&s->S, &s->cm);
-		cholmod_finish(&s->cm);
+			cholmod_l_free_sparse(&s->S, &s->cm);
+		cholmod_l_finish(&s->cm);
 	}
 	gh_spd_free(&s->A);
 	free(s->c);
