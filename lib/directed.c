@@ -9,6 +9,8 @@
 
 #include "gh.h"
 
+static void search_reset(gh_search *);
+
 static int
 before(double c1, int32_t v1, double c2, int32_t v2)
 {
@@ -164,108 +166,178 @@ gh_least_to_outlet(const gh_dag *G, const double *x, const signed char *role,
 	return order;           /* the sweep order, for the caller */
 }
 
-/* The least paths to the unclaimed outlets, kept as a forest rooted at the
- * free outlets (nxt: the next particle, dist: the resistance still to
- * come).  Claiming an outlet recomputes only its subtree, in sweep order:
- * the particles whose least path ended there. */
-static void
-forest_link(gh_forest *F, int32_t v)
-{
-	int32_t p = F->nxt[v];
-
-	if (p >= 0) {
-		F->sib[v] = F->head[p];
-		F->head[p] = v;
-	}
-}
-
+/* The least paths to the unclaimed outlets.  A sweep gives every
+ * particle its least path to a free outlet (nxt, dist) and the outlet it
+ * ends at (root).  A particle whose root is still free keeps its least
+ * path; the others' are stale.  A stale inlet's least path is found by A*
+ * with the last sweep's dist as the potential (a lower bound now, and
+ * consistent: dist_v <= rho_w + dist_w on every edge), stopped at the
+ * first particle popped that is not stale; its resistance is summed from
+ * the outlet up, as the sweep sums it, so that it is the sweep's to the
+ * last bit.  When the searches since the last sweep have settled more
+ * than a quarter of the particles, the potential has grown weak: sweep
+ * again.  (Recomputing each claimed outlet's subtree at once costs the
+ * subtrees, which grow as the outlets are taken: at 1e6 spheres 14 times
+ * the particles per claim, 18 times the time of this.) */
 void
 gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t *nxt,
     const int32_t *order)
 {
-	size_t n = G->n ? G->n : 1, i;
+	size_t n = G->n ? G->n : 1, m, k, e = 0;
 
-	F->G = G;
-	F->visited = 0;
+	/* the forest's own copy of the DAG, numbered in sweep order: a
+	 * particle's out-neighbours lie a few layers before it, in cache */
+	F->n = G->n;
+	F->order = order;
+	F->searched = F->since = F->sweeps = 0;
+	F->rank = emalloc(n * sizeof *F->rank);
+	F->op = emalloc((n + 1) * sizeof *F->op);
+	F->oj = emalloc((G->op[G->n] ? G->op[G->n] : 1) * sizeof *F->oj);
+	F->rho = emalloc(n * sizeof *F->rho);
 	F->dist = emalloc(n * sizeof *F->dist);
 	F->nxt = emalloc(n * sizeof *F->nxt);
-	F->head = emalloc(n * sizeof *F->head);
-	F->sib = emalloc(n * sizeof *F->sib);
-	F->rank = emalloc(n * sizeof *F->rank);
-	F->stack = emalloc(n * sizeof *F->stack);
-	F->sub = emalloc(n * sizeof *F->sub);
-	memcpy(F->dist, dist, G->n * sizeof *dist);
-	memcpy(F->nxt, nxt, G->n * sizeof *nxt);
-	for (i = 0; i < G->n; i++) {
-		F->head[i] = -1;
-		F->rank[order[i]] = (int32_t)i;
+	F->root = emalloc(n * sizeof *F->root);
+	F->outlet = ecalloc(n, 1);
+	F->path = emalloc(n * sizeof *F->path);
+	F->npath = 0;
+	gh_search_init(&F->S, n);
+	for (m = 0; m < G->n; m++)
+		F->rank[order[m]] = (int32_t)m;
+	for (m = 0; m < G->n; m++) {
+		int32_t v = order[m];
+		F->op[m] = e;
+		for (k = G->op[v]; k < G->op[v + 1]; k++)
+			F->oj[e++] = F->rank[G->oj[k]];
+		F->rho[m] = G->rho[v];
+		F->dist[m] = dist[v];
+		F->nxt[m] = nxt[v] < 0 ? -1 : F->rank[nxt[v]];
+		F->outlet[m] = nxt[v] < 0 && dist[v] == 0;  /* the roots */
+		F->root[m] = nxt[v] < 0 ? (int32_t)m : F->root[F->nxt[m]];
 	}
-	for (i = 0; i < G->n; i++)
-		forest_link(F, (int32_t)i);
+	F->op[G->n] = e;
 }
 
-/* the subtree in sweep order: LSD radix sort on the rank, 3 x 11 bits */
+/* every stale particle's least path to a free outlet again, in sweep
+ * order (ascending coordinate: the out-neighbours first) */
 static void
-sort_by_rank(gh_forest *F, size_t n)
+forest_sweep(gh_forest *F)
 {
-	int32_t *a = F->sub, *b = F->stack, *t;
-	size_t cnt[2048], i, pass;
+	size_t m, k;
 
-	for (pass = 0; pass < 3; pass++) {
-		int sh = 11 * (int)pass;
-		memset(cnt, 0, sizeof cnt);
-		for (i = 0; i < n; i++)
-			cnt[(F->rank[a[i]] >> sh) & 2047]++;
-		for (i = 1; i < 2048; i++)
-			cnt[i] += cnt[i - 1];
-		for (i = n; i-- > 0;)
-			b[--cnt[(F->rank[a[i]] >> sh) & 2047]] = a[i];
-		t = a; a = b; b = t;
+	for (m = 0; m < F->n; m++) {
+		int32_t nx = -1;
+		double best = INFINITY;
+		if (F->outlet[F->root[m]] == 1)
+			continue;       /* its least path still ends at a free outlet */
+		for (k = F->op[m]; k < F->op[m + 1]; k++) {
+			int32_t w = F->oj[k];
+			double c = F->rho[w] + F->dist[w];
+			if (c < best) {
+				best = c;
+				nx = w;
+			}
+		}
+		F->dist[m] = best;
+		F->nxt[m] = nx;
+		F->root[m] = nx < 0 ? (int32_t)m : F->root[nx];
 	}
-	if (a != F->sub)
-		memcpy(F->sub, a, n * sizeof *a);
+	F->since = 0;
+	F->sweeps++;
 }
 
 void
 gh_forest_claim(gh_forest *F, int32_t o)
 {
-	const gh_dag *G = F->G;
-	size_t n = 0, top = 0, m, k;
-	int32_t v, c;
+	F->outlet[F->rank[o]] = 2;
+}
 
-	F->stack[top++] = o;
-	while (top) {
-		v = F->stack[--top];
-		F->sub[n++] = v;
-		for (c = F->head[v]; c >= 0; c = F->sib[c])
-			F->stack[top++] = c;
-		F->head[v] = -1;
+static int
+stale(const gh_forest *F, int32_t m)
+{
+	return F->outlet[F->root[m]] != 1;
+}
+
+/* the search's heap holds f = g + dist (g: rho summed from v down) */
+static void
+astar_relax(gh_forest *F, int32_t w, double g, int32_t from)
+{
+	gh_search *S = &F->S;
+
+	if (g < S->cost[w] && isfinite(F->dist[w])) {   /* else no free outlet */
+		if (S->cost[w] == INFINITY && !S->done[w])
+			S->touched[S->nt++] = w;
+		S->cost[w] = g;
+		S->pred[w] = from;
+		heap_push(&S->h, g + F->dist[w], w);
 	}
-	sort_by_rank(F, n);
-	F->visited += n;
-	for (m = 0; m < n; m++) {
-		double best = INFINITY;
-		int32_t nx = -1;
-		v = F->sub[m];
-		for (k = G->op[v]; k < G->op[v + 1]; k++) {
-			int32_t w = G->oj[k];
-			double cost = G->rho[w] + F->dist[w];
-			if (cost < best) {
-				best = cost;
-				nx = w;
-			}
+}
+
+/* the path from position u on by the sweep's nxt, particle numbers */
+static void
+path_on(gh_forest *F, int32_t u)
+{
+	for (; u >= 0; u = F->nxt[u])
+		F->path[F->npath++] = F->order[u];
+}
+
+double
+gh_forest_dist(gh_forest *F, int32_t particle)
+{
+	gh_search *S = &F->S;
+	int32_t v = F->rank[particle], u, w;
+	double f, d;
+	size_t k, n;
+
+	F->npath = 0;
+	if (stale(F, v) && F->since > F->n / 16)
+		forest_sweep(F);
+	if (!stale(F, v)) {
+		if (!isfinite(F->dist[v]))
+			return INFINITY;
+		path_on(F, v);
+		return F->dist[v];
+	}
+	search_reset(S);
+	S->touched[S->nt++] = v;
+	S->cost[v] = 0;
+	heap_push(&S->h, F->dist[v], v);
+	for (u = -1; S->h.n;) {
+		w = heap_pop(&S->h, &f);
+		if (S->done[w])
+			continue;
+		S->done[w] = 1;
+		F->searched++;
+		F->since++;
+		if (!stale(F, w)) {
+			u = w;          /* its own least path to a free outlet */
+			break;
 		}
-		F->dist[v] = best;
-		F->nxt[v] = nx;
-		forest_link(F, v);
+		for (k = F->op[w]; k < F->op[w + 1]; k++)
+			astar_relax(F, F->oj[k], S->cost[w] + F->rho[F->oj[k]], w);
 	}
+	if (u < 0)
+		return INFINITY;
+	/* the path: v .. u by the search, u .. outlet by the sweep's; its
+	 * resistance summed from the outlet up, as the sweep would */
+	for (w = u, n = 0; w != v; w = S->pred[w])
+		n++;
+	d = F->dist[u];
+	for (w = u, k = n; w != v; w = S->pred[w]) {
+		F->path[k--] = F->order[w];
+		d = F->rho[w] + d;
+	}
+	F->path[0] = F->order[v];
+	F->npath = n + 1;
+	path_on(F, F->nxt[u]);
+	return d;
 }
 
 void
 gh_forest_free(gh_forest *F)
 {
-	free(F->dist); free(F->nxt); free(F->head); free(F->sib);
-	free(F->rank); free(F->stack); free(F->sub);
+	free(F->rank); free(F->op); free(F->oj); free(F->rho);
+	free(F->dist); free(F->nxt); free(F->root); free(F->outlet); free(F->path);
+	gh_search_free(&F->S);
 }
 
 void
@@ -445,19 +517,23 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 			owner[i] = -1;
 		}
 		for (m = 0; m < res->nin && P->n < maxpairs && isfinite(dist[ins[m]]); m++) {
-			int32_t u = ins[m], v, end = u;
+			int32_t u = ins[m], end;
+			double d = gh_forest_dist(&F, u);
 			gh_path *p;
-			if (!isfinite(F.dist[u]))
+			if (!isfinite(d))
 				continue;           /* no unclaimed outlet reachable */
-			p = path_new(P, PATH_RESISTOR, -1, F.dist[u]);
-			for (v = u; v >= 0; v = F.nxt[v])
-				path_add(p, end = v);
+			p = path_new(P, PATH_RESISTOR, -1, d);
+			p->nodes = ereallocarray(NULL, F.npath, sizeof *p->nodes);
+			memcpy(p->nodes, F.path, F.npath * sizeof *p->nodes);
+			p->n = F.npath;
+			end = F.path[F.npath - 1];
 			claim[end] = 2;
 			paired[u] = 1;
 			gh_forest_claim(&F, end);
 		}
 		if (gh_debug)
-			weprintf("paired: %zu particles recomputed for %zu claims", F.visited, P->n);
+			weprintf("paired: %zu particles searched, %zu sweeps for %zu claims",
+			    F.searched, F.sweeps, P->n);
 		gh_forest_free(&F);
 		nres = P->n;
 		for (k = nres; k-- > 0;)

@@ -571,17 +571,6 @@ void gh_dag_free(gh_dag *);
 int32_t *gh_least_to_outlet(const gh_dag *, const double *x,
     const signed char *role, double *dist, int32_t *nxt);
 
-typedef struct {          /* least paths to the unclaimed outlets */
-	const gh_dag *G;
-	double *dist;
-	int32_t *nxt, *head, *sib, *rank, *stack, *sub;
-	size_t visited;         /* particles recomputed, for the cost */
-} gh_forest;
-void gh_forest_init(gh_forest *, const gh_dag *, const double *dist,
-    const int32_t *nxt, const int32_t *order);
-void gh_forest_claim(gh_forest *, int32_t outlet);
-void gh_forest_free(gh_forest *);
-
 typedef struct {          /* min-heap of (cost, node): ties by node */
 	double *c;
 	int32_t *v;
@@ -595,6 +584,29 @@ typedef struct {          /* Dijkstra's scratch, reset through `touched` */
 	size_t nt;
 	gh_heap h;
 } gh_search;
+typedef struct {          /* least paths to the unclaimed outlets */
+	size_t n;               /* particles; below, numbered in sweep order: */
+	const int32_t *order;   /* the particle at each position */
+	int32_t *rank;          /* the position of each particle */
+	size_t *op;             /* the DAG's out-edges */
+	int32_t *oj;
+	double *rho;
+	double *dist;           /* the last sweep's least resistance, */
+	int32_t *nxt, *root;    /* next position and outlet of that path */
+	unsigned char *outlet;  /* 1 a free outlet, 2 a claimed one */
+	int32_t *path;          /* gh_forest_dist's least path (particles), */
+	size_t npath;           /* npath of them */
+	gh_search S;
+	size_t searched;        /* particles settled by the searches, for the cost */
+	size_t since, sweeps;   /* settled since the last sweep; sweeps */
+} gh_forest;
+void gh_forest_init(gh_forest *, const gh_dag *, const double *dist,
+    const int32_t *nxt, const int32_t *order);
+void gh_forest_claim(gh_forest *, int32_t outlet);
+/* the least resistance from v to an unclaimed outlet, its path in
+ * F->path (v first); INFINITY when none is left */
+double gh_forest_dist(gh_forest *, int32_t v);
+void gh_forest_free(gh_forest *);
 void gh_search_init(gh_search *, size_t n);
 void gh_search_free(gh_search *);
 /* from src, forward (entering w costs rho_w) or backward (stepping from v

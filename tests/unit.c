@@ -538,8 +538,8 @@ test_directed(void)
 		    "expected finite, got %g", F.dist[1]);
 		gh_forest_claim(&F, 3);
 		check("forest: claiming O leaves A2 and M without an outlet",
-		    isinf(F.dist[1]) && isinf(F.dist[2]) && F.visited == 4,
-		    "expected inf, inf, 4 visited, got %g, %g, %zu", F.dist[1], F.dist[2], F.visited);
+		    isinf(gh_forest_dist(&F, 1)) && isinf(gh_forest_dist(&F, 2)),
+		    "expected inf, inf, got %g, %g", gh_forest_dist(&F, 1), gh_forest_dist(&F, 2));
 		gh_forest_free(&F);
 		free(order);
 		gh_dag_free(&G);
