@@ -1251,7 +1251,7 @@ solve(gh_frame *f, gh_frame *out, solve_ctx *c)
 		} else {
 			free(T);
 		}
-		if (solve_row(rt, row++, ax, &res, co.solve.method))
+		if (solve_row(rt, row++, ax, &res, res.solver ? res.solver : co.solve.method))
 			goto done;
 	}
 	if (c->temps)

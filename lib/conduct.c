@@ -80,6 +80,15 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 		}
 	so.guess = 1;
 	so.perm = NULL;
+	/* CG bounds the error of q_in = qconst - b.x: the inlet's conductances
+	 * to free particles (b's sum) and to outlet particles */
+	for (so.qconst = 0, i = 0; i < nf; i++)
+		so.qconst += b[i];
+	for (k = 0; k < N->ne; k++) {
+		int32_t a = N->i[k], c = N->j[k];
+		if (keep[a] && keep[c] && role[a] * role[c] < 0)
+			so.qconst += N->g[k];
+	}
 	if (perm) {              /* the frame's ordering, restricted to the free block */
 		int32_t *p = emalloc((nf ? nf : 1) * sizeof *p);
 		size_t m = 0;
@@ -144,6 +153,7 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 	}
 	res->residual = so.residual;
 	res->iterations = so.iterations;
+	res->solver = so.used;
 	res->seconds = now_seconds() - t0;
 	gh_spd_free(&A);
 	free(b); free(x); free(keep); free(fi);

@@ -483,9 +483,18 @@ typedef struct {
 	 * ||r||/||b|| (a tool's progress report), or NULL */
 	void (*progress)(void *ctx, long iterations, double residual);
 	void *progress_ctx;
+	double qconst;          /* > 0: the caller reports q = qconst - b.x (CG
+	                         * bounds q's relative error); 0: ||x||_A's */
+	int threads;            /* CG: threads of the product; 0 by its size */
+	int fallback;           /* CG chosen by auto: CHOLMOD when CG does not
+	                         * converge within cg_budget(n) iterations */
 	long iterations;        /* out */
 	double residual;        /* out: ||b - Ax|| / ||b|| */
+	double error;           /* out: CG's estimated relative error (above) */
+	int used;               /* out: the method that gave the answer */
 } gh_solve_opts;
+#define GH_CG_THREADS 8         /* at most */
+#define GH_CG_THREADS_FROM 200000 /* nonzeros from which CG uses every core */
 enum { GH_CONVERGED = 0, GH_NOT_CONVERGED = 1 };
 /* the method and tolerance SOLVE_AUTO means for a network of np particles */
 void spd_choose(gh_solve_opts *, size_t np, int tol_given);
@@ -520,6 +529,7 @@ typedef struct {
 	double k, qin, qout, L, area, seconds, residual;
 	size_t nin, nout, nremoved;
 	long iterations;
+	int solver;             /* SOLVE_CHOLMOD or SOLVE_CG: the one that solved */
 	int status;             /* AXIS_* */
 	double kbulk;           /* (Q/A) / |dT/dx_a| over the middle half */
 	size_t nbulk;           /* solved particles in the middle half */

@@ -8,14 +8,14 @@
 static const char usage[] =
     "-x | -y | -z | -a [--boundary touch:SKIN|layer:DEPTH] [--box xlo,...,zhi]\n"
     "       [--length box|centres] [--tin T] [--tout T | --gradient G]\n"
-    "       [--solver auto|cholmod|cg] [--tol T] [--maxit N]\n"
+    "       [--solver auto|cholmod|cg] [--tol T] [--maxit N] [--threads N]\n"
     "       [--ordering auto|amd|metis] [--mem-limit BYTES] [--warm] [--temps]\n"
     "       [--area A] [-H] [-o FILE] [--progress]\n"
     "       --tensor [--periodic AXES|none | --walls] [solver options] [-o FILE] [FILE]";
 
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
-	O_WALLS, O_OUT, O_WARM, O_AREA, O_LAST_OPTION };
+	O_WALLS, O_OUT, O_WARM, O_AREA, O_THREADS, O_LAST_OPTION };
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--boundary|--box", O_PLATES, "ARG" },
@@ -26,6 +26,7 @@ static const gh_option options[] = {
 	{ "--solver", O_SOLVER, "auto|cholmod|cg" },
 	{ "--tol", O_TOL, "T" },
 	{ "--maxit", O_MAXIT, "N" },
+	{ "--threads", O_THREADS, "N" },
 	{ "--ordering", O_ORDERING, "auto|amd|metis" },
 	{ "--mem-limit", O_MEM, "BYTES" },
 	{ "--temps", O_TEMPS, NULL },
@@ -539,7 +540,8 @@ process(gh_frame *f, long frameno, void *arg)
 		} else {
 			free(T);
 		}
-		print_row(c, frame_index(f, frameno), timestep(f), frame_source(f), ax, &res, co.solve.method);
+		print_row(c, frame_index(f, frameno), timestep(f), frame_source(f), ax, &res,
+		    res.solver ? res.solver : co.solve.method);
 	}
 	if (c->warm)
 		order_keep(c, &N, id, perm);
@@ -596,6 +598,11 @@ main(int argc, char **argv)
 			break;
 		case O_TOL: c.co.solve.tol = opt_double(&a); c.tol_given = 1; break;
 		case O_MAXIT: c.co.solve.maxit = opt_long(&a, 1); break;
+		case O_THREADS:
+			c.co.solve.threads = (int)opt_long(&a, 1);
+			if (c.co.solve.threads > GH_CG_THREADS)
+				usage_error("--threads %d: at most %d", c.co.solve.threads, GH_CG_THREADS);
+			break;
 		case O_ORDERING:
 			if (!strcmp(a.arg, "amd")) c.co.solve.ordering = 0;
 			else if (!strcmp(a.arg, "metis")) c.co.solve.ordering = 1;
@@ -638,8 +645,9 @@ main(int argc, char **argv)
 	    given[O_GRADIENT] || given[O_LENGTH]))
 		usage_error("--tensor solves unit gradients: --warm, --tin, --tout, "
 		    "--gradient and --length do not apply");
-	if (c.co.solve.method == SOLVE_CHOLMOD && (given[O_MAXIT] || given[O_TOL]))
-		usage_error("--maxit and --tol are CG's: --solver cholmod is direct");
+	if (c.co.solve.method == SOLVE_CHOLMOD && (given[O_MAXIT] || given[O_TOL] ||
+	    given[O_THREADS]))
+		usage_error("--maxit, --tol and --threads are CG's: --solver cholmod is direct");
 	if (!(c.co.solve.tol > 0 && c.co.solve.tol < 1))
 		usage_error("--tol: a relative residual in (0, 1)");
 	if (c.co.have_tout ? !(c.co.tout < c.co.tin) : !(c.co.gradient > 0))
