@@ -122,17 +122,37 @@ gh_dag_free(gh_dag *G)
 	free(G->op); free(G->ip); free(G->oj); free(G->ii); free(G->rho);
 }
 
-static const double *sort_key;
+/* idx sorted by ascending key[idx], ties by idx: keyed pairs, no
+ * file-global key (the API runs stages on threads) */
+typedef struct {
+	double k;
+	int32_t v;
+} keyed;
 
 static int
-cmp_key_asc(const void *a, const void *b)
+cmp_keyed(const void *a, const void *b)
 {
-	double x = sort_key[*(const int32_t *)a], y = sort_key[*(const int32_t *)b];
+	const keyed *x = a, *y = b;
 
-	if (x != y)
-		return x < y ? -1 : 1;
-	return (*(const int32_t *)a > *(const int32_t *)b) -
-	    (*(const int32_t *)a < *(const int32_t *)b);
+	if (x->k != y->k)
+		return x->k < y->k ? -1 : 1;
+	return (x->v > y->v) - (x->v < y->v);
+}
+
+static void
+sort_by_key(int32_t *idx, size_t n, const double *key)
+{
+	keyed *t = emalloc((n ? n : 1) * sizeof *t);
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		t[i].k = key[idx[i]];
+		t[i].v = idx[i];
+	}
+	qsort(t, n, sizeof *t, cmp_keyed);
+	for (i = 0; i < n; i++)
+		idx[i] = t[i].v;
+	free(t);
 }
 
 /* Least path from every node to any outlet: one sweep against the
@@ -146,8 +166,7 @@ gh_least_to_outlet(const gh_dag *G, const double *x, const signed char *role,
 
 	for (m = 0; m < G->n; m++)
 		order[m] = (int32_t)m;
-	sort_key = x;
-	qsort(order, G->n, sizeof *order, cmp_key_asc);
+	sort_by_key(order, G->n, x);
 	for (m = 0; m < G->n; m++) {
 		int32_t v = order[m];
 		dist[v] = role[v] < 0 ? 0 : INFINITY;
@@ -491,8 +510,7 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 			ins[m++] = (int32_t)i;
 	for (m = 0; m < res->nin; m++)
 		res->nunreached += !isfinite(dist[ins[m]]);
-	sort_key = dist;
-	qsort(ins, res->nin, sizeof *ins, cmp_key_asc);
+	sort_by_key(ins, res->nin, dist);
 
 	if (mode == R_ALL) {
 		for (m = 0; m < res->nin && isfinite(dist[ins[m]]); m++) {
