@@ -1,12 +1,17 @@
-"""The baseline: the same physics as a researcher would write it with
-SciPy (cKDTree + scipy.sparse), to time granheat against and to check that
-both give the same k_eff.  Reads x y z r columns; prints TSV.
+"""The baseline: the same physics as a competent researcher would write it
+with SciPy (cKDTree + scipy.sparse, vectorised), to time granheat against
+and to check that both give the same k_eff.  Reads x y z r columns; prints
+TSV, and "#total" the seconds of the work after the file is loaded (the
+neighbour search, resistances, the three solves and R; not the load, not
+Python's start).  CG: Jacobi-preconditioned at --rtol (default 1e-8, the
+tolerance granheat's auto uses from 20000 spheres), from the linear
+profile; the connected components once for the three axes.
 
 With --directed also the directed network thermal resistance R of every
 axis in gh-directed's `--mode all` (least inlet-outlet paths by Dijkstra of
 scipy.sparse.csgraph from all outlets on the reversed graph).
 
-usage: baseline.py FILE.xyzr [--solver direct|cg] [--cutoff C] [--directed]"""
+usage: baseline.py FILE.xyzr [--solver direct|cg] [--rtol T] [--cutoff C] [--directed]"""
 import sys
 import time
 
@@ -74,6 +79,9 @@ def main():
     cutoff = 0.5
     if "--solver" in sys.argv:
         solver = sys.argv[sys.argv.index("--solver") + 1]
+    rtol = 1e-8
+    if "--rtol" in sys.argv:
+        rtol = float(sys.argv[sys.argv.index("--rtol") + 1])
     if "--cutoff" in sys.argv:
         cutoff = float(sys.argv[sys.argv.index("--cutoff") + 1])
     t = {}
@@ -82,6 +90,7 @@ def main():
     x, r = data[:, :3], data[:, 3]
     t["read"] = time.perf_counter() - t0
 
+    c0 = time.process_time()
     t0 = time.perf_counter()
     tree = cKDTree(x)
     pairs = tree.query_pairs(2 * r.max() * (1 + cutoff / 2), output_type="ndarray")
@@ -102,43 +111,53 @@ def main():
     hi = (x + r[:, None]).max(axis=0)
     skin = 0.5 * r.mean()
     W = sp.coo_matrix((np.r_[g, g], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
-    Lap = sp.diags(np.asarray(W.sum(axis=1)).ravel()) - W
+    Lap = (sp.diags(np.asarray(W.sum(axis=1)).ravel()) - W).tocsr()
+    ncomp, lab = sp.csgraph.connected_components(W, directed=False)
+    t["assemble"] = time.perf_counter() - t0
     print("axis\tk_eff\tseconds\tsolver")
     for ax in range(3):
         t0 = time.perf_counter()
         inlet = x[:, ax] + r >= hi[ax] - skin
         outlet = (x[:, ax] - r <= lo[ax] + skin) & ~inlet
         # keep the particles connected to a plate
-        ncomp, lab = sp.csgraph.connected_components(W, directed=False)
         good = np.zeros(ncomp, bool)
         good[np.unique(lab[inlet | outlet])] = True
         free = ~inlet & ~outlet & good[lab]
         L = hi[ax] - lo[ax]
-        tin, tout = 293.0, 293.0 - 400 * L
+        tin, tout = 1.0, 0.0     # theta: the relative residual of T = 293 K would be loose
         T = np.where(inlet, tin, tout).astype(float)
-        A = Lap[free][:, free]
-        b = -Lap[free][:, ~free] @ T[~free]
+        rows = Lap[free]
+        A = rows[:, free]
+        b = -(rows[:, ~free] @ T[~free])
         if solver == "direct":
             T[free] = spla.spsolve(A.tocsc(), b)
         else:
             dinv = 1 / A.diagonal()
             M = spla.LinearOperator(A.shape, matvec=lambda v: dinv * v)
-            T[free], _ = spla.cg(A, b, rtol=1e-10, M=M) if "rtol" in spla.cg.__code__.co_varnames \
-                else spla.cg(A, b, tol=1e-10, M=M)
+            # the start: the linear profile between the plates (as granheat)
+            xi = x[free, ax]
+            x0 = np.clip((xi - x[outlet, ax].mean()) / (x[inlet, ax].mean() - x[outlet, ax].mean()), 0, 1) \
+                * (tin - tout) + tout
+            kw = {"rtol": rtol} if "rtol" in spla.cg.__code__.co_varnames else {"tol": rtol}
+            T[free], _ = spla.cg(A, b, x0=x0, M=M, maxiter=10 * len(b) + 100, **kw)
         q = g * (T[i] - T[j])
         qin = q[inlet[i] & ~inlet[j]].sum() - q[inlet[j] & ~inlet[i]].sum()
         area = np.prod([hi[a] - lo[a] for a in range(3) if a != ax])
         k = qin / area / ((tin - tout) / L)
-        print("%s\t%.17g\t%.6f\t%s" % ("xyz"[ax], k, time.perf_counter() - t0, solver))
+        t["solve_" + "xyz"[ax]] = time.perf_counter() - t0
+        print("%s\t%.17g\t%.6f\t%s" % ("xyz"[ax], k, t["solve_" + "xyz"[ax]], solver))
     if "--directed" in sys.argv:
         for ax in range(3):
             t0 = time.perf_counter()
             inlet = x[:, ax] + r >= hi[ax] - skin
             outlet = (x[:, ax] - r <= lo[ax] + skin) & ~inlet
-            print("R_%s\t%.17g\t%.6f\tdijkstra" % ("xyz"[ax], directed_all(x, i, j, d, 1 / g, ax,
-                  inlet, outlet), time.perf_counter() - t0))
+            Rv = directed_all(x, i, j, d, 1 / g, ax, inlet, outlet)
+            t["directed_" + "xyz"[ax]] = time.perf_counter() - t0
+            print("R_%s\t%.17g\t%.6f\tdijkstra" % ("xyz"[ax], Rv, t["directed_" + "xyz"[ax]]))
     for k, v in t.items():
         print("#stage\t%s\t%.6f" % (k, v))
+    print("#total\t%.6f" % sum(v for k, v in t.items() if k != "read"))
+    print("#cpu\t%.6f" % (time.process_time() - c0))
 
 
 main()

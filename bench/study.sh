@@ -15,7 +15,8 @@
 #    24000 and cut to its 20000 lowest-x spheres; the default pipeline (k in
 #    three axes with --solver auto, R with the default --mode paired), R in
 #    --mode all, against the SciPy baseline (bench/baseline.py: cKDTree,
-#    scipy.sparse, CG and SuperLU, Dijkstra for R in mode all) on the same
+#    scipy.sparse, Jacobi CG at rtol 1e-8 and SuperLU, Dijkstra for R in
+#    mode all, timed by its own clock after loading the file) on the same
 #    spheres; median of STUDY_REPEAT (default 3) runs each, ratios against
 #    the default pipeline, and the numbers compared.
 set -eu
@@ -135,10 +136,16 @@ s=$(timed "$gh && gh-directed -a --mode all < $W/p.gh > $W/R")
 row granheat "solve auto, directed --mode all" "$s" "$(vals gh)"
 s=$(timed "gh-read -f xyzr $W/p.xyzr | gh-neighbors | gh-resist > $W/p.gh && gh-solve -a --solver cholmod < $W/p.gh > $W/k && gh-directed -a --mode all < $W/p.gh > $W/R")
 row granheat "solve cholmod, directed --mode all" "$s" "$(vals gh)"
-s=$(timed "$PY $top/bench/baseline.py $W/p.xyzr --solver cg --directed")
-row scipy "cg 1e-10 (Jacobi), dijkstra (mode all)" "$s" "$(vals py)"
-s=$(timed "$PY $top/bench/baseline.py $W/p.xyzr --solver direct --directed")
-row scipy "direct (SuperLU), dijkstra (mode all)" "$s" "$(vals py)"
+timed_py() {   # ARGS: median of the baseline's own clock after loading (#total)
+	for k in $(seq "$rep"); do
+		$PY "$top/bench/baseline.py" "$W/p.xyzr" "$@" > "$W/out"
+		awk -F'\t' '$1 == "#total" { print $2 }' "$W/out"
+	done | med
+}
+s=$(timed_py --solver cg --directed)
+row scipy "cg rtol 1e-8 (Jacobi), dijkstra (mode all), after loading" "$s" "$(vals py)"
+s=$(timed_py --solver direct --directed)
+row scipy "direct (SuperLU), dijkstra (mode all), after loading" "$s" "$(vals py)"
 {
 	echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores; load column: 1-minute load average after the run"
 } > "$R/study_machine.txt"

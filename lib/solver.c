@@ -468,6 +468,29 @@ cg_threads(const gh_solve_opts *o, size_t nnz, size_t nb)
 	return (size_t)t > nb ? (int)nb : t;
 }
 
+/* the sum of the terms still to come, from the last CG_WINDOW: the later
+ * half's sum over the earlier half's is the decay r over half a window;
+ * a geometric tail beyond, r / (1 - r) times the later half (r >= 1, or
+ * too few terms: not known, infinite) */
+static double
+cg_tail(const double *win, long it)
+{
+	double s1 = 0, s2 = 0, r;
+	int k;
+
+	if (it + 1 < CG_WINDOW)
+		return INFINITY;
+	for (k = 0; k < CG_WINDOW; k++) {
+		double v = win[(it + 1 + k) % CG_WINDOW];   /* oldest first */
+		if (k < CG_WINDOW / 2)
+			s1 += v;
+		else
+			s2 += v;
+	}
+	r = s2 / s1;
+	return r < 1 ? s2 * r / (1 - r) : INFINITY;
+}
+
 static int
 solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 {
@@ -524,7 +547,7 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		rz += s1; rr += s2; bx += s3;
 	}
 	for (it = 0; it < maxit && nb2 > 0 && !gh_interrupted; it++) {
-		double pq, rz1, tail = INFINITY, xa, err;
+		double pq, rz1, xa, err;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
 			break;
 		cg_run(&T, 0);
@@ -534,16 +557,13 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		rz1 = cg_sum(&T, 1);
 		rr = cg_sum(&T, 2);
 		bx = cg_sum(&T, 3);
-		/* the A-norm error still to come: alpha_j r_j.z_j, extrapolated */
+		/* ||e||_A^2 still to come, alpha_j r_j.z_j, extrapolated (the
+		 * same extrapolated on q's own steps alpha_j b.p_j was measured
+		 * 2 times short of the error at 96000 spheres: not used) */
 		win[it % CG_WINDOW] = T.alpha * rz;
-		if (it >= CG_WINDOW) {
-			double last = win[it % CG_WINDOW], first = win[(it + 1) % CG_WINDOW],
-			    rho = pow(last / first, 1.0 / (CG_WINDOW - 1));
-			if (rho < 1)
-				tail = last * rho / (1 - rho);
-		}
 		xa = sqrt(fabs(bx));
-		err = o->qconst > 0 ? xa * sqrt(tail) / fabs(o->qconst - bx) : sqrt(tail) / xa;
+		err = sqrt(cg_tail(win, it));
+		err = o->qconst > 0 ? xa * err / fabs(o->qconst - bx) : err / xa;
 		conv = err <= o->tol;
 		o->error = err;
 		T.beta = rz1 / rz;

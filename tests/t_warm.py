@@ -1,6 +1,6 @@
 """gh-solve --warm (issue 17): CG starts from the previous frame's theta
 mapped by particle id.  Known answers: a frame repeated is solved from its
-own solution (11 iterations: CG's error window), in any particle order; results stay within
+own solution (10 iterations: CG's error window), in any particle order; results stay within
 the solver tolerance of a cold start; CHOLMOD is unchanged."""
 import os
 import random
@@ -32,10 +32,10 @@ n = len(p["x"])
 text = run("gh-read --first %s | gh-neighbors | gh-resist | gh-cat" % Q)[0].decode()
 rows, _ = tsv("cat - - | gh-read -f tsv | gh-solve -a --solver cg --tol 1e-10 --warm", text + text)
 # CG stops when its error estimate is below --tol, and the estimate needs
-# the decay of 10 terms: a start that is already the answer costs 11
+# the decay of 10 terms: a start that is already the answer costs 10
 # iterations (solver.c, CG_WINDOW), the cold start here 62
-ok("the same frame twice: the second solved from the first's theta (11 iterations)",
-   [r["iterations"] for r in rows[3:]] == [11, 11, 11] and rows[0]["iterations"] > 22,
+ok("the same frame twice: the second solved from the first's theta (10 iterations)",
+   [r["iterations"] for r in rows[3:]] == [10, 10, 10] and rows[0]["iterations"] > 20,
    [r["iterations"] for r in rows])
 ok("the same frame twice: the same k_eff", all(abs(a["k_eff"] - b["k_eff"]) <= 1e-9 * a["k_eff"]
                                              for a, b in zip(rows[:3], rows[3:])), rows)
@@ -56,8 +56,8 @@ ecols = [("i", "i32", [min(inv[a], inv[b]) for a, b in zip(e["i"], e["j"])]),
           if c in ("nx", "ny", "nz") else e[c]) for c in e if c not in ("i", "j")]
 shuffled = tsv_frame([("particles", pcols), ("edges", ecols)], fr["meta"])
 rows2, _ = tsv("cat - | gh-read -f tsv | gh-solve -a --solver cg --tol 1e-10 --warm", text + shuffled)
-ok("rows shuffled, ids kept: the second frame still starts solved (<= 11 iterations)",
-   all(r["iterations"] <= 11 for r in rows2[3:]), [r["iterations"] for r in rows2])
+ok("rows shuffled, ids kept: the second frame still starts solved (<= 10 iterations)",
+   all(r["iterations"] <= 10 for r in rows2[3:]), [r["iterations"] for r in rows2])
 # new ids: no match, the linear profile, the cold answer
 newid = [("id", "i64", [i + 10 ** 6 for i in p["id"]])] + [c for c in pcols[1:]]
 fresh = tsv_frame([("particles", [(c, t, [v[k] for k in perm]) if c == "id" else (c, t, v)
