@@ -183,7 +183,17 @@ text_tsv_frame(gh_text *t, gh_frame *f)
 	while (text_line(t)) {
 		if (text_blank(t->line))
 			continue;
-		if (!strncmp(t->line, "# frame", 7)) {
+		/* metadata first: a key may be "frame" or "table" ("# table = x"
+		 * is a key, a table's name has no space) */
+		if (tsv_meta_line(t->line, &key, &val)) {
+			started = 1;
+			/* the binary's rules (gh-format(5)): each key once, 4096 */
+			if (gh_meta_get(f, key))
+				text_fail(t, "malformed metadata (a key given twice): '%.40s'", key);
+			if (f->nmeta >= GH_MAX_META_KEYS)
+				text_fail(t, "too many metadata keys (at most %d)", GH_MAX_META_KEYS);
+			gh_meta_set(f, key, val);
+		} else if (!strncmp(t->line, "# frame", 7)) {
 			if (started) {
 				t->pushed = 1;
 				break;
@@ -194,14 +204,6 @@ text_tsv_frame(gh_text *t, gh_frame *f)
 			started = 1;
 			tsv_table(t, f, name);
 			text_release(t, name);
-		} else if (tsv_meta_line(t->line, &key, &val)) {
-			started = 1;
-			/* the binary's rules (gh-format(5)): each key once, 4096 */
-			if (gh_meta_get(f, key))
-				text_fail(t, "malformed metadata (a key given twice): '%.40s'", key);
-			if (f->nmeta >= GH_MAX_META_KEYS)
-				text_fail(t, "too many metadata keys (at most %d)", GH_MAX_META_KEYS);
-			gh_meta_set(f, key, val);
 		} else if (t->line[0] != '#') {
 			text_fail(t, "row outside a table (missing '# table NAME' line)");
 		}

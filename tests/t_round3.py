@@ -171,6 +171,12 @@ for k in (b"a\tb", b"a\rb", b"a\x01b", b"a b", b""):
     s = stream([("timestep", "0"), (k, b"v")], [particles([(1, 1, 1, 1)])])
     refused("16: key %r: gh-cat refuses" % k, "gh-cat", s, "malformed metadata")
     refused("16: key %r: granheat.py refuses" % k, py, s, "malformed metadata")
+# keys that look like the text view's own lines: carried through it
+s = stream([(b"frame", b"3"), (b"table", b"x y"), (b"types", b"f64"), (b"rows", b"2"),
+            (b"timestep", b"0")], [particles([(1, 1, 1, 1)])])
+rc, out, err = sh("gh-cat | gh-read -f tsv", s)
+ok("16: keys frame, table, types, rows: the text view gives the same bytes", rc == 0 and out == s,
+   (rc, err[:200]))
 for k in (b"caf\xc3\xa9", b"a=b", b"#x"):
     s = stream([("timestep", "0"), (k, b"v  w\tx")], [particles([(1, 1, 1, 1)])])
     out = accepted("16: key %r: gh-cat reads it" % k, "gh-cat -m", s)

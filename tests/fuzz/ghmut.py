@@ -302,7 +302,8 @@ def mutate_round3(frames, f, rng):
         k = rng.choice(f.meta)
         f.meta.append([k[0], rng.choice([k[1], b"pp pp pp", b"0", b""])])
     elif op == 1:                                 # a key with white space or a control byte
-        f.meta.append([rng.choice([b"a\tb", b"a b", b"a\rb", b"\x01", b"k\x7f", b"caf\xc3\xa9"]),
+        f.meta.append([rng.choice([b"a\tb", b"a b", b"a\rb", b"\x01", b"k\x7f", b"caf\xc3\xa9",
+                                   b"frame", b"table", b"types", b"rows"]),
                        rng.choice([b"v", b"v\tw", b"v\rw", b" v "])])
     elif op == 2:                                 # thousands of keys
         n = rng.choice([100, 4000, 4096, 4097, 20000])
