@@ -100,7 +100,7 @@ expect_error "9: a scene file of one NUL byte" 1 "nul0.scene:1: a NUL byte" gh-r
 
 # ---- 8. ranges: --set is a usage error (2), a file's value FILE:LINE (1)
 for s in "chi=2:(0, 1]" "chi=1.0000001:(0, 1]" "chi=0:(0, 1]" "chi=-1:(0, 1]" "chi=inf:(0, 1]" \
-	"emissivity=1.5:\[0, 1]" "emissivity=-0.5:\[0, 1]" "emissivity=nan:\[0, 1]" "cutoff=-1:>= 0" \
+	"emissivity=1.5:\[0, 1]" "emissivity=-0.5:\[0, 1]" "emissivity=nan:\[0, 1]" "cutoff=-1:\[0, 1]" "cutoff=8:\[0, 1]" \
 	"gas.accommodation=0:>= 1e-06" "gas.accommodation=1.5:at most 1" "solid.k=0:>= 1e-300" \
 	"temperature=0:>= 1e-300" "solid.rho=0:> 0" "solid.cp=-800:> 0" "solid.k.2=0:> 0" \
 	"solid.rho.1=nan:> 0" "solid.cp.3=abc:> 0" "network=lammps:paper, liggghts or element" \
