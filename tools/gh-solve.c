@@ -514,6 +514,7 @@ process(gh_frame *f, long frameno, void *arg)
 		}
 		co.guess = guess;
 		co.theta = theta;
+		snprintf(what, sizeof what, "frame %ld, axis %c", frameno, 'x' + ax);
 		if (ei.kp ? gh_element_axis(&N, ei.kp, ei.rc, ei.kf, ei.lam, ax, box, &co, T, role,
 		    q, &res) :
 		    gh_conduct_axis(&N, ax, box, &co, perm, T, role, q, &res))
