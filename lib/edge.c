@@ -200,7 +200,7 @@ particle_types(gh_table *t)
 		double v = c ? gh_col_value(c, i) : 1;
 		if (!gh_particle_type(v, &type[i])) {   /* the readers' rule */
 			free(type);
-			gh_fail("particle %zu: type %g is not an integer", i, v);
+			gh_fail("particle %zu: type %.17g is not a 32-bit integer", i, v);
 			return NULL;
 		}
 	}

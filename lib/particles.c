@@ -409,6 +409,7 @@ text_check_particles(gh_text *t, gh_table *p, long line0)
 {
 	double *r = gh_f64(p, "r");
 	gh_col *idc = gh_col_get(p, "id"), *tc = gh_col_get(p, "type");
+	int64_t *id;
 	size_t i;
 
 	if (!p->nrows)
@@ -433,11 +434,27 @@ text_check_particles(gh_text *t, gh_table *p, long line0)
 		tc->data = ty;
 		tc->type = GH_I32;
 	}
-	if (!idc || idc->type != GH_I64)
+	if (!idc)
 		return;
-	if ((i = gh_duplicate_id(idc->data, p->nrows)) < p->nrows) {
+	if (idc->type == GH_I64)
+		id = idc->data;
+	else {                  /* a hand-made tsv's ids: doubles */
+		id = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *id));
+		for (i = 0; i < p->nrows; i++) {
+			double v = gh_col_value(idc, i);
+			if (!(v == floor(v) && fabs(v) < 9.2e18)) {
+				t->lineno = line0 + (long)i;
+				text_fail(t, "id %.17g is not an integer", v);
+			}
+			id[i] = (int64_t)v;
+		}
+	}
+	if ((i = gh_duplicate_id(id, p->nrows)) < p->nrows) {
 		t->lineno = line0 + (long)i;
-		text_fail(t, "duplicate particle id %lld",
-		    (long long)((int64_t *)idc->data)[i]);
+		text_fail(t, "duplicate particle id %lld", (long long)id[i]);
+	}
+	if (id != idc->data) {
+		text_unhold(t, id);
+		free(id);
 	}
 }

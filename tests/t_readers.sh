@@ -23,6 +23,11 @@ tsv() {         # tsv TYPE-OF-type [rows]: the tsv view, type declared TYPE
 	printf '# types i64 %s f64 f64 f64 f64\nid\ttype\tx\ty\tz\tr\n' "$1"
 	printf '%s\n' "${2:-$rows}" | tr ' ' '\t'
 }
+htsv() {        # htsv [rows]: a hand-made tsv (no types line): checked as a dump
+	printf '# frame 0\n# timestep = 208911\n# table particles\n'
+	printf 'id\ttype\tx\ty\tz\tr\n'
+	printf '%s\n' "${1:-$rows}" | tr ' ' '\t'
+}
 legacy() {      # legacy [TYPE-OF-type] [rows]
 	r=${2:-$rows}
 	printf '# vtk DataFile Version 5.1\nvtk output\nASCII\nDATASET POLYDATA\n'
@@ -75,7 +80,8 @@ cut -f 4- "$T/ref" | cmp -s - "$T/got" \
 # a type beyond 32 bits: refused by every reader, with one message
 big=$(printf '%s\n' "$rows" | sed '3s/^9 1 /9 4294967298 /')
 dump "" "$big" > "$T/b.dump"
-tsv i64 "$big" > "$T/b.tsv"
+htsv "$big" > "$T/b.tsv"
+tsv i64 "$big" > "$T/bt.tsv"
 legacy vtktypeint64 "$big" > "$T/b.vtk"
 xml Int64 "$big" > "$T/b.vtp"
 csv "" "$big" > "$T/b.csv"
@@ -86,7 +92,15 @@ done
 expect_error "readers: b.dump: the line of the bad type" 1 \
     "b.dump:12: type 4294967298" gh-read "$T/b.dump"
 expect_error "readers: b.tsv: the line of the bad type" 1 \
-    "b.tsv:8: type 4294967298" gh-read "$T/b.tsv"
+    "b.tsv:7: type 4294967298" gh-read "$T/b.tsv"
+# gh-cat's typed view holds what a stream holds (gh-format(5)): the type
+# travels, and the first stage that uses types refuses it, in the same words
+gh-read "$T/bt.tsv" | gh-neighbors > "$T/bt.gh" 2> /dev/null
+gh-cat -t particles "$T/bt.gh" | grep -q '4294967298' \
+	&& ok "readers: a typed tsv view carries the type as a stream does" \
+	|| fail "readers: typed tsv view" "the type 4294967298 did not travel"
+expect_error "readers: bt.tsv: gh-resist refuses the type" 1 \
+    "type 4294967298 is not a 32-bit integer$" gh-resist "$T/bt.gh"
 
 # a type column given twice: refused by every reader that can hold two
 two=$(printf '%s\n' "$rows" | awk '{print $1, $2, $2, $3, $4, $5, $6}')
@@ -104,7 +118,7 @@ done
 # an id given twice: refused by every reader, naming the id
 dup=$(printf '%s\n' "$rows" | sed '4s/^2 /7 /')
 dump "" "$dup" > "$T/d.dump"
-tsv i32 "$dup" > "$T/d.tsv"
+htsv "$dup" > "$T/d.tsv"
 legacy "" "$dup" > "$T/d.vtk"
 xml "" "$dup" > "$T/d.vtp"
 csv "" "$dup" > "$T/d.csv"
