@@ -10,16 +10,17 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import DATA, REAL, TMP, finish, need_numpy, ok, run  # noqa: E402
+from common import DATA, REAL, TMP, finish, need_numpy, ok, run, skip  # noqa: E402
 
 np = need_numpy()
 top = os.environ.get("top") or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 bindir = os.path.dirname(subprocess.run("command -v gh-read", shell=True,
                                         stdout=subprocess.PIPE).stdout.decode().strip())
 so = os.path.join(bindir, "libgranheat.so")
-if bindir.endswith("build-san") and not os.path.exists(so):
-    print("skip the Python API under the sanitizers: libgranheat.so is not "
-          "built there (python3 would need libasan preloaded); make test runs it")
+if os.path.basename(bindir) == "build-san":
+    # an ASan libgranheat.so cannot load into an uninstrumented python3
+    # (the ASan runtime must come first); make test runs these checks
+    skip("the Python API", "not under the sanitizers (python3 would need libasan preloaded); make test runs it")
     sys.exit(0)
 os.environ.setdefault("GRANHEAT_LIB", so)
 sys.path.insert(0, os.path.join(top, "python"))

@@ -19,7 +19,7 @@ import re
 import subprocess
 import sys
 
-from common import ok, finish, TMP
+from common import ok, finish, skip, TMP
 
 top = os.environ.get("top") or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 readme = os.path.join(top, "README.md")
@@ -104,9 +104,15 @@ def matches(want, got):
     return None
 
 
+sanitized = os.path.basename(os.path.normpath(tools)) == "build-san"
 for ln, body, want in commands:
     script = "\n".join(x for x in body.split("\n") if not re.match(r"^make test\b", x))
     name = "README.md:%d: %s" % (ln, body.split("\n")[0][:60])
+    if sanitized and re.search(r"PYTHONPATH=python\b|pip install", script):
+        # libgranheat.so built with ASan cannot load into an uninstrumented
+        # python3 (the ASan runtime must come first); make test runs these
+        skip(name, "the in-process Python blocks are not run under the sanitizers (make test runs them)")
+        continue
     p = subprocess.run(["bash", "-e", "-o", "pipefail", "-c", pathline + "\n" + script],
                        cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        timeout=600)
