@@ -96,6 +96,9 @@ $(B)/rules.mk: Makefile
 # Install on Debian (apt-get) what the build, the tests, the demo, the
 # README's commands and the examples use, when missing (tests/deps.sh lists
 # them); what it cannot install stops it with one line naming the package.
+# tests/deps.sh installs, where missing, Debian's libsuitesparse-dev
+# zlib1g-dev python3-numpy python3-scipy python3-pandas python3-vtk9
+# python3-venv gnuplot-nox parallel valgrind (and OpenBLAS when it can)
 deps:
 	@sh tests/deps.sh
 
