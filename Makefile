@@ -52,18 +52,20 @@ PYDIR = $(PREFIX)/lib/python3/dist-packages
 
 all: tools lib
 
-# libgranheat.so: every lib/ file and the C API lib/api.c (granheat.h,
-# man/granheat.3) in one position-independent link, apart from the tools'
+# libgranheat.so: every lib/ file and the C API's, APISRC (granheat.h,
+# man/granheat.3), in one position-independent link, apart from the tools'
 # objects; only the API's symbols are exported
 SONAME = libgranheat.so.0
 LIBHDR = lib/gh.h lib/frame.h lib/element_int.h lib/vtk.h lib/granheat.h lib/vtkparse.h lib/text.h lib/scene.h \
-	lib/stage.h lib/stage_solve.h
+	lib/stage.h lib/stage_solve.h lib/api_int.h
+APISRC = lib/api.c lib/api_opts.c lib/api_frame.c lib/api_read.c lib/api_net.c \
+	lib/api_solve.c lib/api_directed.c
 lib: $(B)/libgranheat.so
-$(B)/libgranheat.so: Makefile $(LIBSRC) lib/api.c $(LIBHDR)
+$(B)/libgranheat.so: Makefile $(LIBSRC) $(APISRC) $(LIBHDR)
 	@mkdir -p $(B)
 	@echo cc -shared -o $@
 	@$(CC) $(GH_CFLAGS) -fPIC -fvisibility=hidden -shared -Wl,-soname,$(SONAME) \
-	  $(LIBSRC) lib/api.c -o $@ $(SS_LIBS) $(LDLIBS)
+	  $(LIBSRC) $(APISRC) -o $@ $(SS_LIBS) $(LDLIBS)
 	@ln -sf libgranheat.so $(B)/$(SONAME)
 
 # the rules of $(B), from the lists above; remade when this file changes

@@ -130,9 +130,10 @@ typedef struct {
  * the edges across its faces directed by the period; with paths the
  * tables "paths" and "path_nodes" into the frame */
 int gh_stage_directed(gh_frame *, const gh_directed_opts *);
-/* -1 (the message) when R is not a number (only R may be inf: no path) or
- * mean_hops is not finite */
-int gh_directed_finite(int ax, const gh_directed_result *);
+/* an axis' result, before its row: warns (gh_warn) when no path reached
+ * the outlet (R = inf); -1 (the message) when R is not a number (only R
+ * may be inf: no path) or mean_hops is not finite */
+int gh_directed_check(int ax, const gh_directed_result *);
 
 /* ---- stage_stats.c: gh-stats ------------------------------------------- */
 /* the porosity of the sample box: the union of the spheres (the nested

@@ -72,8 +72,11 @@ wrap_axis(const gh_net *N, int ax, const double dm[6])
 }
 
 int
-gh_directed_finite(int ax, const gh_directed_result *res)
+gh_directed_check(int ax, const gh_directed_result *res)
 {
+	if (!res->nres)
+		gh_warn("axis %c: no directed path from inlet to outlet: R = inf",
+		    'x' + ax);
 	if (isnan(res->R) || (isinf(res->R) && res->nres) || !isfinite(res->mean_hops))
 		return gh_fail("axis %c: R = %g, mean_hops = %g: not a number", 'x' + ax,
 		    res->R, res->mean_hops);

@@ -38,10 +38,7 @@ row(void *arg, const gh_directed_event *ev)
 	int ax = ev->ax;
 
 	check_plates(ev->N, ax, ev->box, ev->nin, ev->nout, frameno, 0);
-	if (!res->nres)
-		weprintf("frame %ld: axis %c: no directed path from inlet to outlet: "
-		    "R = inf", frameno, 'x' + ax);
-	if (gh_directed_finite(ax, res))  /* the last guard */
+	if (gh_directed_check(ax, res))   /* the no-path warning, the last guard */
 		eprintf("frame %ld: %s", frameno, gh_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
