@@ -10,7 +10,7 @@
  * ignored; every other column is carried along as f64 under its name
  * (white space turned into '_').  Every value must be a finite number.
  * The timestep is the digits before the extension (NAME_STEP.csv).
- * Errors: "FILE:LINE: what is wrong", GH_PREAD_ERR, no frame. */
+ * Errors: -1 with "FILE:LINE: what is wrong" in gh_error(), no frame. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -25,8 +25,6 @@
 
 typedef struct {
 	const char *file;
-	char *msg;
-	size_t msglen;
 	long line;
 } C;
 
@@ -40,10 +38,8 @@ cerr(C *c, const char *fmt, ...)
 	vsnprintf(m, sizeof m, fmt, ap);
 	va_end(ap);
 	if (c->line)
-		snprintf(c->msg, c->msglen, "%s:%ld: %s", c->file, c->line, m);
-	else
-		snprintf(c->msg, c->msglen, "%s: %s", c->file, m);
-	return GH_PREAD_ERR;
+		return gh_fail("%s:%ld: %s", c->file, c->line, m);
+	return gh_fail("%s: %s", c->file, m);
 }
 
 /* split one line in place into fields; -1: a quote does not close */
@@ -269,12 +265,12 @@ row(csv *r, char *line)
 		return cerr(&r->c, "expected %d fields, found %s%d", nh,
 		    nf > nh ? "more than " : "", nf > nh ? nh : nf);
 	if (r->np == r->cap && grow(r))
-		return GH_PREAD_ERR;
+		return -1;
 	for (i = 0; i < nh; i++) {
 		if (i == r->skipcol)
 			continue;
 		if (number(&r->c, r->fld[i], r->sep, r->canon[i], &r->v[i][r->np]))
-			return GH_PREAD_ERR;
+			return -1;
 	}
 	r->rowline[r->np++] = r->c.line;
 	return 0;
@@ -291,9 +287,9 @@ lines(csv *r, char *s)
 			continue;
 		if (!r->nh) {
 			if (header(r, line))
-				return GH_PREAD_ERR;
+				return -1;
 		} else if (row(r, line))
-			return GH_PREAD_ERR;
+			return -1;
 	}
 	r->c.line = 0;
 	if (!r->nh)
@@ -324,24 +320,22 @@ make(csv *r, const char *path, const gh_pread_opts *o, gh_frame *f)
 	}
 	gh_step_from_name(path, step, sizeof step);
 	return gh_particles_make(f, path, r->np, NULL, cols, ncols, step,
-	    o && o->have_domain ? o->domain : NULL, o, r->rowline, r->c.msg,
-	    r->c.msglen);
+	    o && o->have_domain ? o->domain : NULL, o, r->rowline);
 }
 
 int
-gh_csv_read(const char *path, const gh_pread_opts *o, gh_frame *f, char *msg,
-    size_t msglen)
+gh_csv_read(const char *path, const gh_pread_opts *o, gh_frame *f)
 {
 	csv rd, *r = &rd;
 	size_t n, k;
 	char *b, *s;
-	int rc = GH_PREAD_ERR;
+	int rc = -1;
 
 	gh_frame_init(f);
-	if (!(b = (char *)gh_slurp(path, &n, msg, msglen)))
-		return GH_PREAD_ERR;
+	if (!(b = (char *)gh_slurp(path, &n)))
+		return -1;
 	memset(r, 0, sizeof *r);
-	r->c = (C){ path, msg, msglen, 0 };
+	r->c = (C){ path, 0 };
 	r->sep = ',';
 	r->skipcol = -1;
 	if (memchr(b, 0, n)) {
@@ -364,7 +358,9 @@ out:
 		free(r->v[k]);
 	free(r->rowline);
 	free(b);
-	if (rc != GH_PREAD_OK)
+	if (rc < 0) {
 		gh_frame_free(f);
-	return rc;
+		return -1;
+	}
+	return 1;
 }

@@ -28,9 +28,16 @@
  *   vtk.c       VTK particle files (vtk.h; vtklegacy.c, vtkxml.c,
  *               xmllex.c, vtkparse.c), csv.c CSV files
  *
- * Errors: functions that can fail on their input return a status (< 0
- * failed, the message in gh_error()); nothing in lib/ exits, except the
- * e* allocators when memory runs out.  Only tools decide to exit.
+ * Errors, one convention: a function that can fail returns -1 (a NULL
+ * pointer) with the message in gh_error() (set by gh_fail; never an
+ * out-parameter), and 0 (or a count, or a pointer) when it did its job.
+ * A reader of frames (gh_frame_read, gh_text_next, gh_vtk_read,
+ * gh_csv_read, gh_read_particles) returns 1 a frame, 0 no frame (the end
+ * of the input, or a file that holds none: a VTK bounding box), -1 bad
+ * input.  Nothing in lib/ exits, except the e* allocators when memory
+ * runs out.  Only tools decide to exit.  Messages speak of quantities
+ * ("the contact cutoff", "the axis"), not of a tool's flags: the tool
+ * adds its name and, where it helps, its flag.
  */
 #ifndef GH_H
 #define GH_H

@@ -51,9 +51,9 @@ gh_particle_type(double v, int32_t *type)
 }
 
 /* A whole file (plain or gzip; "-" standard input) into memory, with a NUL
- * after its n bytes; NULL with "FILE: what is wrong" in msg */
+ * after its n bytes; NULL with "FILE: what is wrong" in gh_error() */
 unsigned char *
-gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
+gh_slurp(const char *path, size_t *n)
 {
 	int in = !strcmp(path, "-");
 	const char *name = in ? "<stdin>" : path;
@@ -63,7 +63,7 @@ gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
 	int got, errnum;
 
 	if (!gz) {
-		snprintf(msg, msglen, "%s: cannot open: %s", name, strerror(errno));
+		gh_fail("%s: cannot open: %s", name, strerror(errno));
 		return NULL;
 	}
 	for (;;) {
@@ -72,7 +72,7 @@ gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
 			if (!(nb = realloc(b, cap))) {
 				free(b);
 				gzclose(gz);
-				snprintf(msg, msglen, "%s: out of memory", name);
+				gh_fail("%s: out of memory", name);
 				return NULL;
 			}
 			b = nb;
@@ -81,7 +81,7 @@ gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
 		    1u << 30 : cap - len - 1));
 		if (got < 0) {
 			const char *e = gzerror(gz, &errnum);
-			snprintf(msg, msglen, "%s: read error: %s", name,
+			gh_fail("%s: read error: %s", name,
 			    errnum == Z_ERRNO ? strerror(errno) : e);
 			free(b);
 			gzclose(gz);
@@ -92,7 +92,7 @@ gh_slurp(const char *path, size_t *n, char *msg, size_t msglen)
 		len += (size_t)got;
 	}
 	if (gzclose(gz) != Z_OK) {
-		snprintf(msg, msglen, "%s: truncated or corrupt compressed data", name);
+		gh_fail("%s: truncated or corrupt compressed data", name);
 		free(b);
 		return NULL;
 	}
@@ -187,8 +187,6 @@ typedef struct {
 	const gh_pcol *c;
 	int nc;
 	const long *rowline;
-	char *msg;
-	size_t msglen;
 	int role[MAX_ARRAYS + 1], have[R_SKIP + 1];
 	char (*names)[260];     /* the carried columns' names */
 	int nnames;
@@ -206,34 +204,34 @@ pm_roles(pmake *m, const double *xyz, const gh_pread_opts *o)
 		const gh_pcol *c = &m->c[k];
 		m->role[k] = c->ncomp == 1 ? gh_particle_role(c->name) : R_OTHER;
 		if (xyz && m->role[k] >= R_X && m->role[k] <= R_Z) {
-			snprintf(m->msg, m->msglen, "%s: array '%.60s' clashes with the "
+			gh_fail("%s: array '%.60s' clashes with the "
 			    "points", file, c->name);
-			return GH_PREAD_ERR;
+			return -1;
 		}
 		if (m->role[k] != R_OTHER && m->have[m->role[k]]++) {
-			snprintf(m->msg, m->msglen, "%s: column '%.60s' given twice",
+			gh_fail("%s: column '%.60s' given twice",
 			    file, c->name);
-			return GH_PREAD_ERR;
+			return -1;
 		}
 	}
 	if (m->have[R_R] && m->have[R_D]) {
-		snprintf(m->msg, m->msglen, "%s: both radius and diameter columns",
+		gh_fail("%s: both radius and diameter columns",
 		    file);
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	if (!xyz)
 		for (a = R_X; a <= R_Z; a++)
 			if (!m->have[a]) {
-				snprintf(m->msg, m->msglen, "%s: no %c coordinate column",
+				gh_fail("%s: no %c coordinate column",
 				    file, 'x' + a - R_X);
-				return GH_PREAD_ERR;
+				return -1;
 			}
 	if (!m->have[R_R] && !m->have[R_D] && !(o && o->radius > 0)) {
-		snprintf(m->msg, m->msglen, "%s: no radius or diameter %s (give "
+		gh_fail("%s: no radius or diameter %s (give "
 		    "gh-read --radius R)", file, xyz ? "array" : "column");
-		return GH_PREAD_ERR;
+		return -1;
 	}
-	return GH_PREAD_OK;
+	return 0;
 }
 
 /* the name of component j of carried column k, checked: unique, not the
@@ -250,21 +248,21 @@ pm_name(pmake *m, int k, int j)
 	else snprintf(sfx, sizeof sfx, "[%d]", j + 1);
 	col_name(nm, sizeof m->names[0], c->name, sfx);
 	if (strlen(nm) > 255) {
-		snprintf(m->msg, m->msglen, "%s: column name too long: '%.40s...'",
+		gh_fail("%s: column name too long: '%.40s...'",
 		    m->file, nm);
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	for (q = 0; q < m->nnames; q++)
 		if (!strcmp(m->names[q], nm))
 			break;
 	if (q < m->nnames || gh_particle_role(nm) != R_OTHER || !nm[0]) {
-		snprintf(m->msg, m->msglen, "%s: column '%.60s' %s", m->file, nm,
+		gh_fail("%s: column '%.60s' %s", m->file, nm,
 		    nm[0] ? (q < m->nnames ? "given twice" :
 		    "clashes with a toolkit column") : "has no name");
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	m->nnames++;
-	return GH_PREAD_OK;
+	return 0;
 }
 
 /* the names of the carried columns: unique, not the toolkit's; their
@@ -278,24 +276,24 @@ pm_names(pmake *m)
 	for (k = 0, cnt = 0; k < m->nc; k++)
 		cnt += m->role[k] == R_OTHER ? m->c[k].ncomp : 0;
 	if (cnt > GH_CARRY_MAX) {
-		snprintf(m->msg, m->msglen, "%s: %d columns to carry, more than the "
+		gh_fail("%s: %d columns to carry, more than the "
 		    "%d a particle table holds (1024 less the toolkit's 6)", m->file,
 		    cnt, GH_CARRY_MAX);
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	m->names = malloc(((size_t)cnt + 1) * sizeof *m->names);
 	if (!m->names) {
-		snprintf(m->msg, m->msglen, "%s: out of memory", m->file);
-		return GH_PREAD_ERR;
+		gh_fail("%s: out of memory", m->file);
+		return -1;
 	}
 	for (k = 0; k < m->nc; k++) {
 		if (m->role[k] != R_OTHER)
 			continue;
 		for (j = 0; j < m->c[k].ncomp; j++)
 			if (pm_name(m, k, j))
-				return GH_PREAD_ERR;
+				return -1;
 	}
-	return GH_PREAD_OK;
+	return 0;
 }
 
 /* the values: ids integral, types in range, radii > 0, all finite; 0, -1 */
@@ -314,28 +312,28 @@ pm_values(pmake *m)
 			where(w, sizeof w, m->file, m->rowline, i / (size_t)c->ncomp);
 			if (role == R_ID && !c->isint && (v != floor(v) ||
 			    fabs(v) > 9e15)) {
-				snprintf(m->msg, m->msglen, "%s: id %.17g is not an "
+				gh_fail("%s: id %.17g is not an "
 				    "integer", w, v);
-				return GH_PREAD_ERR;
+				return -1;
 			}
 			if (role == R_TYPE && !gh_particle_type(v, &(int32_t){ 0 })) {
-				snprintf(m->msg, m->msglen, "%s: type %.17g is not a 32-bit "
+				gh_fail("%s: type %.17g is not a 32-bit "
 				    "integer", w, v);
-				return GH_PREAD_ERR;
+				return -1;
 			}
 			if ((role == R_R || role == R_D) && !(v > 0)) {
-				snprintf(m->msg, m->msglen, "%s: radius must be positive, "
+				gh_fail("%s: radius must be positive, "
 				    "got %g", w, role == R_D ? v / 2 : v);
-				return GH_PREAD_ERR;
+				return -1;
 			}
 			if (!isfinite(v)) {
-				snprintf(m->msg, m->msglen, "%s: column '%.60s': not a "
+				gh_fail("%s: column '%.60s': not a "
 				    "finite number", w, c->name);
-				return GH_PREAD_ERR;
+				return -1;
 			}
 		}
 	}
-	return GH_PREAD_OK;
+	return 0;
 }
 
 /* the ids unique; 0, -1 */
@@ -356,14 +354,14 @@ pm_unique_ids(pmake *m)
 			ids[i] = c->isint ? c->i[i] : (int64_t)c->d[i];
 		if ((i = gh_duplicate_id(ids, n)) < n) {
 			where(w, sizeof w, m->file, m->rowline, i);
-			snprintf(m->msg, m->msglen, "%s: duplicate particle id %lld", w,
+			gh_fail("%s: duplicate particle id %lld", w,
 			    (long long)ids[i]);
 			free(ids);
-			return GH_PREAD_ERR;
+			return -1;
 		}
 		free(ids);
 	}
-	return GH_PREAD_OK;
+	return 0;
 }
 
 /* the toolkit's columns of the table being built */
@@ -458,22 +456,21 @@ pm_build(const pmake *m, gh_frame *f, const double *xyz, const char *step,
 int
 gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
     const gh_pcol *c, int nc, const char *step, const double *domain,
-    const gh_pread_opts *o, const long *rowline, char *msg, size_t msglen)
+    const gh_pread_opts *o, const long *rowline)
 {
-	pmake m = { .file = file, .n = n, .c = c, .nc = nc, .rowline = rowline,
-	    .msg = msg, .msglen = msglen };
+	pmake m = { .file = file, .n = n, .c = c, .nc = nc, .rowline = rowline };
 	int a, rc;
 
 	if (nc > MAX_ARRAYS) {
-		snprintf(msg, msglen, "%s: more than %d columns", file, MAX_ARRAYS);
-		return GH_PREAD_ERR;
+		gh_fail("%s: more than %d columns", file, MAX_ARRAYS);
+		return -1;
 	}
 	if (!n) {
-		snprintf(msg, msglen, "%s: a frame with no particles", file);
-		return GH_PREAD_ERR;
+		gh_fail("%s: a frame with no particles", file);
+		return -1;
 	}
 	if (pm_roles(&m, xyz, o))
-		return GH_PREAD_ERR;
+		return -1;
 	rc = pm_names(&m);
 	if (!rc)
 		rc = pm_values(&m);
@@ -482,9 +479,9 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 	if (!rc && domain)
 		for (a = 0; a < 3; a++)
 			if (!(domain[2 * a + 1] > domain[2 * a])) {
-				snprintf(msg, msglen, "%s: domain: %c hi must exceed lo",
+				gh_fail("%s: domain: %c hi must exceed lo",
 				    file, 'x' + a);
-				rc = GH_PREAD_ERR;
+				rc = -1;
 				break;
 			}
 	if (!rc)

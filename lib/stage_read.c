@@ -48,7 +48,6 @@ gh_read_particles(const char *path, int fmt, double radius, int periodic,
     gh_frame *f, int *flags)
 {
 	gh_pread_opts po;
-	char msg[1024];
 	int rc;
 
 	memset(&po, 0, sizeof po);
@@ -57,20 +56,17 @@ gh_read_particles(const char *path, int fmt, double radius, int periodic,
 	*flags = 0;
 	gh_frame_init(f);
 	if (fmt == GH_FMT_CSV)
-		rc = gh_csv_read(strcmp(path, "-") ? path : "/dev/stdin", &po, f, msg,
-		    sizeof msg);
+		rc = gh_csv_read(strcmp(path, "-") ? path : "/dev/stdin", &po, f);
 	else if (!strcmp(path, "-")) {
 		size_t n;
-		unsigned char *buf = gh_slurp("-", &n, msg, sizeof msg);
+		unsigned char *buf = gh_slurp("-", &n);
 		if (!buf)
-			return gh_fail("%s", msg);
-		rc = gh_vtk_parse("<stdin>", buf, n, &po, f, flags, msg, sizeof msg);
+			return -1;
+		rc = gh_vtk_parse("<stdin>", buf, n, &po, f, flags);
 		free(buf);
 	} else
-		rc = gh_vtk_read(path, &po, f, flags, msg, sizeof msg);
-	if (rc == GH_PREAD_ERR)
-		return gh_fail("%s", msg);
-	return rc != GH_PREAD_SKIP;
+		rc = gh_vtk_read(path, &po, f, flags);
+	return rc;
 }
 
 int

@@ -6,7 +6,7 @@
  * and xmllex.c (XML), vtkparse.c (state, types, arrays).
  *
  * Errors: every failure jumps back to the entry point with a message
- * "FILE: what is wrong"; the temporary memory is on one list freed there,
+ * "FILE: what is wrong" in gh_error(); the temporary memory is on one list freed there,
  * and the frame is built only once all of the file has been checked
  * (particles.c). */
 #include <ctype.h>
@@ -41,10 +41,9 @@ gh_vtk_sniff(const unsigned char *h, size_t n)
 	return 0;
 }
 
-/* parse a whole file into p; 0 ok, -1 error (message set) */
+/* parse a whole file into p; 0 ok, -1 error (gh_error()) */
 static int
-parse_any(P *p, const char *file, const unsigned char *b, size_t n, char *msg,
-    size_t msglen)
+parse_any(P *p, const char *file, const unsigned char *b, size_t n)
 {
 	int kind = gh_vtk_sniff(b, n);
 
@@ -52,8 +51,6 @@ parse_any(P *p, const char *file, const unsigned char *b, size_t n, char *msg,
 	p->file = file;
 	p->b = b;
 	p->n = n;
-	p->msg = msg;
-	p->msglen = msglen;
 	if (setjmp(p->jb))
 		return -1;
 	if (kind == 1)
@@ -90,21 +87,20 @@ finish(P *p, const char *name, const gh_pread_opts *o, const double *domain,
 	if (o && o->have_domain)
 		domain = o->domain;
 	if (o && o->periodic && !domain) {
-		snprintf(p->msg, p->msglen, "%s: --periodic needs the domain, and no "
+		return gh_fail("%s: --periodic needs the domain, and no "
 		    "bounding box (NAME_boundingBox_STEP.vtk or .vtr) is beside the "
 		    "file", name);
-		return GH_PREAD_ERR;
 	}
 	rc = gh_particles_make(f, name, p->np, p->xyz, cols, p->na, step, domain,
-	    o, NULL, p->msg, p->msglen);
-	if (rc == GH_PREAD_OK && flags && p->single)
+	    o, NULL);
+	if (rc == 0 && flags && p->single)
 		*flags |= GH_PREAD_SINGLE;
 	return rc;
 }
 
 /* the companion: NAME_boundingBox_STEP.vtk / .vtr, or STEM_boundingBox.ext */
 static int
-companion_box(const char *path, double box[6], char *msg, size_t msglen)
+companion_box(const char *path, double box[6])
 {
 	const char *base = strrchr(path, '/'), *dot, *d;
 	size_t L = strlen(path) + 64, k;
@@ -143,17 +139,17 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 			if (!(fp = fopen(cand, "rb")))
 				continue;
 			fclose(fp);
-			if (!(b = gh_slurp(cand, &n, msg, msglen))) {
+			if (!(b = gh_slurp(cand, &n))) {
 				free(cand);
 				return -1;
 			}
-			if (parse_any(&p, cand, b, n, msg, msglen) || !p.isbox) {
+			if (parse_any(&p, cand, b, n) || !p.isbox) {
 				char inner[600];
-				if (!p.isbox && !msg[0])
+				if (!p.isbox && !p.failed)
 					snprintf(inner, sizeof inner, "%s: not a bounding box", cand);
 				else
-					snprintf(inner, sizeof inner, "%s", msg);
-				snprintf(msg, msglen, "%s: bounding box %s", path, inner);
+					snprintf(inner, sizeof inner, "%s", gh_error());
+				gh_fail("%s: bounding box %s", path, inner);
 				vtk_free_all(&p);
 				free(b);
 				free(cand);
@@ -166,9 +162,8 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 			free(cand);
 			for (k = 0; k < 3; k++)
 				if (!(box[2 * k + 1] > box[2 * k])) {
-					snprintf(msg, msglen, "%s: bounding box: %c hi must exceed "
-					    "lo", path, 'x' + (int)k);
-					return -1;
+					return gh_fail("%s: bounding box: %c hi must "
+					    "exceed lo", path, 'x' + (int)k);
 				}
 			return 1;
 		}
@@ -177,11 +172,10 @@ companion_box(const char *path, double box[6], char *msg, size_t msglen)
 }
 
 /* a file's bytes into f; companion: the file whose bounding box to look
- * for, or NULL */
+ * for, or NULL.  1 a frame, 0 a bounding box, -1 */
 static int
 read_bytes(const char *name, const unsigned char *b, size_t n,
-    const char *companion, const gh_pread_opts *o, gh_frame *f, int *flags,
-    char *msg, size_t msglen)
+    const char *companion, const gh_pread_opts *o, gh_frame *f, int *flags)
 {
 	P p;
 	double box[6];
@@ -190,34 +184,33 @@ read_bytes(const char *name, const unsigned char *b, size_t n,
 	gh_frame_init(f);
 	if (flags)
 		*flags = 0;
-	if (parse_any(&p, name, b, n, msg, msglen)) {
+	if (parse_any(&p, name, b, n)) {
 		vtk_free_all(&p);
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	if (p.isbox) {
 		vtk_free_all(&p);
-		return GH_PREAD_SKIP;
+		return 0;
 	}
 	if (companion && !(o && o->have_domain) &&
-	    (hb = companion_box(companion, box, msg, msglen)) < 0) {
+	    (hb = companion_box(companion, box)) < 0) {
 		vtk_free_all(&p);
-		return GH_PREAD_ERR;
+		return -1;
 	}
 	rc = finish(&p, name, o, hb > 0 ? box : NULL, f, flags);
 	vtk_free_all(&p);
-	return rc;
+	return rc < 0 ? -1 : 1;
 }
 
 int
 gh_vtk_parse(const char *name, const unsigned char *buf, size_t n,
-    const gh_pread_opts *o, gh_frame *f, int *flags, char *msg, size_t msglen)
+    const gh_pread_opts *o, gh_frame *f, int *flags)
 {
-	return read_bytes(name, buf, n, NULL, o, f, flags, msg, msglen);
+	return read_bytes(name, buf, n, NULL, o, f, flags);
 }
 
 int
-gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags,
-    char *msg, size_t msglen)
+gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags)
 {
 	unsigned char *b;
 	size_t n;
@@ -226,10 +219,9 @@ gh_vtk_read(const char *path, const gh_pread_opts *o, gh_frame *f, int *flags,
 	gh_frame_init(f);
 	if (flags)
 		*flags = 0;
-	msg[0] = 0;
-	if (!(b = gh_slurp(path, &n, msg, msglen)))
-		return GH_PREAD_ERR;
-	rc = read_bytes(path, b, n, path, o, f, flags, msg, msglen);
+	if (!(b = gh_slurp(path, &n)))
+		return -1;
+	rc = read_bytes(path, b, n, path, o, f, flags);
 	free(b);
 	return rc;
 }

@@ -11,8 +11,9 @@
  * Both make the frame a text dump of the same data gives (table particles:
  * id i64, type i32, x y z r f64, then every other array as f64, in the
  * file's order; metadata timestep, domain, boundary, source).  Neither
- * exits: a reader returns GH_PREAD_ERR with "FILE: what is wrong" (CSV:
- * "FILE:LINE: what is wrong") in msg and leaves the frame empty. */
+ * exits: a reader returns as every reader does (gh.h): 1 a frame, 0 none,
+ * -1 with "FILE: what is wrong" (CSV: "FILE:LINE: what is wrong") in
+ * gh_error() and the frame left empty. */
 #ifndef GH_VTK_H
 #define GH_VTK_H
 
@@ -25,25 +26,23 @@ typedef struct {
 	double domain[6];       /* xlo xhi ylo yhi zlo zhi */
 } gh_pread_opts;
 
-enum { GH_PREAD_OK = 0, GH_PREAD_ERR = -1, GH_PREAD_SKIP = 1 };
 #define GH_PREAD_SINGLE 1       /* *flags: the points were single precision */
 
 /* 1 legacy VTK, 2 XML VTK, 0 neither, from the first bytes of a file */
 int gh_vtk_sniff(const unsigned char *head, size_t n);
 
-/* Read one VTK file (plain or gzip) into f.  GH_PREAD_SKIP: the file is a
- * bounding box (RECTILINEAR_GRID / .vtr), not particles; f stays empty.
- * The domain comes from the companion file when it is there. */
+/* Read one VTK file (plain or gzip) into f: 1, or 0 when the file is a
+ * bounding box (RECTILINEAR_GRID / .vtr), not particles (f stays empty),
+ * or -1.  The domain comes from the companion file when it is there. */
 int gh_vtk_read(const char *path, const gh_pread_opts *, gh_frame *f,
-    int *flags, char *msg, size_t msglen);
+    int *flags);
 /* The same on bytes in memory, no companion lookup (tests, fuzzing);
  * name is the file name for messages and the timestep. */
 int gh_vtk_parse(const char *name, const unsigned char *buf, size_t n,
-    const gh_pread_opts *, gh_frame *f, int *flags, char *msg, size_t msglen);
+    const gh_pread_opts *, gh_frame *f, int *flags);
 
-/* Read one CSV file (plain or gzip) into f. */
-int gh_csv_read(const char *path, const gh_pread_opts *, gh_frame *f,
-    char *msg, size_t msglen);
+/* Read one CSV file (plain or gzip) into f: 1, -1. */
+int gh_csv_read(const char *path, const gh_pread_opts *, gh_frame *f);
 
 /* ---- particles.c: shared by vtk.c and csv.c ------------------------------ */
 #define GH_PCOLS_MAX 256        /* arrays or columns of one file */
@@ -62,16 +61,15 @@ typedef struct {
  * xyz: n*3 interleaved point coordinates, or NULL when x y z are among
  * the columns.  rowline: the line of each point for messages, or NULL
  * ("point K").  step: the timestep; domain: 6 values or NULL.  Checks
- * everything before it touches f. */
+ * everything before it touches f.  0, -1 */
 int gh_particles_make(gh_frame *f, const char *file, size_t n,
     const double *xyz, const gh_pcol *cols, int ncols, const char *step,
-    const double *domain, const gh_pread_opts *, const long *rowline,
-    char *msg, size_t msglen);
+    const double *domain, const gh_pread_opts *, const long *rowline);
 
 /* A whole file (plain or gzip; "-" standard input, named <stdin>) into
  * memory with a NUL after its n bytes: the one whole-file reader of the
- * particle readers; NULL with "FILE: what is wrong" in msg. */
-unsigned char *gh_slurp(const char *path, size_t *n, char *msg, size_t msglen);
+ * particle readers; NULL with "FILE: what is wrong" in gh_error(). */
+unsigned char *gh_slurp(const char *path, size_t *n);
 
 /* The timestep in a file name NAME_STEP.ext (the digits before the
  * extension); "0" when there are none. */

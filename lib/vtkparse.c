@@ -24,7 +24,8 @@ vtk_fail(P *p, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(m, sizeof m, fmt, ap);
 	va_end(ap);
-	snprintf(p->msg, p->msglen, "%s: %s", p->file, m);
+	gh_fail("%s: %s", p->file, m);
+	p->failed = 1;
 	longjmp(p->jb, 1);
 }
 

@@ -33,8 +33,7 @@ typedef struct {
 	const unsigned char *b; /* the whole file */
 	size_t n, pos;
 	jmp_buf jb;
-	char *msg;
-	size_t msglen;
+	int failed;             /* jumped back with a message (gh_error()) */
 	mblk *mem;
 	/* results */
 	int isbox;              /* a bounding-box file */
