@@ -348,8 +348,8 @@ gh_csv_read(const char *path, const gh_pread_opts *o, gh_frame *f)
 	if (lines(r, s))
 		goto out;
 	if (o && o->periodic && !o->have_domain) {
-		rc = cerr(&r->c, "--periodic needs the domain, which a CSV file does "
-		    "not give");
+		rc = cerr(&r->c, "a periodic axis needs the domain, which a CSV file "
+		    "does not give");
 		goto out;
 	}
 	rc = make(r, path, o, f);

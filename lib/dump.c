@@ -203,9 +203,11 @@ dump_columns(gh_text *t, dframe *d)
 	for (i = C_X; i <= C_Z; i++)
 		if (!have[i])
 			text_fail(t, "ITEM: ATOMS has no %c coordinate column", 'x' + i - C_X);
-	if (!have[C_R] && !have[C_D] && !(t->radius > 0))
-		text_fail(t, "ITEM: ATOMS has no radius or diameter column "
-		    "(give gh-read --radius R)");
+	if (!have[C_R] && !have[C_D] && !(t->radius > 0)) {
+		gh_fail_about(GH_ABOUT_RADIUS, "ITEM: ATOMS has no radius or "
+		    "diameter column");
+		text_fail(t, "%s", gh_error());
+	}
 }
 
 /* the particles table with its columns, n rows to begin with */

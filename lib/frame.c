@@ -192,10 +192,8 @@ gh_table_need(gh_frame *f, const char *name)
 	gh_table *t = gh_table_get(f, name);
 
 	if (!t)
-		gh_fail("frame has no '%s' table: %s", name,
-		    !strcmp(name, "edges") ? "run gh-neighbors before this "
-		    "stage (gh-read FILE | gh-neighbors | ...)" :
-		    "is a stage missing from the pipeline?");
+		gh_fail_about(!strcmp(name, "edges") ? GH_ABOUT_EDGES :
+		    GH_ABOUT_TABLE, "frame has no '%s' table", name);
 	return t;
 }
 
@@ -271,10 +269,11 @@ col_typed(gh_table *t, const char *name, int type)
 	gh_col *c = gh_col_get(t, name);
 
 	if (!c) {
-		gh_fail("table '%s' has no column '%s'%s", t->name, name,
-		    !strcmp(t->name, "edges") && !strcmp(name, "R") ?
-		    ": run gh-resist before this stage (... | gh-neighbors | "
-		    "gh-resist | ...)" : "");
+		if (!strcmp(t->name, "edges") && !strcmp(name, "R"))
+			gh_fail_about(GH_ABOUT_R, "table '%s' has no column '%s'",
+			    t->name, name);
+		else
+			gh_fail("table '%s' has no column '%s'", t->name, name);
 		return NULL;
 	}
 	if (c->type != type) {

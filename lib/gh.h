@@ -69,6 +69,24 @@ _Noreturn void eprintf(const char *fmt, ...);  /* "prog: msg\n", exit 1 */
 void weprintf(const char *fmt, ...); /* "prog: msg\n", no exit */
 int gh_fail(const char *fmt, ...);   /* set the last error; returns -1 */
 const char *gh_error(void);          /* the last error's message (per thread) */
+/* gh_fail for a message about a quantity a tool may take from its command
+ * line (GH_ABOUT_*): the tool names its flag (tools/tool.c, tool_error);
+ * a message that wraps it ("FILE: %s") keeps it */
+int gh_fail_about(const char *about, const char *fmt, ...);
+/* the last error's quantity, or NULL; *at (if not NULL): where in
+ * gh_error() the message about it begins */
+const char *gh_error_about(size_t *at);
+/* the quantities: */
+#define GH_ABOUT_RADIUS "radius"     /* no radius in the file */
+#define GH_ABOUT_BOX "box"           /* the sample box given */
+#define GH_ABOUT_BOUNDARY "boundary" /* the plates' skin or layer */
+#define GH_ABOUT_SCENE_ARG "scene-arg" /* one key=value of a scene */
+#define GH_ABOUT_FACTOR "factor"     /* the Cholesky factor's memory */
+#define GH_ABOUT_EDGES "edges"       /* no contacts searched yet */
+#define GH_ABOUT_TABLE "table"       /* another table missing */
+#define GH_ABOUT_R "R"               /* no edge resistances yet */
+#define GH_ABOUT_STREAM "stream"     /* a particle file, not a stream */
+#define GH_ABOUT_NOT_STREAM "not-stream" /* not a stream at all */
 extern volatile sig_atomic_t gh_interrupted; /* stop long loops: -1 "interrupted" */
 void *emalloc(size_t n);
 void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */

@@ -227,8 +227,8 @@ pm_roles(pmake *m, const double *xyz, const gh_pread_opts *o)
 				return -1;
 			}
 	if (!m->have[R_R] && !m->have[R_D] && !(o && o->radius > 0)) {
-		gh_fail("%s: no radius or diameter %s (give "
-		    "gh-read --radius R)", file, xyz ? "array" : "column");
+		gh_fail_about(GH_ABOUT_RADIUS, "%s: no radius or diameter %s",
+		    file, xyz ? "array" : "column");
 		return -1;
 	}
 	return 0;

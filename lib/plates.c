@@ -68,7 +68,7 @@ gh_box_check(const gh_plates *p, int pmask, size_t np, double *const xyz[3])
 			continue;
 		for (i = 0; i < np; i++)
 			if (!(xyz[a][i] >= p->box[2 * a] && xyz[a][i] <= p->box[2 * a + 1]))
-				return gh_fail("--box: particle %zu's centre %c = %g is outside "
+				return gh_fail_about(GH_ABOUT_BOX, "particle %zu's centre %c = %g is outside "
 				    "the box [%g, %g]: the box is the sample's walls, around "
 				    "every particle", i, 'x' + a, xyz[a][i], p->box[2 * a],
 				    p->box[2 * a + 1]);
@@ -152,7 +152,7 @@ gh_plates_check(const gh_plates *p, int ax, const gh_net *N, const double box[6]
 		return 0;
 	if (!(both = plates_both(p, ax, N, box)))
 		return 0;
-	return gh_fail("--boundary %s:%g puts every particle on a plate (%zu inlet, %zu "
+	return gh_fail_about(GH_ABOUT_BOUNDARY, "%s:%g puts every particle on a plate (%zu inlet, %zu "
 	    "outlet, %zu within both): nothing is left to conduct; use a thinner "
 	    "%s", p->kind == BND_TOUCH ? "touch" : "layer", p->value, nin, nout, both,
 	    p->kind == BND_TOUCH ? "skin" : "layer");

@@ -100,12 +100,13 @@ scene_args_set(gh_scene_args *a, const char *kv)
 	gh_scene scratch;
 
 	if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof key)
-		return gh_fail("--set: expected key=value, got '%s'", kv);
+		return gh_fail_about(GH_ABOUT_SCENE_ARG, "expected key=value, got "
+		    "'%s'", kv);
 	memcpy(key, kv, eq - kv);
 	key[eq - kv] = 0;
 	scene_default(&scratch);
 	if (!scene_set(&scratch, key, eq + 1, err, sizeof err))
-		return gh_fail("--set: %s", err);
+		return gh_fail_about(GH_ABOUT_SCENE_ARG, "%s", err);
 	args_add(a, key, eq + 1);
 	return 0;
 }

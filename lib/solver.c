@@ -50,7 +50,8 @@ int
 gh_cholmod_check(cholmod_common *c, const char *what)
 {
 	if (c->status == CHOLMOD_OUT_OF_MEMORY)
-		return gh_fail("%s: out of memory (try --solver cg)", what);
+		return gh_fail_about(GH_ABOUT_FACTOR, "%s: out of memory",
+		    what);
 	if (c->status < 0)
 		return gh_fail("%s failed: CHOLMOD status %d%s%s", what, c->status,
 		    ss_msg[0] ? ": " : "", ss_msg);
@@ -245,8 +246,9 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	need = c.lnz * (sizeof(double) + sizeof(SuiteSparse_long)) + 64.0 * n;
 	limit = o->mem_limit > 0 ? o->mem_limit : 0.8 * phys_bytes();
 	if (need > limit) {
-		gh_fail("the Cholesky factor needs about %.3g GB, more than the %.3g GB "
-		    "allowed: use --solver cg", need / 1e9, limit / 1e9);
+		gh_fail_about(GH_ABOUT_FACTOR, "the Cholesky factor needs about "
+		    "%.3g GB, more than the %.3g GB allowed", need / 1e9,
+		    limit / 1e9);
 		goto done;
 	}
 	cholmod_l_factorize(S, L, &c);

@@ -265,20 +265,23 @@ rfail(rctx *c, const char *what)
 	longjmp(c->fail, 1);
 }
 
-/* what a file that is not a stream looks like, and the fix: the files
- * people feed a stage by mistake are the ones gh-read reads */
+/* what a file that is not a stream looks like (the files people feed a
+ * stage by mistake are particle files: the tool says how to read them),
+ * as the last error's quantity; the message */
 static const char *
 not_stream(const unsigned char *b, size_t n)
 {
+	const char *m = "not a granheat stream (bad signature)", *about =
+	    GH_ABOUT_NOT_STREAM;
+
 	if (n >= 2 && b[0] == 0x1f && b[1] == 0x8b)
-		return "not a granheat stream but gzip (a dump?): pipe it "
-		    "through gh-read (gh-read FILE | ...)";
-	if (n >= 5 && (!memcmp(b, "ITEM:", 5) || !memcmp(b, "# vtk", 5) ||
+		m = "not a granheat stream but gzip (a dump?)", about = GH_ABOUT_STREAM;
+	else if (n >= 5 && (!memcmp(b, "ITEM:", 5) || !memcmp(b, "# vtk", 5) ||
 	    !memcmp(b, "<?xml", 5) || !memcmp(b, "<VTKF", 5)))
-		return "not a granheat stream but a dump or VTK file: pipe it "
-		    "through gh-read (gh-read FILE | ...)";
-	return "not a granheat stream (bad signature): dumps, VTK, CSV and "
-	    "tsv go through gh-read first (gh-read FILE | ...)";
+		m = "not a granheat stream but a dump or VTK file", about =
+		    GH_ABOUT_STREAM;
+	gh_fail_about(about, "%s", m);
+	return m;
 }
 
 static void

@@ -184,7 +184,7 @@ sys_solve(tr_sys *s, double beta, const double *rhs, double *x)
 			return -1;
 		if (rc == GH_NOT_CONVERGED)
 			return gh_fail("CG did not converge in a step (residual %.3g above "
-			    "--cg-tol %.3g)", o.residual, s->cgtol);
+			    "the CG tolerance %.3g)", o.residual, s->cgtol);
 	}
 	return 0;
 }
@@ -263,7 +263,7 @@ run_fixed(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 
 	/* one step per dt up to the last time, plus one per output time */
 	if (o->nt && !(o->times[o->nt - 1] / dt <= GH_TRANSIENT_MAXSTEPS))
-		rc = gh_fail("--dt %g s: %.3g steps to reach t = %g s, more than %.0e",
+		rc = gh_fail("the time step %g s: %.3g steps to reach t = %g s, more than %.0e",
 		    dt, o->times[o->nt - 1] / dt, o->times[o->nt - 1], GH_TRANSIENT_MAXSTEPS);
 	for (; o->q < o->nt && !rc; o->q++) {
 		double tout = o->times[o->q];
@@ -465,7 +465,7 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 	if (!(tend > 0))
 		goto outputs;
 	if (!(op->tol >= 1e-12 * op->span)) {
-		rc = gh_fail("--tol %g K is below 1e-12 of the temperature span %g K: "
+		rc = gh_fail("the tolerance %g K is below 1e-12 of the temperature span %g K: "
 		    "double precision cannot resolve it", op->tol, op->span);
 		goto outputs;
 	}
@@ -501,7 +501,7 @@ run_adaptive(tr_sys *s, const gh_transient_opts *op, double *u, tr_out *o)
 				s->st->rejected++;
 				continue;
 			}
-			rc = gh_fail("--tol %g K cannot be met: the step fell to %g s "
+			rc = gh_fail("the tolerance %g K cannot be met: the step fell to %g s "
 			    "at t = %g s", op->tol, h, t);
 			break;
 		}

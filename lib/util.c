@@ -58,21 +58,63 @@ weprintf(const char *fmt, ...)
 
 /* per thread: the API (lib/api.c) may be called from several threads */
 static _Thread_local char errbuf[1024];
+static _Thread_local const char *errabout;  /* the quantity it is about */
+static _Thread_local size_t errat;          /* where that message begins */
 
 /* set by granheat_interrupt() (a signal handler or another thread): the
  * long loops (CG, the transient's steps) stop with an error */
 volatile sig_atomic_t gh_interrupted;
 
 /* The last error of a lib/ function that returned a failure status. */
+static void
+vfail(const char *about, const char *fmt, va_list ap)
+{
+	char m[sizeof errbuf];
+	size_t n, k;
+
+	vsnprintf(m, sizeof m, fmt, ap);
+	/* a message that ends with the last one wraps it ("FILE: %s"): it is
+	 * about what that one was about */
+	n = strlen(m);
+	k = strlen(errbuf);
+	if (about) {
+		errabout = about;
+		errat = 0;
+	} else if (errabout && k && n >= k && !strcmp(m + n - k, errbuf))
+		errat += n - k;
+	else
+		errabout = NULL;
+	memcpy(errbuf, m, n + 1);
+}
+
 int
 gh_fail(const char *fmt, ...)
 {
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(errbuf, sizeof errbuf, fmt, ap);
+	vfail(NULL, fmt, ap);
 	va_end(ap);
 	return -1;
+}
+
+int
+gh_fail_about(const char *about, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vfail(about, fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
+const char *
+gh_error_about(size_t *at)
+{
+	if (at)
+		*at = errabout ? errat : 0;
+	return errabout;
 }
 
 const char *

@@ -87,7 +87,7 @@ finish(P *p, const char *name, const gh_pread_opts *o, const double *domain,
 	if (o && o->have_domain)
 		domain = o->domain;
 	if (o && o->periodic && !domain) {
-		return gh_fail("%s: --periodic needs the domain, and no "
+		return gh_fail("%s: a periodic axis needs the domain, and no "
 		    "bounding box (NAME_boundingBox_STEP.vtk or .vtr) is beside the "
 		    "file", name);
 	}

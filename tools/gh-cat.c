@@ -157,7 +157,7 @@ main(int argc, char **argv)
 			gh_frame_free(&f);
 		}
 		if (rc < 0)
-			eprintf("%s", gh_error());
+			eprintf("%s", tool_error());
 		if (fp != stdin)
 			fclose(fp);
 	}

@@ -39,7 +39,7 @@ row(void *arg, const gh_directed_event *ev)
 
 	check_plates(ev->N, ax, ev->box, ev->nin, ev->nout, frameno, 0);
 	if (gh_directed_check(ax, res))   /* the no-path warning, the last guard */
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\taxis\tR\tn_resistors\tn_inlet\t"
 		    "n_outlet\tn_unreached\tmean_hops\tseconds\tmode\tsource\n");
@@ -60,7 +60,7 @@ process(gh_frame *f, long frameno, void *arg)
 	c->f = f;
 	c->frameno = frameno;
 	if (gh_stage_directed(f, &c->o))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	return 0;
 }
 

@@ -37,7 +37,7 @@ process(gh_frame *f, long frameno, void *arg)
 	view(f, frameno, 0, &N);        /* the particles, before the scene */
 	frame_physics(f, frameno, &c->scene, &s, &phys);
 	if (gh_stage_neighbors(f, &s, &phys, &o, &nb))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	progress("frame %ld: %zu particles, %zu contacts, %zu near-contacts",
 	    frameno, N.np, nb.contacts, nb.near);
 	return 0;
@@ -72,7 +72,7 @@ main(int argc, char **argv)
 		char kv[128];
 		snprintf(kv, sizeof kv, "cutoff=%s", cutoff);
 		if (scene_args_set(&c.scene, kv))
-			usage_error("%s", gh_error());
+			usage_error("%s", tool_error());
 	}
 	refuse_tty_stdout();
 	filter(process, &c, 1, NULL);

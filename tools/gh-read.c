@@ -108,7 +108,7 @@ frame_out(gh_frame *f, const char *path, int history)
 		return 0;
 	}
 	if (gh_frame_write(stdout, f))
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	gh_frame_free(f);
 	return first;
 }
@@ -216,7 +216,7 @@ read_text(const char *path, int fmt)
 	int rc;
 
 	if (!t)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	gh_text_set_radius(t, radius);
 	while ((rc = gh_text_next(t, &f)) > 0) {
 		set_periodic(&f, path);
@@ -224,14 +224,14 @@ read_text(const char *path, int fmt)
 		check_coords(&f, path);
 		if (frame_out(&f, path, format != FMT_TSV)) {
 			if (gh_text_close(t))
-				eprintf("%s", gh_error());
+				eprintf("%s", tool_error());
 			return 1;
 		}
 	}
 	if (rc < 0)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	if (gh_text_close(t))
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	return 0;
 }
 
@@ -284,7 +284,7 @@ read_particles(const char *path, int fmt)
 	gh_frame f;
 
 	if ((rc = gh_read_particles(path, fmt, radius, periodic, &f, &flags)) < 0)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	if (!rc)
 		return 0;
 	if (fmt == GH_FMT_VTK)
@@ -336,7 +336,7 @@ main(int argc, char **argv)
 	}
 	if (have_held) {
 		if (gh_frame_write(stdout, &held))
-			eprintf("%s", gh_error());
+			eprintf("%s", tool_error());
 		gh_frame_free(&held);
 	}
 	if (!nselected)

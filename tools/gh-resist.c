@@ -32,7 +32,7 @@ process(gh_frame *f, long frameno, void *arg)
 	view(f, frameno, NET_EDGES | NET_GEOM, &N);   /* before the scene */
 	frame_physics(f, frameno, &c->scene, &s, &p);
 	if (gh_stage_resist(f, &s, &p, &once, &r))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	if (!c->verbose)
 		return 0;
 	effects_string(p.effects, eff, sizeof eff);

@@ -65,7 +65,7 @@ print_tensor(ctx *c, long frame, const char *ts, const char *source,
 	int k;
 
 	if (gh_tensor_values(r, v))
-		eprintf("frame %ld: %s", frame, gh_error());
+		eprintf("frame %ld: %s", frame, tool_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\tmethod\tk_xx\tk_xy\tk_xz\tk_yy\tk_yz\tk_zz\t"
 		    "k_1\tk_2\tk_3\tv1_x\tv1_y\tv1_z\tv2_x\tv2_y\tv2_z\tv3_x\tv3_y\tv3_z\t"
@@ -84,7 +84,7 @@ print_row(ctx *c, long frame, const char *ts, const char *source, int ax,
     const gh_axis_result *r, int method)
 {
 	if (gh_axis_finite(ax, r))      /* the last guard: no row not a number */
-		eprintf("frame %ld: %s", frame, gh_error());
+		eprintf("frame %ld: %s", frame, tool_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\taxis\tk_eff\tq_in\tq_out\tn_inlet\t"
 		    "n_outlet\tn_removed\tlength\tarea\tsolver\tresidual\tseconds\t"
@@ -205,7 +205,7 @@ process(gh_frame *f, long frameno, void *arg)
 	}
 	frame_mask(c, f, frameno);      /* the tool's words for a mismatch */
 	if (gh_stage_solve(f, &so, &c->state))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	return 0;
 }
 

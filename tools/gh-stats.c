@@ -220,13 +220,13 @@ bounds_k(ctx *c, gh_frame *f, long fr, const gh_net *N, double *ks, double *kf)
 
 	if (scene_for_frame(f, &c->scene, &s, changed, sizeof changed) < 0 ||
 	    scene_resolve(&s, 1e-3, &p))
-		eprintf("frame %ld: %s", fr, gh_error());
+		eprintf("frame %ld: %s", fr, tool_error());
 	if (!(p.kf > 0))
 		eprintf("frame %ld: bounds need a gas (k_f > 0)", fr);
 	frame_scene(f, fr, &c->scene, &s);    /* says an override once */
 	/* several materials: the volume-weighted solid (gh-stats(1)) */
 	if (!(type = particle_types(gh_table_get(f, GH_PARTICLES))))
-		eprintf("frame %ld: %s", fr, gh_error());
+		eprintf("frame %ld: %s", fr, tool_error());
 	*ks = scene_mean_ks(&p, N->np, type, N->r);
 	free(type);
 	*kf = p.kf;
@@ -314,7 +314,7 @@ process(gh_frame *f, long fr, void *arg)
 			    "overflows", fr, v);
 	}
 	if ((want[T_SAMPLE] || want[T_BOUNDS]) && gh_porosity(f, &N, box, &n))
-		eprintf("frame %ld: %s", fr, gh_error());
+		eprintf("frame %ld: %s", fr, tool_error());
 	if (want[T_COORD] || want[T_ORIENT] || want[T_FABRIC] || want[T_HEAT])
 		view(f, fr, NET_GEOM | NET_NORMAL | NET_KIND, &N);
 	if (want[T_BOUNDS])

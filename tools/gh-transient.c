@@ -230,7 +230,7 @@ emit(size_t k, double t, const double *T, void *arg)
 	gh_meta_setf(c->f, "transient", "%s steps=%ld factorisations=%ld", c->desc,
 	    c->st->steps, c->st->factorisations);
 	if (gh_frame_write(stdout, c->f))
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	if (!c->header_done++ && !opt_noheader)
 		fprintf(c->out, "frame\ttimestep\ttime\tmean_T\tmean_T_free\theat\tq_held\t"
 		    "steps\trejected\tfactorisations\tseconds\tsource\n");
@@ -267,7 +267,7 @@ process(gh_frame *f, long frameno, void *arg)
 	frame_physics(f, frameno, &c->sargs, &sc, &ph);
 	pt = need_table(f, frameno, GH_PARTICLES);
 	if (!(type = particle_types(pt)))      /* any integer column, as gh-resist */
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	check_types(&ph, type, np, gh_col_get(pt, "type") != NULL, frameno, "rc");
 	C = c->wC = ereallocarray(c->wC, np ? np : 1, sizeof *C);
 	for (i = 0; i < np; i++) {
@@ -311,7 +311,7 @@ process(gh_frame *f, long frameno, void *arg)
 		size_t nin, nout;
 		double L, tout, t0;
 		if (gh_box_check(&c->plates, 0, np, N.xyz))
-			eprintf("frame %ld: %s", frameno, gh_error());
+			eprintf("frame %ld: %s", frameno, tool_error());
 		sample_box(&c->plates, np, N.xyz, N.r, box);
 		L = box[2 * c->axis + 1] - box[2 * c->axis];
 		tout = c->have_tout ? c->tout : c->tin - c->gradient * L;
@@ -381,7 +381,7 @@ process(gh_frame *f, long frameno, void *arg)
 	c->desc = desc;
 	c->start = now_seconds();
 	if (gh_transient(&N, C, fixed, T, c->times, c->nt, &op, emit, c, &st))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	if (c->verbose)
 		weprintf("frame %ld: %ld steps (%ld rejected), %ld factorisations, %ld CG "
 		    "iterations, h0 %.6g s, largest step %.6g s, last %.6g s, %.3f s", frameno,

@@ -381,7 +381,7 @@ main(int argc, char **argv)
 		progress("%ld frame%s written", n + 1, n ? "s" : "");
 	}
 	if (rc < 0)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	fprintf(series, "  </Collection>\n</VTKFile>\n");
 	if (ferror(series) | fclose(series))
 		eprintf("%s: write error:", tmp);

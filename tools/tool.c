@@ -33,6 +33,42 @@ usage_error(const char *fmt, ...)
 	exit(2);
 }
 
+/* the flags and stages of lib's quantities: where a message of lib's is
+ * about one (gh_fail_about), the tool names it, before or after */
+static const struct { const char *about, *pre, *post; } flags[] = {
+	{ GH_ABOUT_RADIUS, "", " (give gh-read --radius R)" },
+	{ GH_ABOUT_BOX, "--box: ", "" },
+	{ GH_ABOUT_BOUNDARY, "--boundary ", "" },
+	{ GH_ABOUT_SCENE_ARG, "--set: ", "" },
+	{ GH_ABOUT_FACTOR, "", ": use --solver cg" },
+	{ GH_ABOUT_EDGES, "", ": run gh-neighbors before this stage (gh-read "
+	    "FILE | gh-neighbors | ...)" },
+	{ GH_ABOUT_TABLE, "", ": is a stage missing from the pipeline?" },
+	{ GH_ABOUT_R, "", ": run gh-resist before this stage (... | "
+	    "gh-neighbors | gh-resist | ...)" },
+	{ GH_ABOUT_STREAM, "", ": pipe it through gh-read (gh-read FILE | ...)" },
+	{ GH_ABOUT_NOT_STREAM, "", ": dumps, VTK, CSV and tsv go through "
+	    "gh-read first (gh-read FILE | ...)" },
+};
+
+const char *
+tool_error(void)
+{
+	static char m[1400];
+	const char *e = gh_error(), *about;
+	size_t at, k;
+
+	if (!(about = gh_error_about(&at)))
+		return e;
+	for (k = 0; k < sizeof flags / sizeof *flags; k++)
+		if (!strcmp(about, flags[k].about)) {
+			snprintf(m, sizeof m, "%.*s%s%s%s", (int)at, e, flags[k].pre,
+			    e + at, flags[k].post);
+			return m;
+		}
+	return e;
+}
+
 void
 opt_init(gh_args *a, int argc, char **argv, const gh_option *table, const char *usage)
 {
@@ -247,9 +283,9 @@ opt_scene(const gh_args *a, gh_scene_args *s)
 {
 	if (!strcmp(a->name, "-s")) {
 		if (scene_args_load(s, a->arg))
-			eprintf("%s", gh_error());
+			eprintf("%s", tool_error());
 	} else if (scene_args_set(s, a->arg)) {
-		usage_error("%s", gh_error());
+		usage_error("%s", tool_error());
 	}
 }
 
@@ -411,7 +447,7 @@ filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 	if (in != stdin)
 		fclose(in);
 	if (rc)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	progress_done("%ld frame%s done", c.frames, c.frames == 1 ? "" : "s");
 }
 
@@ -419,7 +455,7 @@ void
 view(gh_frame *f, long frameno, int need, gh_net *N)
 {
 	if (gh_net_view(f, need, N))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 }
 
 gh_table *
@@ -428,7 +464,7 @@ need_table(gh_frame *f, long frameno, const char *name)
 	gh_table *t = gh_table_need(f, name);
 
 	if (!t)
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	return t;
 }
 
@@ -436,7 +472,7 @@ void *
 need_col(void *col, long frameno)
 {
 	if (!col)
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	return col;
 }
 
@@ -446,7 +482,7 @@ add_table(gh_frame *f, const char *name, size_t nrows)
 	gh_table *t = gh_table_add(f, name, nrows);
 
 	if (!t)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	return t;
 }
 
@@ -456,7 +492,7 @@ add_col(gh_table *t, const char *name, int type)
 	void *d = gh_col_add(t, name, type);
 
 	if (!d)
-		eprintf("%s", gh_error());
+		eprintf("%s", tool_error());
 	return d;
 }
 
@@ -467,7 +503,7 @@ frame_scene(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s)
 	char changed[1024];
 
 	if (scene_for_frame(f, a, s, changed, sizeof changed) < 0)
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	if (changed[0] && !said++) {
 		gh_nbinfo nb;
 		gh_physics p;
@@ -488,7 +524,7 @@ frame_physics(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s,
 {
 	frame_scene(f, frameno, a, s);
 	if (scene_resolve(s, gh_mean_radius(f), p))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 }
 
 void
@@ -587,7 +623,7 @@ frame_tilt(const gh_frame *f, long frameno, double t[3])
 	int rc = gh_meta_tilt(f, t);
 
 	if (rc < 0)
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 	return rc;
 }
 
@@ -595,7 +631,7 @@ void
 refuse_tilt(const gh_frame *f, long frameno, const char *what)
 {
 	if (gh_refuse_tilt(f, what))
-		eprintf("frame %ld: %s", frameno, gh_error());
+		eprintf("frame %ld: %s", frameno, tool_error());
 }
 
 const char *

@@ -46,6 +46,9 @@ void opt_input(const gh_args *);
 double opt_double(const gh_args *);          /* ->arg as a number */
 long opt_long(const gh_args *, long min);
 _Noreturn void usage_error(const char *fmt, ...); /* message + exit 2 */
+/* gh_error() with the tool's flag or stage for what it is about (lib
+ * speaks of quantities: gh_fail_about) */
+const char *tool_error(void);
 
 /* the options of several tools, as one case each */
 void opt_axes(const gh_args *, int axes[3]);   /* -x -y -z -a (and -xz) */
