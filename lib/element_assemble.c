@@ -1,6 +1,8 @@
 /* The element model's global matrix (network=element): the sum of the
- * element matrices [C, -C1; -1'C, 1'C1] and the gas bonds, the heat of an
- * element, and the components of the node graph. */
+ * element matrices [C, -C1; -1'C, 1'C1] and the gas bonds, a particle's
+ * free centre condensed out where nothing else touches it (its element's
+ * Schur complement on its disks), the heat of an element, and the
+ * components of the node graph. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,123 +11,225 @@
 #include "element_int.h"
 
 /* ---- assembly --------------------------------------------------------- */
-typedef struct { int32_t row; double v; } rv;
 
-static int
-cmp_rv(const void *a, const void *b)
-{
-	int32_t x = ((const rv *)a)->row, y = ((const rv *)b)->row;
-
-	return (x > y) - (x < y);
-}
-
-/* visit every entry (a, b, value) of every element matrix: local index
- * Z = the centre */
-#define ELEM_NODE(E, p, m, Z) ((m) == (Z) ? (int32_t)(p) : (E)->node[(E)->ps[p] + (m)])
+/* w = C 1 and s = 1'C1 of particle p's element (Z disks) */
 static double
-elem_entry(const elems *E, size_t p, size_t m, size_t l, size_t Z)
+elem_rowsums(const elems *E, size_t p, size_t Z, double *w)
 {
 	const double *C = E->C + E->cs[p];
-	double v = 0;
-	size_t t;
+	double s = 0;
+	size_t m, l;
 
-	if (m < Z && l < Z)
-		return C[m * Z + l];
-	if (m < Z || l < Z) {       /* -C 1 */
-		size_t row = m < Z ? m : l;
-		for (t = 0; t < Z; t++)
-			v -= C[row * Z + t];
-		return v;
+	for (m = 0; m < Z; m++) {
+		double v = 0;
+		for (l = 0; l < Z; l++)
+			v += C[m * Z + l];
+		w[m] = v;
+		s += v;
 	}
-	for (t = 0; t < Z * Z; t++)
-		v += C[t];
-	return v;
+	return s;
 }
 
-/* the free block (free index fi per node, -1 fixed or removed) as a lower
- * CSC matrix, and b -= A_free,fixed T_fixed */
-void
-el_assemble(const elems *E, const int32_t *fi, size_t nf, const double *Tfix,
-    gh_spd *A, double *b)
+/* particle p's element matrix K (nk x nk, returned) on its nodes nd: its
+ * Z disks, then its centre; condensed (cond), the centre eliminated:
+ * K = C - w w' / s on the disks.  w: Z scratch */
+static size_t
+elem_matrix(const elems *E, size_t p, int cond, int32_t *nd, double *K, double *w)
 {
-	size_t p, m, l, j, *cnt = ecalloc(nf + 1, sizeof *cnt), *fill, w;
-	rv *tmp;
+	size_t Z = E->ps[p + 1] - E->ps[p], nk = cond ? Z : Z + 1, m, l;
+	const double *C = E->C + E->cs[p];
+	double s = elem_rowsums(E, p, Z, w);
+
+	for (m = 0; m < Z; m++) {
+		nd[m] = E->node[E->ps[p] + m];
+		for (l = 0; l < Z; l++)
+			K[m * nk + l] = cond ? C[m * Z + l] - w[m] * w[l] / s : C[m * Z + l];
+	}
+	if (!cond) {
+		nd[Z] = (int32_t)p;
+		for (m = 0; m < Z; m++)
+			K[m * nk + Z] = K[Z * nk + m] = -w[m];
+		K[Z * nk + Z] = s;
+	}
+	return nk;
+}
+
+/* a condensed centre's temperature from its disks': T_0 = (w'T + f) / s,
+ * f the centre's own right-hand side (0 but in the gradient solve) */
+double
+el_centre_temp(const elems *E, size_t p, const double *T, double f)
+{
+	size_t Z = E->ps[p + 1] - E->ps[p], m, l;
+	const double *C = E->C + E->cs[p];
+	double s = 0, v = f;
+
+	for (m = 0; m < Z; m++) {
+		double wm = 0;
+		for (l = 0; l < Z; l++)
+			wm += C[m * Z + l];
+		v += wm * T[E->node[E->ps[p] + m]];
+		s += wm;
+	}
+	return v / s;
+}
+
+/* a condensed particle's centre right-hand side f folded onto its disks:
+ * b_m += w_m f / s (ri: the unknowns) */
+void
+el_fold_rhs(const elems *E, size_t p, const int32_t *ri, double f, double *b)
+{
+	size_t Z = E->ps[p + 1] - E->ps[p], m;
+	double *w = emalloc((Z ? Z : 1) * sizeof *w), s = elem_rowsums(E, p, Z, w);
+
+	for (m = 0; m < Z; m++) {
+		int32_t a = ri[E->node[E->ps[p] + m]];
+		if (a >= 0)
+			b[a] += w[m] * f / s;
+	}
+	free(w);
+}
+
+/* the column counts (with duplicates) of the lower triangle: cnt[a + 1] */
+static void
+asm_count(const elems *E, const int32_t *ri, const unsigned char *cond, size_t *cnt)
+{
+	size_t p, m, l, j;
 
 	for (p = 0; p < E->np; p++) {
-		size_t Z = E->ps[p + 1] - E->ps[p];
+		size_t Z = E->ps[p + 1] - E->ps[p], nk = cond[p] ? Z : Z + 1;
 		if (!Z)
 			continue;
-		for (m = 0; m <= Z; m++) {
-			int32_t a = fi[ELEM_NODE(E, p, m, Z)];
+		for (m = 0; m < nk; m++) {
+			int32_t a = ri[m < Z ? E->node[E->ps[p] + m] : (int32_t)p];
 			if (a < 0)
 				continue;
-			for (l = 0; l <= Z; l++) {
-				int32_t c = fi[ELEM_NODE(E, p, l, Z)];
+			for (l = 0; l < nk; l++) {
+				int32_t c = ri[l < Z ? E->node[E->ps[p] + l] : (int32_t)p];
 				if (c >= a)
 					cnt[a + 1]++;
 			}
 		}
 	}
 	for (j = 0; j < E->nb; j++) {      /* gas bonds: [g, -g; -g, g] */
-		int32_t a = fi[E->ba[j]], c = fi[E->bb[j]];
+		int32_t a = ri[E->ba[j]], c = ri[E->bb[j]];
 		if (a >= 0) cnt[a + 1]++;
 		if (c >= 0) cnt[c + 1]++;
 		if (a >= 0 && c >= 0) cnt[(a < c ? a : c) + 1]++;
 	}
-	for (j = 0; j < nf; j++)
-		cnt[j + 1] += cnt[j];
-	tmp = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *tmp);
-	fill = emalloc((nf ? nf : 1) * sizeof *fill);
-	memcpy(fill, cnt, nf * sizeof *fill);
+}
+
+#define PUT(col, r, x) (A->rowi[fill[col]] = (r), A->val[fill[col]++] = (x))
+
+/* the entries, unsorted, into their columns; b -= A_free,held T_held;
+ * *qc += T_held' A_held,held T_held */
+static void
+asm_fill(const elems *E, const int32_t *ri, const double *Tfix,
+    const unsigned char *cond, size_t *fill, gh_spd *A, double *b, double *qc)
+{
+	size_t Zmax = el_max_z(E) + 1, p, m, l, j;
+	int32_t *nd = emalloc(Zmax * sizeof *nd);
+	double *K = emalloc(Zmax * Zmax * sizeof *K), *w = emalloc(Zmax * sizeof *w);
+
 	for (p = 0; p < E->np; p++) {
-		size_t Z = E->ps[p + 1] - E->ps[p];
-		if (!Z)
+		size_t nk;
+		if (E->ps[p + 1] == E->ps[p])
 			continue;
-		for (m = 0; m <= Z; m++) {
-			int32_t na = ELEM_NODE(E, p, m, Z), a = fi[na];
+		nk = elem_matrix(E, p, cond[p], nd, K, w);
+		for (m = 0; m < nk; m++) {
+			int32_t a = ri[nd[m]];
+			if (a < 0 && Tfix && isfinite(Tfix[nd[m]]))
+				for (l = 0; l < nk; l++)    /* T_held' A_held,held T_held */
+					if (isfinite(Tfix[nd[l]]))
+						*qc += Tfix[nd[m]] * K[m * nk + l] * Tfix[nd[l]];
 			if (a < 0)
 				continue;
-			for (l = 0; l <= Z; l++) {
-				int32_t nc = ELEM_NODE(E, p, l, Z), c = fi[nc];
-				double v = elem_entry(E, p, m, l, Z);
-				if (c >= a) {
-					tmp[fill[a]].row = c;
-					tmp[fill[a]++].v = v;
-				} else if (c < 0 && Tfix && isfinite(Tfix[nc])) {
-					b[a] -= v * Tfix[nc];
-				}
+			for (l = 0; l < nk; l++) {
+				int32_t c = ri[nd[l]];
+				if (c >= a)
+					PUT(a, c, K[m * nk + l]);
+				else if (c < 0 && Tfix && isfinite(Tfix[nd[l]]))
+					b[a] -= K[m * nk + l] * Tfix[nd[l]];
 			}
 		}
 	}
 	for (j = 0; j < E->nb; j++) {
-		int32_t a = fi[E->ba[j]], c = fi[E->bb[j]];
-		double g = E->bg[j];
-		if (a >= 0) { tmp[fill[a]].row = a; tmp[fill[a]++].v = g; }
-		if (c >= 0) { tmp[fill[c]].row = c; tmp[fill[c]++].v = g; }
-		if (a >= 0 && c >= 0) {
-			int32_t lo = a < c ? a : c, hi = a < c ? c : a;
-			tmp[fill[lo]].row = hi;
-			tmp[fill[lo]++].v = -g;
-		}
+		int32_t a = ri[E->ba[j]], c = ri[E->bb[j]];
+		double g = E->bg[j], ta = Tfix ? Tfix[E->ba[j]] : NAN,
+		    tb = Tfix ? Tfix[E->bb[j]] : NAN;
+		if (a < 0 && isfinite(ta))
+			*qc += g * ta * (ta - (isfinite(tb) ? tb : 0));
+		if (c < 0 && isfinite(tb))
+			*qc += g * tb * (tb - (isfinite(ta) ? ta : 0));
+		if (a >= 0) PUT(a, a, g);
+		if (c >= 0) PUT(c, c, g);
+		if (a >= 0 && c >= 0)
+			PUT(a < c ? a : c, a < c ? c : a, -g);
 	}
-	A->n = nf;
-	A->colp = ecalloc(nf + 1, sizeof *A->colp);
-	A->rowi = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *A->rowi);
-	A->val = ereallocarray(NULL, cnt[nf] ? cnt[nf] : 1, sizeof *A->val);
-	for (j = 0, w = 0; j < nf; j++) {
-		size_t s = cnt[j], t;
-		qsort(tmp + s, cnt[j + 1] - s, sizeof *tmp, cmp_rv);
-		for (t = s; t < cnt[j + 1]; t++) {
-			if (w > A->colp[j] && A->rowi[w - 1] == tmp[t].row) {
-				A->val[w - 1] += tmp[t].v;
+	free(nd); free(K); free(w);
+}
+
+/* every column's entries sorted by row (insertion: a column is short),
+ * the duplicates summed in their order, the columns packed in place */
+static void
+asm_pack(gh_spd *A, const size_t *cnt, size_t n)
+{
+	size_t j, w = 0, s, t, u;
+
+	for (j = 0; j < n; j++) {
+		int32_t *ri = A->rowi;
+		double *v = A->val;
+		for (s = cnt[j] + 1; s < cnt[j + 1]; s++) {
+			int32_t r = ri[s];
+			double x = v[s];
+			for (u = s; u > cnt[j] && ri[u - 1] > r; u--) {
+				ri[u] = ri[u - 1];
+				v[u] = v[u - 1];
+			}
+			ri[u] = r;
+			v[u] = x;
+		}
+		A->colp[j] = w;
+		for (t = cnt[j]; t < cnt[j + 1]; t++) {
+			if (w > A->colp[j] && ri[w - 1] == ri[t]) {
+				v[w - 1] += v[t];
 				continue;
 			}
-			A->rowi[w] = tmp[t].row;
-			A->val[w++] = tmp[t].v;
+			ri[w] = ri[t];
+			v[w++] = v[t];
 		}
-		A->colp[j + 1] = w;
 	}
-	free(tmp); free(fill); free(cnt);
+	A->colp[n] = w;
+}
+
+/* the free block (ri: the unknown's index per node, -1 held, removed or
+ * a condensed centre; cond per particle) as a lower CSC matrix, straight
+ * into its arrays, and b -= A_free,held T_held.  Returns T_held' A_held,held
+ * T_held: the heat into the held nodes is that less b.x (CG's qconst) */
+double
+el_assemble(const elems *E, const int32_t *ri, size_t nr, const double *Tfix,
+    const unsigned char *cond, gh_spd *A, double *b)
+{
+	size_t j, *cnt = ecalloc(nr + 1, sizeof *cnt), *fill;
+	double qc = 0;
+
+	asm_count(E, ri, cond, cnt);
+	for (j = 0; j < nr; j++)
+		cnt[j + 1] += cnt[j];
+	A->n = nr;
+	A->colp = ecalloc(nr + 1, sizeof *A->colp);
+	A->rowi = ereallocarray(NULL, cnt[nr] ? cnt[nr] : 1, sizeof *A->rowi);
+	A->val = ereallocarray(NULL, cnt[nr] ? cnt[nr] : 1, sizeof *A->val);
+	fill = emalloc((nr ? nr : 1) * sizeof *fill);
+	memcpy(fill, cnt, nr * sizeof *fill);
+	asm_fill(E, ri, Tfix, cond, fill, A, b, &qc);
+	free(fill);
+	asm_pack(A, cnt, nr);
+	free(cnt);
+	if (A->colp[nr]) {
+		A->rowi = ereallocarray(A->rowi, A->colp[nr], sizeof *A->rowi);
+		A->val = ereallocarray(A->val, A->colp[nr], sizeof *A->val);
+	}
+	return qc;
 }
 
 /* heat into particle p at its entries (Q, Z values), node temperatures T

@@ -76,22 +76,19 @@ el_plate_cut(const gh_net *N, const signed char *role, int ax, const double box[
 	return *a > 1e-6 * N->r[p];
 }
 
-int
-elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
-    const signed char *role, int ax, const double box[6], double kf, double lam)
-{	/* 199 lines: the node loops of one particle share their counters; not yet cut (#24) */
-	size_t p, k, e, np = N->np, *fill, ng = 0;
-	double *zg = NULL;
-	int32_t nn = (int32_t)np, next;
-	double *G = NULL;
-	size_t gcap = 0;
-	flux *fx;
-	int a_, K = GH_ELEMENT_RINGS, st = 0;
+/* the entries of every particle (E->ps, counts then offsets), the
+ * contacts' nodes (E->enode) and the count of nodes; *ng the gas edges */
+static void
+build_count(elems *E, const gh_net *N, const double *rc, const signed char *role,
+    int ax, const double box[6], double kf, size_t *ng)
+{
+	size_t p, k, np = N->np, K = GH_ELEMENT_RINGS;
+	int32_t nn = (int32_t)np;
 
-	memset(E, 0, sizeof *E);
 	E->np = np;
 	E->ps = ecalloc(np + 1, sizeof *E->ps);
 	E->enode = emalloc((N->ne ? N->ne : 1) * sizeof *E->enode);
+	*ng = 0;
 	for (k = 0; k < N->ne; k++) {
 		E->enode[k] = -1;
 		if (rc[k] > 0 && N->h[k] < 0) {
@@ -100,16 +97,12 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 			E->ps[N->j[k] + 1]++;
 		}
 		if (kf > 0) {
-			ng++;
+			++*ng;
 			E->ps[N->i[k] + 1] += K;
 			E->ps[N->j[k] + 1] += K;
 		}
 	}
-	nn += (int32_t)(2 * K * ng);
-	if (kf > 0) {
-		zg = emalloc(2 * (N->ne ? N->ne : 1) * sizeof *zg);
-		el_face_radii(N, zg);
-	}
+	nn += (int32_t)(2 * K * *ng);
 	for (p = 0; p < np; p++) {
 		double dd, a;
 		if (el_plate_cut(N, role, ax, box, p, &dd, &a))
@@ -117,113 +110,186 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 	}
 	for (p = 0; p < np; p++)
 		E->ps[p + 1] += E->ps[p];
-	e = E->ps[np];
 	E->nn = (size_t)nn;
-	E->node = emalloc((e ? e : 1) * sizeof *E->node);
-	E->edge = emalloc((e ? e : 1) * sizeof *E->edge);
-	E->dx = emalloc(3 * (e ? e : 1) * sizeof *E->dx);
-	fx = ecalloc(e ? e : 1, sizeof *fx);
-	E->nb = (size_t)(K + 1) * ng;
+}
+
+/* the arrays of E->ps[np] entries, (K + 1) ng gas bonds and the nodes */
+static void
+build_alloc(elems *E, size_t ng)
+{
+	size_t e = E->ps[E->np] ? E->ps[E->np] : 1, k;
+
+	E->node = emalloc(e * sizeof *E->node);
+	E->edge = emalloc(e * sizeof *E->edge);
+	E->dx = emalloc(3 * e * sizeof *E->dx);
+	E->nb = (size_t)(GH_ELEMENT_RINGS + 1) * ng;
 	E->ba = emalloc((E->nb ? E->nb : 1) * sizeof *E->ba);
 	E->bb = emalloc((E->nb ? E->nb : 1) * sizeof *E->bb);
 	E->bedge = emalloc((E->nb ? E->nb : 1) * sizeof *E->bedge);
 	E->bg = emalloc((E->nb ? E->nb : 1) * sizeof *E->bg);
 	E->bl = emalloc(3 * (E->nb ? E->nb : 1) * sizeof *E->bl);
-	fill = emalloc((np ? np : 1) * sizeof *fill);
-	memcpy(fill, E->ps, np * sizeof *fill);
-	E->fixT = emalloc(nn * sizeof *E->fixT);
-	for (k = 0; k < (size_t)nn; k++)
+	E->fixT = emalloc((E->nn ? E->nn : 1) * sizeof *E->fixT);
+	for (k = 0; k < E->nn; k++)
 		E->fixT[k] = NAN;
-	next = (int32_t)np;
-	for (k = 0; k < N->ne; k++)
-		if (E->enode[k] >= 0)
-			next = E->enode[k] + 1;
-	ng = 0;
-	for (k = 0; k < N->ne; k++) {
-		int32_t i = N->i[k], j = N->j[k];
-		double d = N->d[k], di, ri = N->r[i], rj = N->r[j], a0, rho_out, rf;
-		int b;
-		if (E->enode[k] >= 0) {
-			size_t wi = fill[i]++, wj = fill[j]++;
-			di = (d * d + ri * ri - rj * rj) / (2 * d);
-			E->node[wi] = E->node[wj] = E->enode[k];
-			E->edge[wi] = E->edge[wj] = (int32_t)k;
-			fx[wi].a = kf > 0 ? el_lens_radius(rc[k], ri) : rc[k];
-			fx[wj].a = kf > 0 ? el_lens_radius(rc[k], rj) : rc[k];
-			fx[wi].t1 = asin(fmin(fx[wi].a / ri, 1));
-			fx[wj].t1 = asin(fmin(fx[wj].a / rj, 1));
-			for (a_ = 0; a_ < 3; a_++) {
-				fx[wi].n[a_] = N->n[a_][k];
-				fx[wj].n[a_] = -N->n[a_][k];
-				E->dx[3 * wi + a_] = di * N->n[a_][k];
-				E->dx[3 * wj + a_] = -(d - di) * N->n[a_][k];
-			}
-		}
-		if (!(kf > 0))
-			continue;
-		rho_out = fmin(ri, rj);
-		di = (d * d + ri * ri - rj * rj) / (2 * d);
-		rf = 0.5 * (zg[2 * k] + zg[2 * k + 1]);
-		if (rf < rho_out)
-			rho_out = rf;
-		if (rf > rho_out) {
-			size_t q = ng++;
-			E->ba[q] = i;
-			E->bb[q] = j;
-			E->bedge[q] = (int32_t)k;
-			E->bg[q] = kf * M_PI * (rf * rf - rho_out * rho_out) / (d + lam);
-			E->bl[3 * q] = E->bl[3 * q + 1] = E->bl[3 * q + 2] = 0;
-		}
-		a0 = E->enode[k] >= 0 ? fmax(el_lens_radius(rc[k], ri), el_lens_radius(rc[k], rj)) : 0;
-		for (b = 0; b < K; b++) {
-			double f0 = (double)b / K, f1 = (double)(b + 1) / K,
-			    r0 = a0 + (rho_out - a0) * f0 * f0, r1 = a0 + (rho_out - a0) * f1 * f1;
-			size_t wi = fill[i]++, wj = fill[j]++, q = ng++;
-			int32_t A = next++, B = next++;
-			flux *F[2] = { fx + wi, fx + wj };
-			double rr[2] = { ri, rj }, sg[2] = { 1, -1 };
-			int side;
-			for (side = 0; side < 2; side++) {
-				flux *f = F[side];
-				size_t w = side ? wj : wi;
-				f->band = 1;
-				f->t1 = asin(fmin(r0 / rr[side], 1));
-				f->t2 = asin(fmin(r1 / rr[side], 1));
-				f->nm = el_nmax(f->t2 - f->t1);
-				f->mom = el_band_moments(f->t1, f->t2, f->nm);
-				for (a_ = 0; a_ < 3; a_++) {
-					f->n[a_] = sg[side] * N->n[a_][k];
-					E->dx[3 * w + a_] = sg[side] * rr[side] * f->mom[1] * N->n[a_][k];
-				}
-				E->node[w] = side ? B : A;
-				E->edge[w] = (int32_t)k;
-			}
-			E->ba[q] = A;
-			E->bb[q] = B;
-			E->bedge[q] = (int32_t)k;
-			E->bg[q] = el_band_gas(r0, r1, d, ri, rj, kf, lam, rf > rho_out);
-			for (a_ = 0; a_ < 3; a_++)   /* x_B - x_A = d n + dx_B - dx_A */
-				E->bl[3 * q + a_] = E->dx[3 * wj + a_] - E->dx[3 * wi + a_];
-		}
+}
+
+/* edge k's contact disk: one node, an entry in each particle (wi, wj) */
+static void
+build_contact(elems *E, const gh_net *N, const double *rc, double kf, size_t k,
+    size_t wi, size_t wj, flux *fx)
+{
+	int32_t i = N->i[k], j = N->j[k];
+	double d = N->d[k], ri = N->r[i], rj = N->r[j],
+	    di = (d * d + ri * ri - rj * rj) / (2 * d);
+	int a;
+
+	E->node[wi] = E->node[wj] = E->enode[k];
+	E->edge[wi] = E->edge[wj] = (int32_t)k;
+	fx[wi].a = kf > 0 ? el_lens_radius(rc[k], ri) : rc[k];
+	fx[wj].a = kf > 0 ? el_lens_radius(rc[k], rj) : rc[k];
+	fx[wi].t1 = asin(fmin(fx[wi].a / ri, 1));
+	fx[wj].t1 = asin(fmin(fx[wj].a / rj, 1));
+	for (a = 0; a < 3; a++) {
+		fx[wi].n[a] = N->n[a][k];
+		fx[wj].n[a] = -N->n[a][k];
+		E->dx[3 * wi + a] = di * N->n[a][k];
+		E->dx[3 * wj + a] = -(d - di) * N->n[a][k];
 	}
-	E->nb = ng;
-	for (p = 0; p < np; p++) {
-		double dd, a;
-		size_t w;
-		if (!el_plate_cut(N, role, ax, box, p, &dd, &a))
+}
+
+/* one band r0..r1 of gas edge k on both sides (entries wi, wj; nodes A,
+ * B) and the gas line q between them */
+static void
+build_band(elems *E, const gh_net *N, double kf, double lam, size_t k, double r0,
+    double r1, int open, size_t wi, size_t wj, int32_t A, int32_t B, size_t q,
+    flux *fx)
+{
+	int32_t i = N->i[k], j = N->j[k];
+	double rr[2] = { N->r[i], N->r[j] }, sg[2] = { 1, -1 };
+	size_t w[2] = { wi, wj };
+	int side, a;
+
+	for (side = 0; side < 2; side++) {
+		flux *f = fx + w[side];
+		f->band = 1;
+		f->t1 = asin(fmin(r0 / rr[side], 1));
+		f->t2 = asin(fmin(r1 / rr[side], 1));
+		f->nm = el_nmax(f->t2 - f->t1);
+		f->mom = el_band_moments(f->t1, f->t2, f->nm);
+		for (a = 0; a < 3; a++) {
+			f->n[a] = sg[side] * N->n[a][k];
+			E->dx[3 * w[side] + a] = sg[side] * rr[side] * f->mom[1] * N->n[a][k];
+		}
+		E->node[w[side]] = side ? B : A;
+		E->edge[w[side]] = (int32_t)k;
+	}
+	E->ba[q] = A;
+	E->bb[q] = B;
+	E->bedge[q] = (int32_t)k;
+	E->bg[q] = el_band_gas(r0, r1, N->d[k], rr[0], rr[1], kf, lam, open);
+	for (a = 0; a < 3; a++)   /* x_B - x_A = d n + dx_B - dx_A */
+		E->bl[3 * q + a] = E->dx[3 * wj + a] - E->dx[3 * wi + a];
+}
+
+/* gas edge k: the face's bond between the centres beyond the bands (rf
+ * its gas face's radius), the bands out to rho_out, widths growing as the
+ * square; *ng the bonds so far, *next the next node */
+static void
+build_gas_edge(elems *E, const gh_net *N, const double *rc, double kf, double lam,
+    double rf, size_t k, size_t *fill, size_t *ng, int32_t *next, flux *fx)
+{
+	int32_t i = N->i[k], j = N->j[k];
+	double d = N->d[k], ri = N->r[i], rj = N->r[j], rho_out = fmin(ri, rj), a0;
+	int b, K = GH_ELEMENT_RINGS;
+
+	if (rf < rho_out)
+		rho_out = rf;
+	if (rf > rho_out) {
+		size_t q = (*ng)++;
+		E->ba[q] = i;
+		E->bb[q] = j;
+		E->bedge[q] = (int32_t)k;
+		E->bg[q] = kf * M_PI * (rf * rf - rho_out * rho_out) / (d + lam);
+		E->bl[3 * q] = E->bl[3 * q + 1] = E->bl[3 * q + 2] = 0;
+	}
+	a0 = E->enode[k] >= 0 ? fmax(el_lens_radius(rc[k], ri), el_lens_radius(rc[k], rj)) : 0;
+	for (b = 0; b < K; b++) {
+		double f0 = (double)b / K, f1 = (double)(b + 1) / K;
+		int32_t A = (*next)++, B = (*next)++;
+		build_band(E, N, kf, lam, k, a0 + (rho_out - a0) * f0 * f0,
+		    a0 + (rho_out - a0) * f1 * f1, rf > rho_out, fill[i]++, fill[j]++, A, B,
+		    (*ng)++, fx);
+	}
+}
+
+/* the plate disks of the axis case: a held node where the face cuts */
+static void
+build_plates(elems *E, const gh_net *N, const signed char *role, int ax,
+    const double box[6], size_t *fill, int32_t *next, flux *fx)
+{
+	size_t p, w;
+	int a;
+
+	for (p = 0; p < N->np; p++) {
+		double dd, r;
+		if (!el_plate_cut(N, role, ax, box, p, &dd, &r))
 			continue;
 		w = fill[p]++;
-		E->node[w] = next;
+		E->node[w] = *next;
 		E->edge[w] = -1;
-		E->fixT[next++] = role[p] > 0;
-		fx[w].a = a;
-		fx[w].t1 = asin(fmin(a / N->r[p], 1));
-		for (a_ = 0; a_ < 3; a_++) {
-			fx[w].n[a_] = a_ == ax ? (role[p] > 0 ? 1 : -1) : 0;
-			E->dx[3 * w + a_] = a_ == ax ? (role[p] > 0 ? dd : -dd) : 0;
+		E->fixT[(*next)++] = role[p] > 0;
+		fx[w].a = r;
+		fx[w].t1 = asin(fmin(r / N->r[p], 1));
+		for (a = 0; a < 3; a++) {
+			fx[w].n[a] = a == ax ? (role[p] > 0 ? 1 : -1) : 0;
+			E->dx[3 * w + a] = a == ax ? (role[p] > 0 ? dd : -dd) : 0;
 		}
 	}
-	/* the element matrices */
+}
+
+/* particle p's Green matrix G (Z x Z) of its entries' fluxes fx; 0, -1 */
+static int
+build_green(const elems *E, size_t p, double kk, double r, double kf,
+    const flux *fx, double *G)
+{
+	size_t Z = E->ps[p + 1] - E->ps[p], m, l;
+	int a;
+
+	for (m = 0; m < Z; m++) {
+		const flux *f = fx + m;
+		G[m * Z + m] = f->band ? el_gamma_series(kk, r, f, f) :
+		    element_self(kk, r, f->a) + (kf > 0 ? 0 : GH_ELEMENT_LENS) / (4 * M_PI * kk * r);
+		/* the lens is left out in a gas: the bands at the rim span
+		 * nearly the disk's flux, and the lens would make Gamma
+		 * indefinite (gh-physics(7)) */
+		for (l = m + 1; l < Z; l++) {
+			const flux *g = fx + l;
+			double s2 = 0, s;
+			if (f->band || g->band) {
+				G[m * Z + l] = G[l * Z + m] = el_gamma_series(kk, r, f, g);
+				continue;
+			}
+			for (a = 0; a < 3; a++)
+				s2 += (f->n[a] - g->n[a]) * (f->n[a] - g->n[a]);
+			s = r * sqrt(s2);
+			if (!(s > 0))
+				return gh_fail("particle %zu: two contacts in the same "
+				    "direction (edges %d and %d)", p, E->edge[E->ps[p] + m],
+				    E->edge[E->ps[p] + l]);
+			G[m * Z + l] = G[l * Z + m] = element_mutual(kk, r, s, hypot(f->a, g->a));
+		}
+	}
+	return 0;
+}
+
+/* the element matrices C = Gamma^-1; 0, -1 */
+static int
+build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flux *fx)
+{
+	size_t p, np = N->np, gcap = 0;
+	double *G = NULL;
+	int st = 0;
+
 	E->cs = ecalloc(np + 1, sizeof *E->cs);
 	for (p = 0; p < np; p++) {
 		size_t Z = E->ps[p + 1] - E->ps[p];
@@ -231,49 +297,62 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 	}
 	E->C = emalloc((E->cs[np] ? E->cs[np] : 1) * sizeof *E->C);
 	for (p = 0; p < np && !st; p++) {
-		size_t Z = E->ps[p + 1] - E->ps[p], o = E->ps[p], m, l;
-		double r = N->r[p], kk = kp[p];
+		size_t Z = E->ps[p + 1] - E->ps[p];
 		if (!Z)
 			continue;
 		if (Z * Z > gcap) {
 			gcap = Z * Z;
 			G = ereallocarray(G, gcap, sizeof *G);
 		}
-		for (m = 0; m < Z && !st; m++) {
-			const flux *f = fx + o + m;
-			G[m * Z + m] = f->band ? el_gamma_series(kk, r, f, f) :
-			    element_self(kk, r, f->a) + (kf > 0 ? 0 : GH_ELEMENT_LENS) / (4 * M_PI * kk * r);
-			/* the lens is left out in a gas: the bands at the rim span
-			 * nearly the disk's flux, and the lens would make Gamma
-			 * indefinite (gh-physics(7)) */
-			for (l = m + 1; l < Z; l++) {
-				const flux *g = fx + o + l;
-				double s2 = 0, s;
-				if (f->band || g->band) {
-					G[m * Z + l] = G[l * Z + m] = el_gamma_series(kk, r, f, g);
-					continue;
-				}
-				for (a_ = 0; a_ < 3; a_++)
-					s2 += (f->n[a_] - g->n[a_]) * (f->n[a_] - g->n[a_]);
-				s = r * sqrt(s2);
-				if (!(s > 0)) {
-					st = gh_fail("particle %zu: two contacts in the same "
-					    "direction (edges %d and %d)", p, E->edge[o + m], E->edge[o + l]);
-					break;
-				}
-				G[m * Z + l] = G[l * Z + m] = element_mutual(kk, r, s, hypot(f->a, g->a));
-			}
-		}
+		st = build_green(E, p, kp[p], N->r[p], kf, fx + E->ps[p], G);
 		if (!st && el_spd_inverse((int)Z, G, E->C + E->cs[p]))
 			st = gh_fail("particle %zu: its contacts' Green matrix is not "
 			    "positive definite (%zu nodes, overlapping disks?)", p, Z);
 	}
+	free(G);
+	return st;
+}
+
+int
+elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
+    const signed char *role, int ax, const double box[6], double kf, double lam)
+{
+	size_t k, e, ng, *fill;
+	double *zg = NULL;
+	int32_t next;
+	flux *fx;
+	int st;
+
+	memset(E, 0, sizeof *E);
+	build_count(E, N, rc, role, ax, box, kf, &ng);
+	build_alloc(E, ng);
+	e = E->ps[N->np];
+	fx = ecalloc(e ? e : 1, sizeof *fx);
+	fill = emalloc((N->np ? N->np : 1) * sizeof *fill);
+	memcpy(fill, E->ps, N->np * sizeof *fill);
+	if (kf > 0) {
+		zg = emalloc(2 * (N->ne ? N->ne : 1) * sizeof *zg);
+		el_face_radii(N, zg);
+	}
+	next = (int32_t)N->np;
+	for (k = 0; k < N->ne; k++)
+		if (E->enode[k] >= 0)
+			next = E->enode[k] + 1;
+	ng = 0;
+	for (k = 0; k < N->ne; k++) {
+		if (E->enode[k] >= 0)
+			build_contact(E, N, rc, kf, k, fill[N->i[k]]++, fill[N->j[k]]++, fx);
+		if (kf > 0)
+			build_gas_edge(E, N, rc, kf, lam, 0.5 * (zg[2 * k] + zg[2 * k + 1]), k,
+			    fill, &ng, &next, fx);
+	}
+	E->nb = ng;
+	build_plates(E, N, role, ax, box, fill, &next, fx);
+	st = build_matrices(E, N, kp, kf, fx);
 	for (k = 0; k < e; k++)
 		free(fx[k].mom);
 	free(fx);
 	free(fill);
 	free(zg);
-	free(G);
 	return st ? -1 : 0;
 }
-

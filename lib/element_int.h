@@ -53,8 +53,10 @@ int elems_build(elems *, const gh_net *, const double *kp, const double *rc,
     const signed char *role, int ax, const double box[6], double kf, double lam);
 
 /* element_assemble.c */
-void el_assemble(const elems *, const int32_t *fi, size_t nf, const double *Tfix,
-    gh_spd *A, double *b);
+double el_assemble(const elems *, const int32_t *ri, size_t nr, const double *Tfix,
+    const unsigned char *cond, gh_spd *A, double *b);
+double el_centre_temp(const elems *, size_t p, const double *T, double f);
+void el_fold_rhs(const elems *, size_t p, const int32_t *ri, double f, double *b);
 void elem_heat(const elems *, size_t p, const double *T, const double *u, double *Q);
 size_t el_max_z(const elems *);
 void el_node_components(const elems *, size_t *root);

@@ -496,6 +496,9 @@ enum { SOLVE_AUTO, SOLVE_CHOLMOD, SOLVE_CG };
  * GH_AUTO_CG_TOL from there up (man/gh-solve.1 says why) */
 #define GH_AUTO_CG_FROM 20000
 #define GH_AUTO_CG_TOL 1e-8
+/* network=element: CG from this many particles (bench/results/model_cost.md:
+ * at 1434 spheres CG takes half CHOLMOD's time, at 6000 a seventh) */
+#define GH_ELEMENT_CG_FROM 1000
 typedef struct {
 	int method;
 	double tol;             /* CG relative residual */

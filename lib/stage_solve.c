@@ -337,7 +337,10 @@ gh_stage_solve(gh_frame *f, const gh_solve_stage_opts *o, gh_solve_state *st)
 		return -1;
 	if (element_inputs(f, &N, &ei))
 		goto done;
-	spd_choose(&co.solve, N.np, o->tol_given);
+	/* the element model's system: CG pays from GH_ELEMENT_CG_FROM particles
+	 * (its dense elements fill a factor) */
+	spd_choose(&co.solve, ei.kp && N.np >= GH_ELEMENT_CG_FROM ? GH_AUTO_CG_FROM : N.np,
+	    o->tol_given);
 	if (gh_sample_cell(f, pmask, &co.plates, &N, box))
 		goto done;
 	V = (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4]);

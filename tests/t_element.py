@@ -92,6 +92,19 @@ close("walled SC chain 4^3: k = n^2 L / (A R_chain), R by the series", rows[0]["
       n * n / Rchain * L / (L * L), 1e-6)
 close("walled SC chain: q_in = q_out", rows[0]["q_in"], rows[0]["q_out"], 1e-9)
 
+# 10^3 spheres: auto solves the element system by CG (GH_ELEMENT_CG_FROM,
+# the free centres condensed out), its stop on the inlet's heat: k as the
+# series gives it to CG's tolerance (1e-8), the solver named
+n10 = 10
+text10, _ = dump("sc", a, n10, periodic=False)
+rows, _ = tsv("gh-read -f dump - | gh-neighbors %s | gh-resist %s | gh-solve -x" % (SCENE, SCENE),
+              text10)
+L10 = (n10 - 1) * d + 2
+close("walled SC chain 10^3 by auto's CG: k = n^2 L / (A R_chain)", rows[0]["k_eff"],
+      n10 * n10 / (2 * R_end + (n10 - 2) * R_in) * L10 / (L10 * L10), 1e-7)
+ok("walled SC chain 10^3: auto chose CG for the element model", rows[0]["solver"] == "cg",
+   rows[0]["solver"])
+
 # the plates cut the end spheres (--box): a cut disk held at the plate's T
 depth = 0.8
 ap = math.sqrt(1 - depth * depth)

@@ -1,8 +1,7 @@
 # The layout of lib/ (#24): every lib/*.c and *.h opens with a comment that
-# says its job; no lib/*.c over 600 lines but lib/element.c (the element
-# model, being split by its owner); no function in lib/*.c over 100 lines
-# unless the line of its opening brace carries a comment that says why
-# (element.c apart, as above).  A function is what style(9) writes: its name at the
+# says its job; no lib/*.c over 600 lines; no function in lib/*.c over 100
+# lines unless the line of its opening brace carries a comment that says
+# why.  A function is what style(9) writes: its name at the
 # start of a line, its body from a '{' to a '}' at the start of a line.
 . "$top/tests/lib.sh"
 
@@ -10,7 +9,6 @@
 # lines without a reason on its '{' line
 long_functions() {
 	for f in "$1"/*.c; do
-		case ${f##*/} in element.c) continue ;; esac
 		awk '/^[A-Za-z_][A-Za-z0-9_]*\(/ { name = $0; first = FNR }
 		    /^\{/ { open = FNR; why = index($0, "/*") > 0 }
 		    /^\}/ && open { n = FNR - first + 1
@@ -21,7 +19,6 @@ long_functions() {
 # long_files DIR: "FILE: N lines" for each .c over 600 lines
 long_files() {
 	for f in "$1"/*.c; do
-		case ${f##*/} in element.c) continue ;; esac
 		n=$(wc -l < "$f")
 		[ "$n" -gt 600 ] && echo "${f##*/}: $n lines"
 	done
@@ -62,8 +59,8 @@ out=$(long_functions "$top/lib")
 [ -z "$out" ] && ok "layout: no lib function over 100 lines without a reason" \
 	|| fail "layout: no lib function over 100 lines without a reason" "$(echo "$out" | sed "s|$top/||" | tr '\n' ';')"
 out=$(long_files "$top/lib")
-[ -z "$out" ] && ok "layout: no lib file over 600 lines but element.c" \
-	|| fail "layout: no lib file over 600 lines but element.c" "$(echo "$out" | tr '\n' ';')"
+[ -z "$out" ] && ok "layout: no lib file over 600 lines" \
+	|| fail "layout: no lib file over 600 lines" "$(echo "$out" | tr '\n' ';')"
 out=$(no_opening "$top/lib")
 [ -z "$out" ] && ok "layout: every lib file opens with a comment" \
 	|| fail "layout: every lib file opens with a comment" "$(echo "$out" | tr '\n' ' ')"
