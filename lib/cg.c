@@ -1,6 +1,7 @@
-/* The conjugate gradients of spd_solve (solver.c): Jacobi-preconditioned
- * CG on the matrix in rows, its passes shared between threads, stopped on
- * its estimated error. */
+/* The conjugate gradients of spd_solve (solver.c): CG on the matrix in
+ * rows preconditioned by Jacobi and a coarse correction (CHOLMOD on
+ * aggregates of rows), its passes shared between threads, stopped on its
+ * estimated error. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
@@ -8,15 +9,28 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <cholmod.h>
+
 #include "gh.h"
 
-/* Preconditioned CG, Jacobi, on the full symmetric matrix in rows (both
+/* Preconditioned CG on the full symmetric matrix in rows (both
  * triangles, the diagonal apart): the product is one pass over rows, its
  * rows split between threads without conflicting writes.  An iteration is
  * three passes: q = A p (with p.q), the fused update of x and r (with
- * r.z, r.r and b.x, z = r / diag not stored), and p = z + beta p.  Every
- * sum is taken over fixed blocks of rows, then over the blocks in order:
- * the iterates do not depend on the number of threads.
+ * r.D^-1 r, r.r and b.x), and p = z + beta p, z = M^-1 r not stored.
+ * Every sum is taken over fixed blocks of rows, then over the blocks in
+ * order: the iterates do not depend on the number of threads.
+ *
+ * The preconditioner (o->precond 0, from CG_COARSE_FROM rows): additive
+ * two-level, M^-1 = D^-1 + P Ac^-1 P^T, P the piecewise-constant
+ * prolongation from aggregates of rows, Ac = P^T A P (a network of the
+ * aggregates) factored once by CHOLMOD.  The aggregates: a row with its
+ * neighbours where none is taken yet, the rest joined to their strongest
+ * neighbour's; the same again on the aggregates' network until they are
+ * CG_COARSE times fewer than the rows.  An iteration adds P^T r (one
+ * pass, by the caller's thread: the iterates stay the threads'), the
+ * coarse solve and P zc (in the direction's pass); r.z = r.D^-1 r +
+ * (P^T r).zc.  o->precond 1 (or below CG_COARSE_FROM): Jacobi alone.
  *
  * The stop: the relative residual below tol, and the error estimated
  * below tol too.  The A-norm error of iterate k is the sum of
@@ -29,6 +43,8 @@
  * 1e-8, k off by 8e-4). */
 #define CG_BLOCK 4096           /* rows a block of the sums */
 #define CG_WINDOW 10
+#define CG_COARSE 64            /* rows per aggregate, about */
+#define CG_COARSE_FROM 4096     /* rows from which the coarse correction */
 
 typedef struct {
 	size_t n, *rp;          /* rows, their offsets */
@@ -80,6 +96,213 @@ cg_mat_free(cg_mat *M)
 	free(M->rp); free(M->ci); free(M->v); free(M->d);
 }
 
+/* the coarse level: agg[i] the aggregate of row i, Ac factored, rc and
+ * zc = Ac^-1 rc */
+typedef struct {
+	size_t nc;
+	int32_t *agg;
+	cholmod_common c;
+	cholmod_factor *L;
+	cholmod_dense *B, *X, *Y, *E;
+	int on;
+} cg_coarse;
+
+/* aggregates of M's rows: a row whose neighbours are all free with them,
+ * then each free row to its strongest neighbour's aggregate (of the first
+ * pass), then the rest alone; the count */
+static size_t
+cg_aggregate(const cg_mat *M, int32_t *agg)
+{
+	size_t n = M->n, i, k, nc = 0;
+
+	for (i = 0; i < n; i++)
+		agg[i] = -1;
+	for (i = 0; i < n; i++) {
+		if (agg[i] >= 0)
+			continue;
+		for (k = M->rp[i]; k < M->rp[i + 1] && agg[M->ci[k]] < 0; k++)
+			;
+		if (k < M->rp[i + 1])
+			continue;
+		agg[i] = (int32_t)nc;
+		for (k = M->rp[i]; k < M->rp[i + 1]; k++)
+			agg[M->ci[k]] = (int32_t)nc;
+		nc++;
+	}
+	for (i = 0; i < n; i++) {
+		double best = 0;
+		int32_t a = -1;
+		if (agg[i] >= 0)
+			continue;
+		for (k = M->rp[i]; k < M->rp[i + 1]; k++)
+			if (agg[M->ci[k]] >= 0 && fabs(M->v[k]) > best) {
+				best = fabs(M->v[k]);
+				a = agg[M->ci[k]];
+			}
+		agg[i] = a >= 0 ? a : -2 - (int32_t)i;   /* -2 - i: still alone */
+	}
+	for (i = 0; i < n; i++)
+		if (agg[i] < -1)
+			agg[i] = (int32_t)nc++;
+	return nc;
+}
+
+/* C = P^T M P for the aggregates agg (nc of them), in M's form */
+static void
+cg_galerkin(const cg_mat *M, const int32_t *agg, size_t nc, cg_mat *C)
+{
+	size_t n = M->n, i, k, I, *first = ecalloc(nc + 1, sizeof *first), m = 0;
+	int32_t *mem = emalloc((n ? n : 1) * sizeof *mem);
+	ptrdiff_t *mark = emalloc((nc ? nc : 1) * sizeof *mark);
+	double *acc = ecalloc(nc ? nc : 1, sizeof *acc);
+	int32_t *cols;
+
+	for (i = 0; i < n; i++)         /* the members of each, by counting */
+		first[agg[i] + 1]++;
+	for (I = 0; I < nc; I++)
+		first[I + 1] += first[I];
+	{
+		size_t *at = emalloc((nc ? nc : 1) * sizeof *at);
+		memcpy(at, first, nc * sizeof *at);
+		for (i = 0; i < n; i++)
+			mem[at[agg[i]]++] = (int32_t)i;
+		free(at);
+	}
+	C->n = nc;
+	C->rp = ecalloc(nc + 1, sizeof *C->rp);
+	C->d = ecalloc(nc ? nc : 1, sizeof *C->d);
+	C->ci = NULL;
+	C->v = NULL;
+	cols = emalloc((nc ? nc : 1) * sizeof *cols);
+	for (I = 0; I < nc; I++)
+		mark[I] = -1;
+	for (I = 0; I < nc; I++) {
+		size_t q, nn = 0;
+		for (q = first[I]; q < first[I + 1]; q++) {
+			i = (size_t)mem[q];
+			C->d[I] += M->d[i];
+			for (k = M->rp[i]; k < M->rp[i + 1]; k++) {
+				size_t J = (size_t)agg[M->ci[k]];
+				if (J == I) {
+					C->d[I] += M->v[k];
+					continue;
+				}
+				if (mark[J] != (ptrdiff_t)I) {
+					mark[J] = (ptrdiff_t)I;
+					acc[J] = 0;
+					cols[nn++] = (int32_t)J;
+				}
+				acc[J] += M->v[k];
+			}
+		}
+		C->ci = ereallocarray(C->ci, m + nn + 1, sizeof *C->ci);
+		C->v = ereallocarray(C->v, m + nn + 1, sizeof *C->v);
+		for (q = 0; q < nn; q++) {
+			C->ci[m + q] = cols[q];
+			C->v[m + q] = acc[cols[q]];
+		}
+		m += nn;
+		C->rp[I + 1] = m;
+	}
+	free(first); free(mem); free(mark); free(acc); free(cols);
+}
+
+/* the coarse level of M: aggregates of aggregates until CG_COARSE times
+ * fewer than the rows, Ac factored.  Off (Jacobi alone) below
+ * CG_COARSE_FROM rows, or where CHOLMOD fails (not positive definite) */
+static void
+cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
+{
+	size_t n = M->n, i, nc = n, J;
+	int32_t *a = NULL;
+	cg_mat C = *M, C2;
+	cholmod_sparse *S;
+	int lev;
+
+	memset(K, 0, sizeof *K);
+	if (precond != 0 || n < CG_COARSE_FROM)
+		return;
+	K->agg = emalloc(n * sizeof *K->agg);
+	for (i = 0; i < n; i++)
+		K->agg[i] = (int32_t)i;
+	for (lev = 0; lev < 6 && nc * CG_COARSE > n; lev++) {
+		a = emalloc((C.n ? C.n : 1) * sizeof *a);
+		nc = cg_aggregate(&C, a);
+		for (i = 0; i < n; i++)
+			K->agg[i] = a[K->agg[i]];
+		cg_galerkin(&C, a, nc, &C2);
+		if (lev > 0)
+			cg_mat_free(&C);
+		C = C2;
+		free(a);
+	}
+	K->nc = nc;
+	gh_cholmod_start(&K->c);
+	K->c.supernodal = CHOLMOD_SUPERNODAL;
+	S = cholmod_l_allocate_sparse(nc, nc, C.rp[nc] / 2 + nc, 1, 1, -1, CHOLMOD_REAL,
+	    &K->c);
+	if (S) {           /* the lower triangle by columns: row J's columns >= J */
+		SuiteSparse_long *sp = S->p, *si = S->i, m = 0;
+		double *sx = S->x;
+		size_t k;
+		for (J = 0; J < nc; J++) {
+			sp[J] = m;
+			si[m] = (SuiteSparse_long)J;
+			sx[m++] = C.d[J];
+			for (k = C.rp[J]; k < C.rp[J + 1]; k++)
+				if ((size_t)C.ci[k] > J) {
+					si[m] = C.ci[k];
+					sx[m++] = C.v[k];
+				}
+		}
+		sp[nc] = m;
+		S->sorted = 0;
+		K->L = cholmod_l_analyze(S, &K->c);
+		if (K->L)
+			cholmod_l_factorize(S, K->L, &K->c);
+		cholmod_l_free_sparse(&S, &K->c);
+	}
+	cg_mat_free(&C);
+	K->B = cholmod_l_zeros(nc, 1, CHOLMOD_REAL, &K->c);
+	K->on = K->L && K->B && K->c.status == CHOLMOD_OK && K->L->minor == nc;
+	if (gh_debug)
+		weprintf("CG: %zu rows, %zu aggregates (%d levels)%s", n, nc, lev,
+		    K->on ? "" : ": coarse factor failed, Jacobi alone");
+}
+
+static void
+cg_coarse_free(cg_coarse *K)
+{
+	if (!K->agg)
+		return;
+	cholmod_l_free_dense(&K->B, &K->c);
+	cholmod_l_free_dense(&K->X, &K->c);
+	cholmod_l_free_dense(&K->Y, &K->c);
+	cholmod_l_free_dense(&K->E, &K->c);
+	cholmod_l_free_factor(&K->L, &K->c);
+	cholmod_l_finish(&K->c);
+	free(K->agg);
+}
+
+/* zc = Ac^-1 P^T r (K->X); returns (P^T r).zc */
+static double
+cg_coarse_solve(cg_coarse *K, const double *r, size_t n)
+{
+	double *rc = K->B->x, s = 0, *zc;
+	size_t i;
+
+	memset(rc, 0, K->nc * sizeof *rc);
+	for (i = 0; i < n; i++)
+		rc[K->agg[i]] += r[i];
+	if (!cholmod_l_solve2(CHOLMOD_A, K->L, K->B, NULL, &K->X, NULL, &K->Y, &K->E,
+	    &K->c))
+		eprintf("CHOLMOD's coarse solve failed (status %d)", K->c.status);
+	zc = K->X->x;
+	for (i = 0; i < K->nc; i++)
+		s += rc[i] * zc[i];
+	return s;
+}
+
 typedef struct cg_team cg_team;
 typedef struct {
 	cg_team *T;
@@ -90,6 +313,8 @@ struct cg_team {
 	const double *b;
 	double *x, *r, *p, *q;
 	double *part;           /* per block: 4 partial sums */
+	const int32_t *agg;     /* the coarse correction's aggregates, or NULL */
+	const double *zc;       /* its solution */
 	size_t nb;              /* blocks */
 	double alpha, beta;
 	int phase, nthr;        /* 0 product, 1 update, 2 direction, 3 quit */
@@ -134,8 +359,12 @@ cg_block(cg_team *T, size_t blk)
 		break;
 	}
 	case 2:
-		for (i = i0; i < i1; i++)
-			p[i] = r[i] / M->d[i] + be * p[i];
+		if (T->agg)
+			for (i = i0; i < i1; i++)
+				p[i] = r[i] / M->d[i] + T->zc[T->agg[i]] + be * p[i];
+		else
+			for (i = i0; i < i1; i++)
+				p[i] = r[i] / M->d[i] + be * p[i];
 		break;
 	}
 }
@@ -263,9 +492,11 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	pthread_t tid[GH_CG_THREADS];
 	cg_team T;
 	cg_mat M;
+	cg_coarse K;
 	int st, t, conv = 0;
 
 	cg_mat_build(&M, A);
+	cg_coarse_build(&K, &M, o->precond);
 	cg_team_start(&T, &M, b, x, r, p, q, nb, o, tid);
 	if (!o->guess)
 		memset(x, 0, n * sizeof *x);
@@ -287,6 +518,12 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		}
 		rz += s1; rr += s2; bx += s3;
 	}
+	if (K.on) {              /* p = D^-1 r + P zc */
+		rz += cg_coarse_solve(&K, r, n);
+		for (i = 0; i < n; i++)
+			p[i] += ((double *)K.X->x)[K.agg[i]];
+		T.agg = K.agg;
+	}
 	for (it = 0; it < maxit && nb2 > 0 && !gh_interrupted; it++) {
 		double pq, rz1, xa, err;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
@@ -307,6 +544,10 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		err = o->qconst > 0 ? xa * err / fabs(o->qconst - bx) : err / xa;
 		conv = err <= o->tol;
 		o->error = err;
+		if (K.on) {
+			rz1 += cg_coarse_solve(&K, r, n);
+			T.zc = K.X->x;
+		}
 		T.beta = rz1 / rz;
 		rz = rz1;
 		cg_run(&T, 2);
@@ -332,5 +573,6 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		st = gh_fail("interrupted (CG at iteration %ld)", it);
 	free(r); free(p); free(q); free(T.part);
 	cg_mat_free(&M);
+	cg_coarse_free(&K);
 	return st;
 }

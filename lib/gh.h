@@ -514,6 +514,7 @@ typedef struct {
 	double qconst;          /* > 0: the caller reports q = qconst - b.x (CG
 	                         * bounds q's relative error); 0: ||x||_A's */
 	int threads;            /* CG: threads of the product; 0 by its size */
+	int precond;            /* CG: 0 Jacobi + the coarse correction, 1 Jacobi */
 	int fallback;           /* CG chosen by auto: CHOLMOD when CG does not
 	                         * converge within cg_budget(n) iterations */
 	long iterations;        /* out */

@@ -3,8 +3,9 @@ on a network it cannot solve in reasonable time (issue 23, items 10 and
 12).  A chain of n spheres along x with random series resistances R_k (1 to 10 ohm-like units):
 q_in = (T_in - T_out) / sum R_k exactly, so k_eff = L / (A sum R_k)
 (here L = n a, A = a^2, theta units), an answer computed without any
-solver.  Jacobi CG on a chain needs about n iterations; a residual of 1e-8
-left the old CG 1.9e-4 off with status ok."""
+solver.  Jacobi CG on a chain needs about n iterations (the coarse
+correction: 801 at n = 5000, 3.8e-4 off at 200); a residual of 1e-8 left
+the old CG 1.9e-4 off with status ok."""
 import random
 
 from common import ok, tsv, tsv_frame, finish
@@ -43,8 +44,8 @@ for tol in (1e-6, 1e-8):
     e = abs(r["k_eff"] - k_exact) / k_exact
     ok("chain, --solver cg --tol %g: status ok and k_eff within --tol (%.1e)" % (tol, e),
        r["status"] == "ok" and e <= tol, r)
-rows, _ = tsv("gh-read -f tsv | gh-solve -x --solver cg --tol 1e-8 --maxit 500", frame)
+rows, _ = tsv("gh-read -f tsv | gh-solve -x --solver cg --tol 1e-8 --maxit 200", frame)
 r = rows[0]
-ok("chain, --solver cg --maxit 500: not converged is said (status maxit)",
+ok("chain, --solver cg --maxit 200: not converged is said (status maxit)",
    r["status"] == "maxit" and abs(r["k_eff"] - k_exact) > 1e-8 * k_exact, r)
 finish()

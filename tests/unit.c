@@ -335,6 +335,48 @@ test_solver(void)
 	free(A.colp); free(A.rowi); free(A.val); free(b); free(x);
 }
 
+/* a 20^3 lattice of unit conductances between plates at x = -1 (theta 1)
+ * and x = 20 (theta 0), its sides insulated: theta = (20 - i) / 21 in the
+ * layer x = i.  CG with the coarse correction (8000 rows, from 4096) and
+ * Jacobi alone both solve it to the tolerance; the coarse correction in
+ * fewer iterations */
+static void
+test_cg_coarse(void)
+{
+	size_t m = 20, n = m * m * m, j, k = 0, it[2];
+	gh_spd A;
+	double *b = calloc(n, sizeof *b), *x = calloc(n, sizeof *x), err[2];
+	int p;
+
+	A.n = n;
+	A.colp = malloc((n + 1) * sizeof *A.colp);
+	A.rowi = malloc(4 * n * sizeof *A.rowi);
+	A.val = malloc(4 * n * sizeof *A.val);
+	for (j = 0; j < n; j++) {       /* j = i + m (y + m z) */
+		size_t i = j % m, y = j / m % m, z = j / (m * m);
+		A.colp[j] = k;
+		A.rowi[k] = (int32_t)j;
+		A.val[k++] = 2 + (y > 0) + (y + 1 < m) + (z > 0) + (z + 1 < m);
+		if (i + 1 < m) { A.rowi[k] = (int32_t)(j + 1); A.val[k++] = -1; }
+		if (y + 1 < m) { A.rowi[k] = (int32_t)(j + m); A.val[k++] = -1; }
+		if (z + 1 < m) { A.rowi[k] = (int32_t)(j + m * m); A.val[k++] = -1; }
+		b[j] = i == 0;
+	}
+	A.colp[n] = k;
+	for (p = 0; p < 2; p++) {
+		gh_solve_opts o = { .method = SOLVE_CG, .tol = 1e-10, .precond = p };
+		spd_solve(&A, b, x, 1, &o);
+		for (err[p] = 0, j = 0; j < n; j++)
+			err[p] = fmax(err[p], fabs(x[j] - (double)(m - j % m) / (m + 1)));
+		it[p] = (size_t)o.iterations;
+	}
+	check("CG on a lattice: coarse correction and Jacobi within 1e-8 of the linear profile",
+	    err[0] < 1e-8 && err[1] < 1e-8, "expected errors < 1e-8, got %g, %g", err[0], err[1]);
+	check("CG on a lattice: the coarse correction takes fewer iterations than Jacobi",
+	    it[0] < it[1], "expected fewer than %zu, got %zu", it[1], it[0]);
+	free(A.colp); free(A.rowi); free(A.val); free(b); free(x);
+}
+
 /* ---- the network layer ---------------------------------------------- */
 static void
 test_union_find(void)
@@ -775,6 +817,7 @@ main(void)
 	test_bounds();
 	test_stream();
 	test_solver();
+	test_cg_coarse();
 	test_union_find();
 	test_dirichlet();
 	test_periodic();
