@@ -74,9 +74,17 @@ cases() {
 	    "$top"/tests/fuzz/hangs/*.gh; do
 		printf 'cat %s\tgh-cat %s\n' "${f#$top/}" "$f"
 		printf 'cat -m %s\tgh-cat -m %s\n' "${f#$top/}" "$f"
-		for t in "gh-neighbors" "gh-resist" "gh-solve -a" "gh-directed -a" \
-		    "gh-stats --all" "gh-vtk -o v"; do
-			printf 'stream %s %s\t%s < %s | gh-cat; ls; cat v* 2>/dev/null\n' \
+		# a stream tool's output through gh-cat; a table or a file
+		# tool's as it is (a table piped into gh-cat would be refused at
+		# its first line, and what the tool still writes to stderr
+		# before its SIGPIPE would depend on the timing)
+		for t in "gh-neighbors" "gh-resist"; do
+			printf 'stream %s %s\t%s < %s | gh-cat\n' \
+			    "${f#$top/}" "$t" "$t" "$f"
+		done
+		for t in "gh-solve -a" "gh-directed -a" "gh-stats --all" \
+		    "gh-vtk -o v"; do
+			printf 'stream %s %s\t%s < %s; ls; cat v* 2>/dev/null\n' \
 			    "${f#$top/}" "$t" "$t" "$f"
 		done
 	done
