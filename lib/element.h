@@ -11,10 +11,12 @@
 #define GH_ELEMENT_LENS (-0.5)
 /* the gas's spreading beyond straight lines, on an edge whose gas face
  * reaches beyond the smaller sphere: k_f / (t + 2 M l) per area of a local
- * gap t times 1 + SPREAD t / r (r the smaller sphere's radius), the
- * model's one fitted constant (least squares on the seven SC cells in air
- * of bench/results/fem.tsv, k_s / k_f 120) */
-#define GH_ELEMENT_SPREAD 0.37
+ * gap t times 1 + SPREAD beta t / r (r the smaller sphere's radius, beta
+ * = (k_s - k_f) / (k_s + 2 k_f) the sphere's polarizability), the model's
+ * one fitted constant (least squares on the seven SC cells in air of
+ * bench/results/fem.tsv, k_s / k_f 120: SPREAD beta = 0.37, beta(120) =
+ * 119/122) */
+#define GH_ELEMENT_SPREAD 0.3793
 
 /* The Green's-function terms (unit tests): the mean temperature of an
  * isothermal-disk flux Q = 1 on a disk of radius a on a sphere of radius r

@@ -158,11 +158,12 @@ build_contact(elems *E, const gh_net *N, const double *rc, double kf, size_t k,
 }
 
 /* one band r0..r1 of gas edge k on both sides (entries wi, wj; nodes A,
- * B) and the gas line q between them */
+ * B) and the gas line q between them, across the gap of spheres dg apart
+ * (el_gas_distance), its lines spreading by sp (el_spread) */
 static void
 build_band(elems *E, const gh_net *N, double kf, double lam, size_t k, double r0,
-    double r1, int open, size_t wi, size_t wj, int32_t A, int32_t B, size_t q,
-    flux *fx)
+    double r1, double dg, double sp, size_t wi, size_t wj, int32_t A, int32_t B,
+    size_t q, flux *fx)
 {
 	int32_t i = N->i[k], j = N->j[k];
 	double rr[2] = { N->r[i], N->r[j] }, sg[2] = { 1, -1 };
@@ -186,7 +187,7 @@ build_band(elems *E, const gh_net *N, double kf, double lam, size_t k, double r0
 	E->ba[q] = A;
 	E->bb[q] = B;
 	E->bedge[q] = (int32_t)k;
-	E->bg[q] = el_band_gas(r0, r1, N->d[k], rr[0], rr[1], kf, lam, open);
+	E->bg[q] = el_band_gas(r0, r1, dg, rr[0], rr[1], kf, lam, sp);
 	for (a = 0; a < 3; a++)   /* x_B - x_A = d n + dx_B - dx_A */
 		E->bl[3 * q + a] = E->dx[3 * wj + a] - E->dx[3 * wi + a];
 }
@@ -195,11 +196,12 @@ build_band(elems *E, const gh_net *N, double kf, double lam, size_t k, double r0
  * its gas face's radius), the bands out to rho_out, widths growing as the
  * square; *ng the bonds so far, *next the next node */
 static void
-build_gas_edge(elems *E, const gh_net *N, const double *rc, double kf, double lam,
-    double rf, size_t k, size_t *fill, size_t *ng, int32_t *next, flux *fx)
+build_gas_edge(elems *E, const gh_net *N, const double *kp, const double *rc,
+    double kf, double lam, double rf, size_t k, size_t *fill, size_t *ng,
+    int32_t *next, flux *fx)
 {
 	int32_t i = N->i[k], j = N->j[k];
-	double d = N->d[k], ri = N->r[i], rj = N->r[j], rho_out = fmin(ri, rj), a0;
+	double d = N->d[k], ri = N->r[i], rj = N->r[j], rho_out = fmin(ri, rj), a0, dg, sp;
 	int b, K = GH_ELEMENT_RINGS;
 
 	if (rf < rho_out)
@@ -213,11 +215,13 @@ build_gas_edge(elems *E, const gh_net *N, const double *rc, double kf, double la
 		E->bl[3 * q] = E->bl[3 * q + 1] = E->bl[3 * q + 2] = 0;
 	}
 	a0 = E->enode[k] >= 0 ? fmax(el_lens_radius(rc[k], ri), el_lens_radius(rc[k], rj)) : 0;
+	dg = el_gas_distance(d, ri, rj, E->enode[k] >= 0 ? rc[k] : 0);
+	sp = rf > rho_out ? el_spread(kp[i], kp[j], kf) : 0;
 	for (b = 0; b < K; b++) {
 		double f0 = (double)b / K, f1 = (double)(b + 1) / K;
 		int32_t A = (*next)++, B = (*next)++;
 		build_band(E, N, kf, lam, k, a0 + (rho_out - a0) * f0 * f0,
-		    a0 + (rho_out - a0) * f1 * f1, rf > rho_out, fill[i]++, fill[j]++, A, B,
+		    a0 + (rho_out - a0) * f1 * f1, dg, sp, fill[i]++, fill[j]++, A, B,
 		    (*ng)++, fx);
 	}
 }
@@ -343,7 +347,7 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 		if (E->enode[k] >= 0)
 			build_contact(E, N, rc, kf, k, fill[N->i[k]]++, fill[N->j[k]]++, fx);
 		if (kf > 0)
-			build_gas_edge(E, N, rc, kf, lam, 0.5 * (zg[2 * k] + zg[2 * k + 1]), k,
+			build_gas_edge(E, N, kp, rc, kf, lam, 0.5 * (zg[2 * k] + zg[2 * k + 1]), k,
 			    fill, &ng, &next, fx);
 	}
 	E->nb = ng;

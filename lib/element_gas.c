@@ -14,10 +14,11 @@ gap_at(double rho, double d, double ri, double rj)
 	return d - sqrt(fmax(ri * ri - rho * rho, 0)) - sqrt(fmax(rj * rj - rho * rho, 0));
 }
 
-/* the straight-line gas conductance of the band rho0..rho1 */
+/* the straight-line gas conductance of the band rho0..rho1, its lines
+ * spreading as k_f (1 + sp t / r) / (t + lam), sp = el_spread(...) */
 double
 el_band_gas(double rho0, double rho1, double d, double ri, double rj, double kf,
-    double lam, int open)
+    double lam, double sp)
 {
 	static const double x[8] = { 0.0950125098376374, 0.2816035507792589,
 	    0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
@@ -33,9 +34,38 @@ el_band_gas(double rho0, double rho1, double d, double ri, double rj, double kf,
 			double rho = c + s * h * x[i];
 			double t = gap_at(rho, d, ri, rj);
 			g += w[i] * h * 2 * M_PI * rho * kf / (t + lam) *
-			    (1 + open * GH_ELEMENT_SPREAD * t / fmin(ri, rj));
+			    (1 + sp * t / fmin(ri, rj));
 		}
 	return g;
+}
+
+/* the spreading of an edge's gas lines into the open gas beside them
+ * (gh-physics(7)): GH_ELEMENT_SPREAD times the sphere's polarizability
+ * beta = (k_s - k_f) / (k_s + 2 k_f), the strength of the dipole by which a
+ * sphere bends a uniform field, the mean of the two spheres': the lines
+ * bend around a sphere only as far as it bends the field, none at k_s = k_f
+ * (the field uniform, the straight lines exact) */
+double
+el_spread(double ki, double kj, double kf)
+{
+	return GH_ELEMENT_SPREAD * 0.5 * ((ki - kf) / (ki + 2 * kf) + (kj - kf) / (kj + 2 * kf));
+}
+
+/* the centre distance of the spheres as the gas sees them, across the
+ * contact disk a (0 none): the DEM's d, unless the disk lies inside the
+ * spheres' intersection circle c (a contact radius scaled down from the
+ * DEM's, young.real: the real spheres overlap less than the simulated
+ * ones), where the surfaces that bound the gas are those of spheres that
+ * meet on the disk's rim, sqrt(ri^2 - a^2) + sqrt(rj^2 - a^2) > d: with
+ * the DEM's d the gap would be negative between a and c */
+double
+el_gas_distance(double d, double ri, double rj, double a)
+{
+	double di = (d * d + ri * ri - rj * rj) / (2 * d), c2 = ri * ri - di * di;
+
+	if (!(a > 0) || !(d < ri + rj) || !(a * a < c2))
+		return d;
+	return sqrt(ri * ri - a * a) + sqrt(rj * rj - a * a);
 }
 
 /* in a gas the lens (GH_ELEMENT_LENS) as the disk it equals to first

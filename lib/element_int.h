@@ -40,8 +40,10 @@ double el_gamma_series(double k, double r, const flux *, const flux *);
 
 /* element_gas.c */
 double el_band_gas(double rho0, double rho1, double d, double ri, double rj,
-    double kf, double lam, int open);
+    double kf, double lam, double c);
+double el_spread(double ki, double kj, double kf);
 double el_lens_radius(double a, double r);
+double el_gas_distance(double d, double ri, double rj, double a);
 void el_face_radii(const gh_net *, double *rf);
 
 /* element_build.c */

@@ -136,6 +136,25 @@ for lat, a, h, scene, kfem, tol, what in (
        lat, "r_c/r %g" % a if h is None else "h/r %g" % h,
        "air" if "0.025" in scene else "k_s/k_f 1000", what, 100 * tol),
        abs(k / kfem - 1) < tol, "k %.6g, FEM %.6g (ratio %.4f)" % (k, kfem, k / kfem))
+# contacts scaled below the spheres' intersection circle (young.real: the
+# DEM's soft spheres overlap more than the real ones): the gas sees the
+# real spheres, which meet on the contact's rim, so the cell conducts as
+# the cell of fused spheres built at the scaled contact radius a' (its
+# k d the same conductance per bond, d' its period); it used to stop with
+# a matrix that is not positive definite (negative gaps inside the circle)
+GLASS = " --set young.sim=1e9 --set young.real=6.3e10"
+for lat in ("sc", "bcc", "fcc"):
+    text, d = dump(lat, 0.1)
+    rows, _ = tsv("gh-read -f dump - | gh-neighbors %s | gh-resist %s | gh-cat -t edges"
+                  % (AIR + GLASS, AIR + GLASS), text)
+    a2 = rows[0]["rc_eff"]
+    close("%s r_c/r 0.1, young.real 63 young.sim: r_c_eff = r_c 63^(-1/3)" % lat, a2,
+          0.1 * (1e9 / 6.3e10) ** (1 / 3), 1e-9)
+    _, d2 = dump(lat, a2)
+    kg = tensor(lat, 0.1, AIR + GLASS)["k_xx"]
+    k2 = tensor(lat, a2, AIR)["k_xx"]
+    close("%s in air, contacts scaled by young.real: k d = k' d' of the cell fused at "
+          "r_c_eff (the gas between the real spheres)" % lat, kg * d, k2 * d2, 3e-3)
 # radiation is not in the model: refused, not computed
 _, err = run("gh-read -f dump - | gh-neighbors --set network=element --set temperature=1500 | "
              "gh-resist --set network=element --set temperature=1500 | gh-solve -x", text,
