@@ -26,11 +26,17 @@
  * prolongation from aggregates of rows, Ac = P^T A P (a network of the
  * aggregates) factored once by CHOLMOD.  The aggregates: a row with its
  * neighbours where none is taken yet, the rest joined to their strongest
- * neighbour's; the same again on the aggregates' network until they are
- * CG_COARSE times fewer than the rows.  An iteration adds P^T r (one
- * pass, by the caller's thread: the iterates stay the threads'), the
- * coarse solve and P zc (in the direction's pass); r.z = r.D^-1 r +
- * (P^T r).zc.  o->precond 1 (or below CG_COARSE_FROM): Jacobi alone.
+ * neighbour's (about 17 rows each in a packing); the same again on the
+ * aggregates' network until they are CG_COARSE times fewer than the rows
+ * (at 1.08e6 spheres two levels, 2619 aggregates: 108 iterations along x
+ * against Jacobi's 291).  Measured and not kept: pairs of aggregates
+ * after the first level, to 16192 (68 iterations) or 8294 (83) aggregates:
+ * the coarse factor's set-up ate the gain in CPU, and the peak memory grew
+ * (bench/results/speed.md).  An
+ * iteration adds P^T r (one pass in the calling thread, so the iterates
+ * still do not depend on the threads), the coarse solve and P zc (in the
+ * direction's pass); r.z = r.D^-1 r + (P^T r).zc.  o->precond 1 (or below
+ * CG_COARSE_FROM rows): Jacobi alone.
  *
  * The stop: the relative residual below tol, and the error estimated
  * below tol too.  The A-norm error of iterate k is the sum of
@@ -43,7 +49,7 @@
  * 1e-8, k off by 8e-4). */
 #define CG_BLOCK 4096           /* rows a block of the sums */
 #define CG_WINDOW 10
-#define CG_COARSE 64            /* rows per aggregate, about */
+#define CG_COARSE 64            /* rows per aggregate, at least */
 #define CG_COARSE_FROM 4096     /* rows from which the coarse correction */
 
 typedef struct {
@@ -151,7 +157,7 @@ cg_aggregate(const cg_mat *M, int32_t *agg)
 static void
 cg_galerkin(const cg_mat *M, const int32_t *agg, size_t nc, cg_mat *C)
 {
-	size_t n = M->n, i, k, I, *first = ecalloc(nc + 1, sizeof *first), m = 0;
+	size_t n = M->n, i, k, I, *first = ecalloc(nc + 1, sizeof *first), m = 0, cap = 0;
 	int32_t *mem = emalloc((n ? n : 1) * sizeof *mem);
 	ptrdiff_t *mark = emalloc((nc ? nc : 1) * sizeof *mark);
 	double *acc = ecalloc(nc ? nc : 1, sizeof *acc);
@@ -195,8 +201,11 @@ cg_galerkin(const cg_mat *M, const int32_t *agg, size_t nc, cg_mat *C)
 				acc[J] += M->v[k];
 			}
 		}
-		C->ci = ereallocarray(C->ci, m + nn + 1, sizeof *C->ci);
-		C->v = ereallocarray(C->v, m + nn + 1, sizeof *C->v);
+		if (m + nn > cap) {     /* grown by halves: few copies */
+			cap = m + nn + cap / 2 + 1024;
+			C->ci = ereallocarray(C->ci, cap, sizeof *C->ci);
+			C->v = ereallocarray(C->v, cap, sizeof *C->v);
+		}
 		for (q = 0; q < nn; q++) {
 			C->ci[m + q] = cols[q];
 			C->v[m + q] = acc[cols[q]];
@@ -217,6 +226,7 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 	int32_t *a = NULL;
 	cg_mat C = *M, C2;
 	cholmod_sparse *S;
+	double t0 = now_seconds();
 	int lev;
 
 	memset(K, 0, sizeof *K);
@@ -237,6 +247,8 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 		free(a);
 	}
 	K->nc = nc;
+	if (gh_debug)
+		weprintf("CG: aggregates and Ac in %.3f s", now_seconds() - t0);
 	gh_cholmod_start(&K->c);
 	K->c.supernodal = CHOLMOD_SUPERNODAL;
 	S = cholmod_l_allocate_sparse(nc, nc, C.rp[nc] / 2 + nc, 1, 1, -1, CHOLMOD_REAL,
@@ -266,8 +278,8 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 	K->B = cholmod_l_zeros(nc, 1, CHOLMOD_REAL, &K->c);
 	K->on = K->L && K->B && K->c.status == CHOLMOD_OK && K->L->minor == nc;
 	if (gh_debug)
-		weprintf("CG: %zu rows, %zu aggregates (%d levels)%s", n, nc, lev,
-		    K->on ? "" : ": coarse factor failed, Jacobi alone");
+		weprintf("CG: %zu rows, %zu aggregates (%d levels), %.3f s%s", n, nc, lev,
+		    now_seconds() - t0, K->on ? "" : ": coarse factor failed, Jacobi alone");
 }
 
 static void
@@ -495,8 +507,11 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	cg_coarse K;
 	int st, t, conv = 0;
 
+	double t0 = now_seconds(), t1;
+
 	cg_mat_build(&M, A);
 	cg_coarse_build(&K, &M, o->precond);
+	t1 = now_seconds();
 	cg_team_start(&T, &M, b, x, r, p, q, nb, o, tid);
 	if (!o->guess)
 		memset(x, 0, n * sizeof *x);
@@ -556,6 +571,9 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 			    sqrt(rr) / sqrt(nb2));
 	}
 	o->iterations += it;
+	if (gh_debug)
+		weprintf("CG: set-up %.3f s, %ld iterations %.3f s", t1 - t0, it,
+		    now_seconds() - t1);
 	/* stopped by maxit, not by the tolerance: say so */
 	st = nb2 > 0 && !(sqrt(rr) <= o->tol * sqrt(nb2) && conv) ? GH_NOT_CONVERGED :
 	    GH_CONVERGED;
