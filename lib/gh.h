@@ -616,9 +616,12 @@ void gh_dag_free(gh_dag *);
 int32_t *gh_least_to_outlet(const gh_dag *, const double *x,
     const signed char *role, double *dist, int32_t *nxt);
 
-typedef struct {          /* min-heap of (cost, node): ties by node */
-	double *c;
-	int32_t *v;
+typedef struct {          /* an entry of the heap */
+	double c;
+	int32_t v;
+} gh_hent;
+typedef struct {          /* 4-ary min-heap of (cost, node): ties by node */
+	gh_hent *e;
 	size_t n, cap;
 } gh_heap;
 typedef struct {          /* Dijkstra's scratch, reset through `touched` */
@@ -629,11 +632,14 @@ typedef struct {          /* Dijkstra's scratch, reset through `touched` */
 	size_t nt;
 	gh_heap h;
 } gh_search;
-typedef struct {          /* a particle of the forest, in one cache line's half: */
+enum { GH_FNODE_E = 7 };
+typedef struct {          /* a particle of the forest, in one cache line: */
 	double rho;             /* its resistance, */
 	double dist;            /* the last sweep's least resistance to an outlet, */
 	double cost;            /* the search's cost to it (INFINITY: not reached), */
 	int32_t root, pred;     /* the outlet of the sweep's path; the search's step */
+	int32_t deg;            /* its out-edges, */
+	int32_t e[GH_FNODE_E];  /* the first of them (the rest in the forest's oj) */
 } gh_fnode;
 typedef struct {          /* least paths to the unclaimed outlets */
 	size_t n;               /* particles; below, numbered in sweep order: */

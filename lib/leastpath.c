@@ -9,52 +9,57 @@
 
 static void search_reset(gh_search *);
 
+/* (cost, node) pairs in a strict order, ties by node: any heap pops the
+ * same sequence */
 static int
 before(double c1, int32_t v1, double c2, int32_t v2)
 {
 	return c1 < c2 || (c1 == c2 && v1 < v2);
 }
 
+/* a 4-ary heap of entries of 16 bytes: a parent's four children in one
+ * cache line, half the levels of a binary heap */
 static void
 heap_push(gh_heap *h, double c, int32_t v)
 {
-	size_t i;
+	gh_hent *e;
+	size_t i, p;
 
 	if (h->n == h->cap) {
 		h->cap = h->cap ? 2 * h->cap : 256;
-		h->c = ereallocarray(h->c, h->cap, sizeof *h->c);
-		h->v = ereallocarray(h->v, h->cap, sizeof *h->v);
+		h->e = ereallocarray(h->e, h->cap, sizeof *h->e);
 	}
-	for (i = h->n++; i > 0 && before(c, v, h->c[(i - 1) / 2], h->v[(i - 1) / 2]);
-	    i = (i - 1) / 2) {
-		h->c[i] = h->c[(i - 1) / 2];
-		h->v[i] = h->v[(i - 1) / 2];
+	e = h->e;
+	for (i = h->n++; i > 0; i = p) {
+		p = (i - 1) / 4;
+		if (!before(c, v, e[p].c, e[p].v))
+			break;
+		e[i] = e[p];
 	}
-	h->c[i] = c;
-	h->v[i] = v;
+	e[i].c = c;
+	e[i].v = v;
 }
 
 static int32_t
 heap_pop(gh_heap *h, double *c)
 {
-	int32_t top = h->v[0], lv;
-	double lc;
-	size_t i = 0, k;
+	gh_hent *e = h->e, last;
+	int32_t top = e[0].v;
+	size_t i = 0, k, b, j, end;
 
-	*c = h->c[0];
-	lc = h->c[--h->n];
-	lv = h->v[h->n];
-	while ((k = 2 * i + 1) < h->n) {
-		if (k + 1 < h->n && before(h->c[k + 1], h->v[k + 1], h->c[k], h->v[k]))
-			k++;
-		if (!before(h->c[k], h->v[k], lc, lv))
+	*c = e[0].c;
+	last = e[--h->n];
+	while ((k = 4 * i + 1) < h->n) {
+		end = k + 4 < h->n ? k + 4 : h->n;
+		for (b = k, j = k + 1; j < end; j++)
+			if (before(e[j].c, e[j].v, e[b].c, e[b].v))
+				b = j;
+		if (!before(e[b].c, e[b].v, last.c, last.v))
 			break;
-		h->c[i] = h->c[k];
-		h->v[i] = h->v[k];
-		i = k;
+		e[i] = e[b];
+		i = b;
 	}
-	h->c[i] = lc;
-	h->v[i] = lv;
+	e[i] = last;
 	return top;
 }
 
@@ -85,7 +90,8 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 	F->rank = emalloc(n * sizeof *F->rank);
 	F->op = emalloc((n + 1) * sizeof *F->op);
 	F->oj = emalloc((G->op[G->n] ? G->op[G->n] : 1) * sizeof *F->oj);
-	F->nd = emalloc(n * sizeof *F->nd);
+	if (!(F->nd = aligned_alloc(64, n * sizeof *F->nd)))
+		eprintf("out of memory (%zu x %zu bytes)", n, sizeof *F->nd);
 	F->nxt = emalloc(n * sizeof *F->nxt);
 	F->outlet = ecalloc(n, 1);
 	F->path = emalloc(n * sizeof *F->path);
@@ -98,8 +104,12 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 	for (m = 0; m < G->n; m++) {
 		int32_t v = order[m];
 		F->op[m] = e;
-		for (k = G->op[v]; k < G->op[v + 1]; k++)
-			F->oj[e++] = F->rank[G->oj[k]];
+		F->nd[m].deg = (int32_t)(G->op[v + 1] - G->op[v]);
+		for (k = G->op[v]; k < G->op[v + 1]; k++, e++) {
+			F->oj[e] = F->rank[G->oj[k]];
+			if (e - F->op[m] < GH_FNODE_E)
+				F->nd[m].e[e - F->op[m]] = F->oj[e];
+		}
 		F->nd[m].rho = G->rho[v];
 		F->nd[m].dist = dist[v];
 		F->nd[m].cost = INFINITY;
@@ -111,20 +121,29 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 	F->op[G->n] = e;
 }
 
+/* the i-th out-edge of position m (its record a) */
+static int32_t
+out_edge(const gh_forest *F, const gh_fnode *a, size_t m, int32_t i)
+{
+	return i < GH_FNODE_E ? a->e[i] : F->oj[F->op[m] + (size_t)i];
+}
+
 /* every stale particle's least path to a free outlet again, in sweep
  * order (ascending coordinate: the out-neighbours first) */
 static void
 forest_sweep(gh_forest *F)
 {
-	size_t m, k;
+	size_t m;
+	int32_t i;
 
 	for (m = 0; m < F->n; m++) {
+		const gh_fnode *a = &F->nd[m];
 		int32_t nx = -1;
 		double best = INFINITY;
-		if (F->outlet[F->nd[m].root] == 1)
+		if (F->outlet[a->root] == 1)
 			continue;       /* its least path still ends at a free outlet */
-		for (k = F->op[m]; k < F->op[m + 1]; k++) {
-			int32_t w = F->oj[k];
+		for (i = 0; i < a->deg; i++) {
+			int32_t w = out_edge(F, a, m, i);
 			double c = F->nd[w].rho + F->nd[w].dist;
 			if (c < best) {
 				best = c;
@@ -196,7 +215,7 @@ double
 gh_forest_dist(gh_forest *F, int32_t particle)
 {
 	gh_search *S = &F->S;
-	int32_t v = F->rank[particle], u, w;
+	int32_t v = F->rank[particle], u, w, i;
 	double f, d;
 	size_t k, n;
 
@@ -224,8 +243,10 @@ gh_forest_dist(gh_forest *F, int32_t particle)
 			u = w;          /* its own least path to a free outlet */
 			break;
 		}
-		for (k = F->op[w]; k < F->op[w + 1]; k++)
-			astar_relax(F, F->oj[k], F->nd[w].cost + F->nd[F->oj[k]].rho, w);
+		for (i = 0; i < F->nd[w].deg; i++) {
+			int32_t x = out_edge(F, &F->nd[w], (size_t)w, i);
+			astar_relax(F, x, F->nd[w].cost + F->nd[x].rho, w);
+		}
 	}
 	if (u < 0)
 		return INFINITY;
@@ -288,7 +309,7 @@ void
 gh_search_free(gh_search *S)
 {
 	free(S->cost); free(S->pred); free(S->done); free(S->touched);
-	free(S->h.c); free(S->h.v);
+	free(S->h.e);
 }
 
 static void
