@@ -85,6 +85,54 @@ sys_temps(el_sys *S, const double *x, const double *f)
 
 /* ---- along an axis, between plates ------------------------------------ */
 
+/* the elements of the frame's previous axis, and what they were built of */
+struct gh_element_keep {
+	elems E;
+	const gh_net *N;
+	const double *kp, *rc;
+	double kf, lam;
+};
+
+void
+gh_element_keep_free(gh_element_keep *k)
+{
+	if (k)
+		elems_free(&k->E);
+	free(k);
+}
+
+/* the kept elements if they are this network's, else NULL */
+static const elems *
+keep_get(gh_element_keep **keep, const gh_net *N, const double *kp, const double *rc,
+    double kf, double lam)
+{
+	gh_element_keep *k = keep ? *keep : NULL;
+
+	if (k && k->N == N && k->kp == kp && k->rc == rc && k->kf == kf && k->lam == lam &&
+	    k->E.np == N->np)
+		return &k->E;
+	return NULL;
+}
+
+/* S's elements kept for the next axis */
+static void
+keep_put(gh_element_keep **keep, el_sys *S, const gh_net *N, const double *kp,
+    const double *rc, double kf, double lam)
+{
+	gh_element_keep *k;
+
+	if (!keep)
+		return;
+	k = *keep = emalloc(sizeof *k);
+	k->E = S->E;
+	memset(&S->E, 0, sizeof S->E);
+	k->N = N;
+	k->kp = kp;
+	k->rc = rc;
+	k->kf = kf;
+	k->lam = lam;
+}
+
 /* the axis's plates, the sample's length and section, the temperature
  * difference dT and the outlet's Tout; cin the plates' mean positions */
 static int
@@ -252,7 +300,7 @@ axis_solve(el_sys *S, const gh_net *N, int ax, const double cin[2],
 int
 gh_element_axis(const gh_net *N, const double *kp, const double *rc, double kf,
     double lam, int ax, const double box[6], gh_conduct_opts *o, double *T,
-    signed char *role, double *q, gh_axis_result *res)
+    signed char *role, double *q, gh_axis_result *res, gh_element_keep **keep)
 {
 	double t0 = now_seconds(), cin[2], Tout, dT, qin = 0, qout = 0;
 	gh_solve_opts so = o->solve;
@@ -263,8 +311,13 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, double kf,
 	memset(res, 0, sizeof *res);
 	memset(&S, 0, sizeof S);
 	if (axis_setup(N, ax, box, o, role, res, cin, &dT, &Tout) ||
-	    elems_build(&S.E, N, kp, rc, role, ax, box, kf, lam))
+	    elems_build(&S.E, N, kp, rc, role, ax, box, kf, lam,
+	    keep_get(keep, N, kp, rc, kf, lam)))
 		return -1;
+	if (keep) {             /* built: the previous axis's are not needed */
+		gh_element_keep_free(*keep);
+		*keep = NULL;
+	}
 	if (gh_debug)
 		weprintf("element: %zu particles, %zu nodes, elements built in %.3f s",
 		    N->np, S.E.nn, now_seconds() - t0);
@@ -301,6 +354,7 @@ gh_element_axis(const gh_net *N, const double *kp, const double *rc, double kf,
 	if (!isfinite(res->k) || !isfinite(res->qin) || !isfinite(res->qout))
 		rc_ = gh_fail("k_eff = %g, q_in = %g W, q_out = %g W: not finite", res->k,
 		    res->qin, res->qout);
+	keep_put(keep, &S, N, kp, rc, kf, lam);
 	sys_free(&S);
 	return rc_;
 }
@@ -418,7 +472,7 @@ gh_element_gradient(const gh_net *N, const double *kp, const double *rc, double 
 	if (!nc)
 		return gh_fail("network=element: the tensor between walls is not "
 		    "implemented (a periodic cell, or gh-solve along an axis)");
-	if (elems_build(&S.E, N, kp, rc, NULL, 0, NULL, kf, lam))
+	if (elems_build(&S.E, N, kp, rc, NULL, 0, NULL, kf, lam, NULL))
 		return -1;
 	grad_free(&S);
 	sys_unknowns(&S);

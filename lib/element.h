@@ -37,9 +37,14 @@ double element_mutual(double k, double r, double s, double A);
  * every edge (contacts and near-contacts), by straight lines, k_f / (t +
  * lam) per area of a local gap t (lam = 2 M l: the rarefaction; 0 none).
  * 0, or -1 */
+typedef struct gh_element_keep gh_element_keep;
 int gh_element_axis(const gh_net *, const double *kpart, const double *rc,
     double kf, double lam, int ax, const double box[6], gh_conduct_opts *,
-    double *T, signed char *role, double *q, gh_axis_result *);
+    double *T, signed char *role, double *q, gh_axis_result *, gh_element_keep **);
+/* *keep (NULL at first, or NULL not to keep): the axis's elements kept for
+ * the same network's next axis, whose particles that no plate cuts reuse
+ * their matrices; freed by gh_element_keep_free */
+void gh_element_keep_free(gh_element_keep *);
 /* the conductivity tensor of a periodic cell (pmask 7) or the periodic
  * block of a mixed sample (pmask the periodic axes): T = -G.x + phi */
 int gh_element_gradient(const gh_net *, const double *kpart, const double *rc,

@@ -286,9 +286,25 @@ build_green(const elems *E, size_t p, double kk, double r, double kf,
 	return 0;
 }
 
-/* the element matrices C = Gamma^-1; 0, -1 */
+/* particle p's element is prev's when neither has a plate disk: the same
+ * contacts and bands (prev: the same frame's other axis) */
 static int
-build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flux *fx)
+same_element(const elems *E, const elems *prev, size_t p)
+{
+	size_t Z = E->ps[p + 1] - E->ps[p], m;
+
+	if (!prev || prev->np != E->np || prev->ps[p + 1] - prev->ps[p] != Z)
+		return 0;
+	for (m = 0; m < Z; m++)
+		if (E->edge[E->ps[p] + m] < 0 || prev->edge[prev->ps[p] + m] < 0)
+			return 0;
+	return 1;
+}
+
+/* the element matrices C = Gamma^-1 (prev's where the same); 0, -1 */
+static int
+build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flux *fx,
+    const elems *prev)
 {
 	size_t p, np = N->np, gcap = 0;
 	double *G = NULL;
@@ -304,6 +320,10 @@ build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flu
 		size_t Z = E->ps[p + 1] - E->ps[p];
 		if (!Z)
 			continue;
+		if (same_element(E, prev, p)) {
+			memcpy(E->C + E->cs[p], prev->C + prev->cs[p], Z * Z * sizeof *E->C);
+			continue;
+		}
 		if (Z * Z > gcap) {
 			gcap = Z * Z;
 			G = ereallocarray(G, gcap, sizeof *G);
@@ -319,7 +339,8 @@ build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flu
 
 int
 elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
-    const signed char *role, int ax, const double box[6], double kf, double lam)
+    const signed char *role, int ax, const double box[6], double kf, double lam,
+    const elems *prev)
 {
 	size_t k, e, ng, *fill;
 	double *zg = NULL;
@@ -352,7 +373,7 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 	}
 	E->nb = ng;
 	build_plates(E, N, role, ax, box, fill, &next, fx);
-	st = build_matrices(E, N, kp, kf, fx);
+	st = build_matrices(E, N, kp, kf, fx, prev);
 	for (k = 0; k < e; k++)
 		free(fx[k].mom);
 	free(fx);

@@ -51,8 +51,11 @@ void elems_free(elems *);
 int el_spd_inverse(int Z, double *G, double *C);
 int el_plate_cut(const gh_net *, const signed char *role, int ax, const double box[6],
     size_t p, double *depth, double *a);
+/* prev (or NULL): the same network's elements along another axis, whose
+ * matrices serve where no plate cuts the particle in either */
 int elems_build(elems *, const gh_net *, const double *kp, const double *rc,
-    const signed char *role, int ax, const double box[6], double kf, double lam);
+    const signed char *role, int ax, const double box[6], double kf, double lam,
+    const elems *prev);
 
 /* element_assemble.c */
 double el_assemble(const elems *, const int32_t *ri, size_t nr, const double *Tfix,

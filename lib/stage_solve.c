@@ -164,6 +164,7 @@ typedef struct {
 	double *id;             /* warm: the particles' ids */
 	int32_t *perm;          /* one ordering for the walled axes, or NULL */
 	const elem_in *ei;
+	gh_element_keep *keep;  /* network=element: the previous axis's elements */
 } axis_work;
 
 /* one walled axis between its plates */
@@ -200,7 +201,7 @@ solve_axis(const gh_solve_stage_opts *o, gh_solve_state *st, gh_solve_event ev,
 	co->guess = guess;
 	co->theta = theta;
 	if (w->ei->kp ? gh_element_axis(N, w->ei->kp, w->ei->rc, w->ei->kf, w->ei->lam, ax,
-	    ev.box, co, T, w->role, q, &res) :
+	    ev.box, co, T, w->role, q, &res, &w->keep) :
 	    gh_conduct_axis(N, ax, ev.box, co, w->perm, T, w->role, q, &res)) {
 		char msg[1024];
 		snprintf(msg, sizeof msg, "%s", gh_error());
@@ -364,6 +365,7 @@ done:
 		free(w.perm);
 	free(w.id);
 	free(w.role);
+	gh_element_keep_free(w.keep);
 	free(ei.kp);
 	free(ei.rc);
 	gh_net_free(&N);
