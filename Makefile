@@ -59,7 +59,7 @@ SONAME = libgranheat.so.0
 LIBHDR = lib/gh.h lib/frame.h lib/element_int.h lib/vtk.h lib/granheat.h lib/vtkparse.h lib/text.h lib/scene.h \
 	lib/stage.h lib/stage_solve.h lib/api_int.h
 APISRC = lib/api.c lib/api_opts.c lib/api_frame.c lib/api_read.c lib/api_net.c \
-	lib/api_solve.c lib/api_directed.c
+	lib/api_solve.c lib/api_directed.c lib/api_stats.c
 lib: $(B)/libgranheat.so
 $(B)/libgranheat.so: Makefile $(LIBSRC) $(APISRC) $(LIBHDR)
 	@mkdir -p $(B)

@@ -3,7 +3,8 @@
  * The stages of the tools on frames in memory: read a file's frames
  * (gh-read), neighbours (gh-neighbors), resistances under a scene
  * (gh-resist), k_eff along axes or the tensor (gh-solve), the directed R
- * (gh-directed).  Each stage runs on a copy of its input the lib/ calls of
+ * (gh-directed), the fabric and bounds (gh-stats), the transient
+ * (gh-transient).  Each stage runs on a copy of its input the lib/ calls of
  * the tool, in the tool's order, so that its numbers are the tool's bit
  * for bit.  Options are NULL-terminated arrays of "key=value" strings named
  * like the tools' long options ("cutoff=0.05", "axes=xz", "solver=cg").
@@ -29,7 +30,7 @@
 #define GRANHEAT_API
 #endif
 
-#define GRANHEAT_ABI 3        /* granheat_abi(): bumped on any change */
+#define GRANHEAT_ABI 4        /* granheat_abi(): bumped on any change */
 
 typedef struct granheat_frame granheat_frame;
 typedef struct granheat_reader granheat_reader;
@@ -109,5 +110,15 @@ GRANHEAT_API int granheat_solve_warm(const granheat_frame *, const char *const *
  * paths=1 the input's tables too, with "paths" and "path_nodes". */
 GRANHEAT_API int granheat_directed(const granheat_frame *, const char *const *opts,
     granheat_frame **out);
+/* gh-stats.  opts: tables=sample,coord,orient,fabric,bounds,heat (a list,
+ * or all: all but heat, as --all), bin=DEG (orient, heat), box=xlo,...,zhi
+ * (the sample box), ref=lx,ly,lz (the extents the strains e_xx.. e_vol are
+ * measured from: the tool's first frame's; absent, this frame's).  scene:
+ * as granheat_neighbors' (bounds: k_s, k_f).  *out: a frame of the tables
+ * asked for, each named as the table, gh-stats' columns but frame,
+ * timestep and source; counts i64, axis (0 x, 1 y, 2 z) and kind (1
+ * contact, 2 near) i32, the rest f64 */
+GRANHEAT_API int granheat_stats(const granheat_frame *, const char *const *opts,
+    const char *const *scene, granheat_frame **out);
 
 #endif

@@ -140,6 +140,29 @@ int gh_directed_check(int ax, const gh_directed_result *);
  * left out), the lenses of the frame's contacts (N viewed with NET_GEOM)
  * or, without edges, of a contact search: one answer either way.  0, -1 */
 int gh_porosity(const gh_frame *, const gh_net *, const double box[6], double *n);
+/* the tables of gh-stats, each a table of the result frame by its name
+ * (gh_stats_names): its TSV's columns but frame, timestep and source;
+ * counts i64, axis (0..2) and kind (1 contact, 2 near) i32, else f64 */
+enum { GH_STATS_SAMPLE, GH_STATS_COORD, GH_STATS_ORIENT, GH_STATS_FABRIC,
+	GH_STATS_BOUNDS, GH_STATS_HEAT, GH_NSTATS };
+extern const char *const gh_stats_names[GH_NSTATS];
+/* where the stage calls the caller's hook: the scene of the bounds taken
+ * (s), the heat table's flows about to be checked (s NULL); -1 stops it */
+enum { GH_STATS_SCENE, GH_STATS_Q };
+typedef int gh_stats_hook(void *ctx, int what, gh_frame *, const gh_scene *s);
+typedef struct {
+	int want[GH_NSTATS];
+	double bin;             /* orient and heat: the bins' width in degrees */
+	gh_plates plates;       /* the sample box */
+	const gh_scene_args *scene;     /* over the frame's scene (bounds) */
+	double len0[3];         /* the strains' reference extents: the first */
+	int have_len0;          /* frame's with the table sample, or given */
+	gh_stats_hook *hook;
+	void *hook_ctx;
+} gh_stats_opts;
+/* the tables o->want of the frame into out, all checked before any is
+ * made; the first frame's extents into o (the strains of the next) */
+int gh_stage_stats(gh_frame *, gh_stats_opts *o, gh_frame *out);
 
 /* ---- stage_read.c: gh-read ----------------------------------------------- */
 enum { GH_FMT_VTK = 100, GH_FMT_CSV };  /* beside gh.h's FMT_* */

@@ -94,3 +94,17 @@ def tsv_frame(tables, meta=None):
 def finish():
     """the program's verdict: non-zero when a check failed"""
     sys.exit(1 if failed else 0)
+
+
+def raises(name, fn, exc, want_in):
+    """one check: fn() raises exc with want_in in its message (another
+    exception, or none, fails)"""
+    try:
+        fn()
+    except exc as e:
+        ok(name, want_in in str(e), "message %r, want %r in it" % (str(e), want_in))
+        return
+    except Exception as e:  # noqa: BLE001
+        ok(name, False, "%s: %s" % (type(e).__name__, e))
+        return
+    ok(name, False, "no exception")

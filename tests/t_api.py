@@ -10,6 +10,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common  # noqa: E402
 from common import DATA, REAL, TMP, finish, need_numpy, ok, run, skip  # noqa: E402
 
 np = need_numpy()
@@ -198,15 +199,7 @@ _, want = run("gh-read %s" % hostile, check=False)
 
 
 def raises(name, fn, want_in):
-    try:
-        fn()
-    except gh.GranheatError as e:
-        ok(name, want_in in str(e), "message %r, want %r in it" % (str(e), want_in))
-        return
-    except Exception as e:  # noqa: BLE001
-        ok(name, False, "%s: %s" % (type(e).__name__, e))
-        return
-    ok(name, False, "no exception")
+    common.raises(name, fn, gh.GranheatError, want_in)
 
 
 raises("a hostile dump raises GranheatError with gh-read's message",

@@ -20,7 +20,7 @@ import numpy as np
 from . import stream as _stream
 
 __all__ = ["Frame", "GranheatError", "GranheatWarning", "Warm", "read", "neighbors", "resist", "solve",
-           "directed", "library", "to_frame"]
+           "directed", "stats", "library", "to_frame"]
 
 
 class GranheatError(RuntimeError):
@@ -111,8 +111,10 @@ _warm_new = _sig("granheat_warm_new", _P)
 _warm_free = _sig("granheat_warm_free", None, _P)
 _solve_warm = _sig("granheat_solve_warm", ctypes.c_int, _P, _ARGV, _P, _PP)
 
-if _abi() != 3:
-    raise ImportError("%s: ABI %d, this module speaks 3" % (_libpath, _abi()))
+_stats = _sig("granheat_stats", ctypes.c_int, _P, _ARGV, _ARGV, _PP)
+
+if _abi() != 4:
+    raise ImportError("%s: ABI %d, this module speaks 4" % (_libpath, _abi()))
 
 
 def library():
@@ -496,8 +498,9 @@ class Result(dict):
     frame = None
 
 
-def _result(h, f, table, order):
-    out = Frame(h, f.number)
+def _result(h, f, table, order, out=None):
+    if out is None:
+        out = Frame(h, f.number)
     t = out.tables[table]
     n = t.nrows
     res = Result()
@@ -515,13 +518,16 @@ def _result(h, f, table, order):
             res[col] = np.array([_SOLVER.get(int(v), "?") for v in t["solver"]])
         elif col == "status":
             res[col] = np.array([_STATUS.get(int(v), "?") for v in t["status"]])
+        elif col == "kind":
+            res[col] = np.array(["contact" if v == 1 else "near" for v in t["kind"]])
         elif col == "mode":
             res[col] = np.array(["all" if v else "paired" for v in t["mode"]])
         elif col == "method":
             res[col] = np.array([out.meta.get("tensor.method", "")] * n)
         else:
             res[col] = np.array(t[col])
-    if len(out.tables) > 1:       # the frame of the tool's stream, without the rows
+    if len(out.tables) > 1 and table not in STATS_TABLES:
+        # the frame of the tool's stream, without the rows
         del out.tables[table]
         res.frame = out
     return res
@@ -586,3 +592,39 @@ def directed(frame, axes="xyz", mode=None, boundary=None, box=None, paths=False)
     h = _call(_directed, p, _opts(axes=axes, mode=mode, boundary=boundary, box=box,
                                   paths=paths))
     return _result(h, f, "directed", _DIRECTED_COLS)
+
+
+STATS_TABLES = ("sample", "coord", "orient", "fabric", "bounds", "heat")
+
+
+def _ref(ref):
+    """ref: (lx, ly, lz), or a stats() result (its sample table's first row)"""
+    if ref is None:
+        return None
+    if isinstance(ref, dict) and "sample" in ref:
+        ref = ref["sample"]
+    if isinstance(ref, dict):
+        ref = [ref[c][0] for c in ("lx", "ly", "lz")]
+    return [float(x) for x in ref]
+
+
+def stats(frame, tables="all", bin=None, box=None, scene=None, ref=None):
+    """gh-stats: the frame's tables (sample, coord, orient, fabric, bounds,
+    heat; a name, a list, or "all": all but heat, as --all) as a dict of
+    table name -> Result (gh-stats' TSV columns as arrays, one row a line;
+    axis as letters, kind as "contact"/"near").  bin: degrees (orient,
+    heat); box: the sample box; scene: the bounds' k_s, k_f over the
+    frame's; ref: the extents the strains are measured from ((lx, ly, lz),
+    or the stats() of the first frame: gh-stats' first frame), else this
+    frame's own"""
+    f, p = _frame_in(frame)
+    names = [tables] if isinstance(tables, str) else list(tables)
+    h = _call(_stats, p, _opts(tables=",".join(names), bin=bin, box=box, ref=_ref(ref)),
+              _scene(scene))
+    out = Frame(h, f.number)
+    res = {}
+    for name in STATS_TABLES:
+        if name in out.tables:
+            cols = ["frame", "timestep"] + list(out.tables[name].keys()) + ["source"]
+            res[name] = _result(h, f, name, cols, out)
+    return res
