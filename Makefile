@@ -38,7 +38,7 @@ LIBSRC = lib/util.c lib/stream.c lib/frame.c lib/meta.c lib/textread.c lib/textf
 	lib/linalg.c lib/transient.c lib/vtkparse.c lib/vtklegacy.c lib/xmllex.c \
 	lib/vtkxml.c lib/vtk.c lib/csv.c lib/stage_frame.c lib/stage_neighbors.c \
 	lib/stage_resist.c lib/stage_solve.c lib/stage_warm.c \
-	lib/stage_directed.c lib/stage_stats.c lib/stage_read.c
+	lib/stage_directed.c lib/stage_stats.c lib/stage_read.c lib/stage_transient.c
 TOOLSRC = tools/tool.c
 MAN1 = man/gh-read.1 man/gh-cat.1 man/gh-neighbors.1 man/gh-resist.1 \
 	man/gh-solve.1 man/gh-directed.1 man/gh-stats.1 man/gh-vtk.1 man/gh-transient.1
@@ -59,7 +59,8 @@ SONAME = libgranheat.so.0
 LIBHDR = lib/gh.h lib/frame.h lib/element_int.h lib/vtk.h lib/granheat.h lib/vtkparse.h lib/text.h lib/scene.h \
 	lib/stage.h lib/stage_solve.h lib/api_int.h
 APISRC = lib/api.c lib/api_opts.c lib/api_frame.c lib/api_read.c lib/api_net.c \
-	lib/api_solve.c lib/api_directed.c lib/api_stats.c
+	lib/api_solve.c lib/api_directed.c lib/api_stats.c \
+	lib/api_transient.c
 lib: $(B)/libgranheat.so
 $(B)/libgranheat.so: Makefile $(LIBSRC) $(APISRC) $(LIBHDR)
 	@mkdir -p $(B)

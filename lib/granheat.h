@@ -120,5 +120,17 @@ GRANHEAT_API int granheat_directed(const granheat_frame *, const char *const *op
  * contact, 2 near) i32, the rest f64 */
 GRANHEAT_API int granheat_stats(const granheat_frame *, const char *const *opts,
     const char *const *scene, granheat_frame **out);
+/* gh-transient.  opts: times=LIST (t, FIRST:LAST:N, comma separated),
+ * hold=AXIS<VALUE[:T] (one entry a hold, as many as wanted) or axis=x|y|z
+ * (the plates, with boundary, box, tin, tout, gradient), t0=T|column:NAME,
+ * scheme=bdf2|cn|be, dt=STEP | tol=TOL, solver=auto|cholmod|cg (auto: CG
+ * from 1000 free particles), cg-tol=T, fields=1.  scene: the capacities'
+ * keys (solid.rho, solid.cp and per type).  *out: the frame at the last
+ * output time as gh-transient writes it (T, held, time, transient), with
+ * the table "transient" (gh-transient's TSV columns time .. seconds, a row
+ * an output time) and, with fields=1, "fields" (T_0, T_1, ..: T at every
+ * output time, a row a particle) */
+GRANHEAT_API int granheat_transient(const granheat_frame *, const char *const *opts,
+    const char *const *scene, granheat_frame **out);
 
 #endif

@@ -164,6 +164,55 @@ typedef struct {
  * made; the first frame's extents into o (the strains of the next) */
 int gh_stage_stats(gh_frame *, gh_stats_opts *o, gh_frame *out);
 
+/* ---- stage_transient.c: gh-transient -------------------------------------- */
+/* a hold, AXIS<VALUE[:T] or AXIS>VALUE[:T]: the particles reaching below
+ * (above) VALUE held, at T, or (T NaN) at their initial temperature */
+typedef struct { int axis; char op; double value, T; const char *text; } gh_hold;
+/* the list of output times ("0.1,0.5", "FIRST:LAST:N", or both, comma
+ * separated) appended to *times: 0, -1 */
+int gh_parse_times(const char *s, double **times, size_t *nt);
+int gh_parse_hold(const char *s, gh_hold *);    /* 0, -1 */
+/* 1 when the scene's key=value is one the transient uses (solid.rho,
+ * solid.cp and their per-type keys: the conductances are the edges' R) */
+int gh_transient_key(const char *kv);
+/* an output time's row, the field T (np) in the frame's column T */
+typedef struct {
+	size_t k, np;           /* the time's index in the list; particles */
+	double t, mean_T, mean_T_free, heat, q_held;
+	const gh_transient_stats *st;
+	const double *T;
+} gh_transient_event;
+typedef struct {
+	const double *times;
+	size_t nt;
+	double t0;              /* the initial field (have_t0), else the */
+	int have_t0;            /* column t0col, else 293 K (holds) or T_out */
+	const char *t0col;
+	const gh_hold *holds;   /* the holds, or (axis >= 0) the plates */
+	int nholds, axis;
+	gh_plates plates;
+	double tin, tout, gradient;
+	int have_tout, have_tol;
+	gh_transient_opts op;   /* its solver SOLVE_AUTO: CG from 1000 free */
+	const gh_scene_args *scene;     /* the capacities' keys over the frame's */
+	/* the caller's: the scene about to be taken (said), each output time
+	 * (emit, the frame's metadata time and transient set); -1 stops */
+	int (*said)(void *ctx, gh_frame *);
+	int (*emit)(void *ctx, gh_frame *, const gh_transient_event *);
+	void *ctx;
+	/* the stage's: the warning of a type said, the run's start (s), the
+	 * work arrays kept from frame to frame (gh_transient_stage_free) */
+	unsigned once;
+	double start;
+	double *wC, *wT, *wT0;
+	unsigned char *wheld, *wfixed;
+	signed char *wrole;
+} gh_transient_stage;
+/* the frame's heat capacities and held particles, its columns T and held,
+ * integrated to the times; *st the run's counts */
+int gh_stage_transient(gh_frame *, gh_transient_stage *, gh_transient_stats *st);
+void gh_transient_stage_free(gh_transient_stage *);
+
 /* ---- stage_read.c: gh-read ----------------------------------------------- */
 enum { GH_FMT_VTK = 100, GH_FMT_CSV };  /* beside gh.h's FMT_* */
 /* the format of path under format (FMT_AUTO: VTK and CSV by name, then VTK

@@ -108,3 +108,23 @@ def raises(name, fn, exc, want_in):
         ok(name, False, "%s: %s" % (type(e).__name__, e))
         return
     ok(name, False, "no exception")
+
+
+def rss_kb():
+    """this process' resident memory (kB)"""
+    with open("/proc/self/status") as fp:
+        for ln in fp:
+            if ln.startswith("VmRSS:"):
+                return int(ln.split()[1])
+
+
+def rss_flat(name, rss):
+    """one check: the RSS of a loop's frames (rss_kb() after each) flat over
+    200 frames: the largest of frames 150.. within 4 MB of that of 50-100
+    (a frame's edges are 0.7 MB: a leak of a tenth of that per frame adds
+    7 MB over the last hundred frames; malloc's arenas move by about 1 MB)"""
+    n = len(rss)
+    grow = max(rss[150:]) - max(rss[50:100]) if n > 150 else 0
+    ok("%s: RSS flat (%d frames; the largest of frames 50-100 %d kB, of 150-%d %d kB)"
+       % (name, n, max(rss[50:100]) if n > 100 else 0, n, max(rss[150:]) if n > 150 else 0),
+       n >= 200 and grow < 4096, "grew %d kB" % grow)

@@ -318,12 +318,6 @@ ok("threads: each failing thread gets its own message",
 # ---- memory: RSS flat over 200 frames ------------------------------------------------
 
 
-def rss_kb():
-    with open("/proc/self/status") as fp:
-        for ln in fp:
-            if ln.startswith("VmRSS:"):
-                return int(ln.split()[1])
-
 
 rss = []
 nframes = 0
@@ -332,13 +326,8 @@ for fr in gh.read([QUICK] * 23):
     gh.solve(w, axes="z")
     gh.directed(w, axes="z")
     nframes += 1
-    rss.append(rss_kb())
-# a frame's edges are 0.7 MB: a leak of a tenth of that per frame would
-# add 7 MB over the last hundred frames; malloc's arenas move by about 1 MB
-grow = max(rss[150:]) - max(rss[50:100])
-ok("200 frames: RSS flat (%d frames; the largest of frames 50-100 %d kB, of "
-   "150-%d %d kB)" % (nframes, max(rss[50:100]), nframes, max(rss[150:])),
-   nframes >= 200 and grow < 4096, "grew %d kB" % grow)
+    rss.append(common.rss_kb())
+common.rss_flat("200 frames", rss)
 
 # ---- Ctrl-C: a long CG solve stops, the interpreter goes on ------------------------
 child = r"""

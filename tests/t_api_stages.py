@@ -133,4 +133,78 @@ raises("stats a bad scene key raises", lambda: gh.stats(net, tables="bounds",
                                                         scene={"gas.nosuch": 1}), "gas.nosuch")
 ok("the interpreter survives: stats after the errors",
    gh.stats(net, tables="coord")["coord"]["n_contacts"][0] > 0)
+
+# ---- gh.transient: the rows, every output time's field, the last frame -----------
+
+
+def stream_bytes(frame):
+    o = io.BytesIO()
+    gh.write(frame, o)
+    return o.getvalue()
+
+
+def same_transient(name, res, cmd, data):
+    """the Result against gh-transient's TSV (but seconds), its .T against
+    every output frame's T, its .frame against the last, byte for byte"""
+    tsv = os.path.join(TMP, "tr.tsv")
+    frames = list(gh.read(io.BytesIO(tool("%s -o %s" % (cmd, tsv), data))))
+    with open(tsv, "rb") as fp:
+        same_table(name + ": the rows", res, fp.read(), skipcols=("seconds",))
+    ok(name + ": T at every output time", res.T.shape == (len(frames), frames[0].tables[
+        "particles"].nrows) and all(np.array_equal(res.T[k], fr.tables["particles"]["T"])
+                                    for k, fr in enumerate(frames)), res.T.shape)
+    ok(name + ": the last frame, byte for byte", stream_bytes(res.frame) ==
+       stream_bytes(frames[-1]))
+
+
+HOLDS = ["z>0.009490:393", "z<0.005501:293"]
+res = gh.transient(net, "0:0.5:3", t0=293, hold=HOLDS, fields=True)
+same_transient("transient holds == gh-transient --hold --hold --times 0:0.5:3", res,
+               "gh-transient --t0 293 --hold 'z>0.009490:393' --hold 'z<0.005501:293' "
+               "--times 0:0.5:3", net0)
+ok("transient: solver auto is CG with 6000 free particles",
+   "solver=cg" in res.frame.meta["transient"], res.frame.meta["transient"])
+res = gh.transient(net, [0.5, 1], axis="z", fields=True)
+same_transient("transient plates == gh-transient -z --times 0.5,1", res,
+               "gh-transient -z --times 0.5,1", net0)
+res = gh.transient(net, "0:0.002:3", hold="x<0.0025:393", t0=300, scheme="cn", dt=5e-4,
+                   solver="cholmod", scene={"solid.rho": 2500, "solid.cp": 800}, fields=True)
+same_transient("transient cn dt cholmod, a scene == gh-transient", res,
+               "gh-transient --t0 300 --hold 'x<0.0025:393' --scheme cn --dt 5e-4 "
+               "--solver cholmod --set solid.rho=2500 --set solid.cp=800 --times 0:0.002:3",
+               net0)
+# below 1000 free particles auto takes CHOLMOD: the first 600 particles
+small = gh.StreamFrame(dict(net.meta), {"particles": {c: np.array(v[:600]) for c, v in
+                                                      net.tables["particles"].items()}})
+snet = gh.resist(gh.neighbors(small))
+sres = gh.transient(snet, [0.1, 0.2], hold="z<0.005501:393", fields=True)
+same_transient("transient 600 particles == gh-transient (solver auto)", sres,
+               "gh-transient --hold 'z<0.005501:393' --times 0.1,0.2", stream_bytes(snet))
+ok("transient: solver auto is CHOLMOD below 1000 free particles",
+   "solver=cholmod" in sres.frame.meta["transient"], sres.frame.meta["transient"])
+raises("transient without times raises", lambda: gh.transient(net, None, hold=HOLDS),
+       "times")
+raises("transient a hold that selects nothing raises",
+       lambda: gh.transient(net, [0.1], hold="z>1:400"), "selects no particle")
+raises("transient a conductance key raises", lambda: gh.transient(
+    net, [0.1], hold=HOLDS, scene={"gas": "air"}), "gas")
+raises("transient hold with the plates raises", lambda: gh.transient(
+    net, [0.1], hold=HOLDS, axis="z"), "exclude")
+raises("transient a temperature below 0 K raises", lambda: gh.transient(
+    net, [0.1], hold="z>0.0094:-5"), "outside")
+ok("the interpreter survives: a transient after the errors",
+   gh.transient(snet, [0.1], hold="z<0.005501:393")["mean_T"][0] > 0)
+
+# ---- memory: RSS flat over 200 frames of stats and transient -------------------------
+
+
+
+rss, nframes = [], 0
+for fr in gh.read([QUICK] * 23):
+    w = gh.resist(gh.neighbors(fr))
+    gh.stats(w, tables="all")
+    gh.transient(w, [1e-3], hold="z<0.002:393", fields=True)
+    nframes += 1
+    rss.append(common.rss_kb())
+common.rss_flat("200 frames of stats and transient", rss)
 finish()

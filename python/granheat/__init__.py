@@ -28,7 +28,8 @@ __version__ = "0.2.0"
 try:
     from . import _core
     from ._core import (Frame, GranheatError, GranheatWarning, Result, Warm, boundary, directed, domain,
-                        library, neighbors, periodic, resist, scene, solve, stats, to_frame)
+                        library, neighbors, periodic, resist, scene, solve, stats, to_frame,
+                        transient)
     have_library = True
     library_error = None
 except ImportError as _e:       # the stream alone
@@ -46,7 +47,7 @@ except ImportError as _e:       # the stream alone
         raise GranheatError(library_error)
 
     Frame = StreamFrame
-    neighbors = resist = solve = directed = stats = to_frame = library = _missing
+    neighbors = resist = solve = directed = stats = transient = to_frame = library = _missing
 
 
 def _is_stream(source):
@@ -73,6 +74,6 @@ def read(source=None, **options):
     return _core.read(source, **options)
 
 
-__all__ = ["read", "read_all", "write", "neighbors", "resist", "solve", "directed", "stats",
+__all__ = ["read", "read_all", "write", "neighbors", "resist", "solve", "directed", "stats", "transient",
            "Frame", "StreamFrame", "Table", "FormatError", "GranheatError",
            "to_frame", "library", "have_library", "stream"]

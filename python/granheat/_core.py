@@ -20,7 +20,7 @@ import numpy as np
 from . import stream as _stream
 
 __all__ = ["Frame", "GranheatError", "GranheatWarning", "Warm", "read", "neighbors", "resist", "solve",
-           "directed", "stats", "library", "to_frame"]
+           "directed", "stats", "transient", "library", "to_frame"]
 
 
 class GranheatError(RuntimeError):
@@ -112,6 +112,7 @@ _warm_free = _sig("granheat_warm_free", None, _P)
 _solve_warm = _sig("granheat_solve_warm", ctypes.c_int, _P, _ARGV, _P, _PP)
 
 _stats = _sig("granheat_stats", ctypes.c_int, _P, _ARGV, _ARGV, _PP)
+_transient = _sig("granheat_transient", ctypes.c_int, _P, _ARGV, _ARGV, _PP)
 
 if _abi() != 4:
     raise ImportError("%s: ABI %d, this module speaks 4" % (_libpath, _abi()))
@@ -526,7 +527,7 @@ def _result(h, f, table, order, out=None):
             res[col] = np.array([out.meta.get("tensor.method", "")] * n)
         else:
             res[col] = np.array(t[col])
-    if len(out.tables) > 1 and table not in STATS_TABLES:
+    if len(out.tables) > 1 and table not in STATS_TABLES and table != "transient":
         # the frame of the tool's stream, without the rows
         del out.tables[table]
         res.frame = out
@@ -627,4 +628,45 @@ def stats(frame, tables="all", bin=None, box=None, scene=None, ref=None):
         if name in out.tables:
             cols = ["frame", "timestep"] + list(out.tables[name].keys()) + ["source"]
             res[name] = _result(h, f, name, cols, out)
+    return res
+
+
+_TRANSIENT_COLS = ["frame", "timestep", "time", "mean_T", "mean_T_free", "heat", "q_held",
+                   "steps", "rejected", "factorisations", "seconds", "source"]
+
+
+def _times(times):
+    if times is None or isinstance(times, str):
+        return times
+    return ",".join(repr(float(t)) for t in times)
+
+
+def transient(frame, times, hold=None, axis=None, t0=None, scheme=None, dt=None, tol=None,
+              solver=None, cg_tol=None, boundary=None, box=None, tin=None, tout=None,
+              gradient=None, scene=None, fields=False):
+    """gh-transient: the particles' temperatures in time, from the initial
+    field t0 (a temperature, or "column:NAME"), the held particles
+    (hold: "z>0.009:393" or a list of them) or the plates of axis ("x",
+    "y", "z"; boundary, box, tin, tout, gradient), at the output times
+    (a list, or gh-transient's "FIRST:LAST:N,..."); scheme, dt, tol,
+    solver ("auto": CG from 1000 free particles, as the tool), cg_tol as
+    gh-transient's options; scene: the capacities' keys (solid.rho,
+    solid.cp, per type).  Returns a Result of gh-transient's TSV columns, a
+    row an output time; .frame the frame at the last time (T, held, the
+    metadata time and transient: the tool's last frame); with fields=True
+    .T, T at every output time (an array, a row a time)"""
+    f, p = _frame_in(frame)
+    holds = [hold] if isinstance(hold, str) else list(hold or [])
+    o = list(_opts(times=_times(times), axis=axis, t0=t0, scheme=scheme, dt=dt, tol=tol,
+                   solver=solver, cg_tol=cg_tol, boundary=boundary, box=box, tin=tin,
+                   tout=tout, gradient=gradient, fields=fields))[:-1]
+    o = [_s(x) for x in o] + ["hold=%s" % h for h in holds]
+    h = _call(_transient, p, _argv(o), _scene(scene))
+    out = Frame(h, f.number)
+    res = _result(h, f, "transient", _TRANSIENT_COLS, out)
+    fld = out.tables.pop("fields", None)
+    del out.tables["transient"]
+    res.frame = out
+    if fld is not None:
+        res.T = np.array([fld["T_%d" % k] for k in range(len(fld))])
     return res
