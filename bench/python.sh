@@ -6,8 +6,14 @@
 # the two alternated REPS times (default 3); the k and R of both compared
 # (they must be the same doubles).  Writes bench/results/python.tsv: wall and
 # CPU seconds (user + sys of the processes) of each run, and the medians'
-# ratio python / shell.  Usage: sh bench/python.sh [BUILD_DIR]
+# ratio python / shell.  With STAGES=stats, the other two stages instead:
+#   shell:  gh-read F | gh-neighbors | gh-resist > net; gh-stats --all -o st < net;
+#           gh-transient -z --times 0.02,0.05 < net
+#   python: net = ...; gh.stats(net, tables="all"); gh.transient(net, [0.02, 0.05], axis="z")
+# their fabric anisotropy, porosity and mean_T compared, into
+# bench/results/python_stages.tsv.  Usage: [STAGES=stats] sh bench/python.sh [BUILD_DIR]
 B=${1:-build}
+STAGES=${STAGES:-net}
 top=$(cd "$(dirname "$0")/.." && pwd)
 case $B in /*) ;; *) B=$top/$B ;; esac
 PATH=$B:$PATH
@@ -18,6 +24,7 @@ REPS=${REPS:-3}
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 PY=/usr/bin/python3
 out=$top/bench/results/python.tsv
+[ "$STAGES" = stats ] && out=$top/bench/results/python_stages.tsv
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT INT TERM
 [ -f "$B/libgranheat.so" ] || make -s -C "$top" lib B="$B" || exit 1
@@ -48,6 +55,35 @@ for f; do
 	paste "$T/k.tsv" "$T/R.tsv" >> "$o"
 done
 EOF
+if [ "$STAGES" = stats ]; then
+cat > "$T/loop.py" <<'EOF'
+import sys
+sys.path.insert(0, sys.argv[1])
+import granheat as gh
+out = open(sys.argv[2], "w")
+for path in sys.argv[3:]:
+    for f in gh.read(path):
+        net = gh.resist(gh.neighbors(f))
+        st = gh.stats(net, tables="all")
+        tr = gh.transient(net, [0.02, 0.05], axis="z")
+        for k in range(2):
+            out.write("%d\t%.17g\t%.17g\t%.17g\n" % (st["fabric"]["frame"][0],
+                      st["fabric"]["anisotropy"][0], st["sample"]["porosity"][0],
+                      tr["mean_T"][k]))
+EOF
+cat > "$T/shell.sh" <<'EOF'
+o=$1; shift; : > "$o"
+for f; do
+	gh-read "$f" | gh-neighbors | gh-resist > "$T/net.gh"
+	gh-stats --all -H -o "$T/st" < "$T/net.gh"
+	gh-transient -z --times 0.02,0.05 -H -o "$T/tr.tsv" < "$T/net.gh" > /dev/null
+	cut -f1,19 "$T/st.fabric.tsv" > "$T/a.tsv"
+	cut -f17 "$T/st.sample.tsv" > "$T/n.tsv"
+	paste "$T/a.tsv" "$T/n.tsv" | awk '{ print; print }' > "$T/an.tsv"
+	cut -f4 "$T/tr.tsv" | paste "$T/an.tsv" - >> "$o"
+done
+EOF
+fi
 export T
 # wall and CPU seconds of a command: "wall cpu"
 timed() {
@@ -70,7 +106,7 @@ while [ $r -le "$REPS" ]; do
 	r=$((r + 1))
 done
 if ! cmp -s "$T/shell.out" "$T/python.out"; then
-	echo "bench/python.sh: the Python loop's k or R differ from the pipeline's" >&2
+	echo "bench/python.sh: the Python loop's numbers differ from the pipeline's" >&2
 	diff "$T/shell.out" "$T/python.out" | head -5 >&2
 	exit 1
 fi
@@ -86,7 +122,7 @@ for m in ("shell", "python"):
 out.append("ratio\tpython/shell\t%s\t%.3f\t%.3f" % (
     runs[0][2], med["python"][0] / med["shell"][0], med["python"][1] / med["shell"][1]))
 print("\n".join(out))
-print("# %s rows of k and R, identical in both; OPENBLAS_NUM_THREADS=%s; %s cores, "
+print("# %s rows of numbers, identical in both; OPENBLAS_NUM_THREADS=%s; %s cores, "
       "load average at the end %s" % (sys.argv[2], sys.argv[5], sys.argv[3], sys.argv[4]))
 EOF
 cat "$out"
