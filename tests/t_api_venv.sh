@@ -26,6 +26,17 @@ case $got in
 "$want $T/venv/"*/site-packages/granheat/libgranheat.so) ok "the venv's granheat: its own libgranheat.so, k_eff of gh-solve -z bit for bit" ;;
 *) fail "the venv's granheat: its own libgranheat.so, k_eff of gh-solve -z bit for bit" "expected $want from the venv's copy, got '$got'" ;;
 esac
+# stats and transient from the venv's copy: gh-stats' and gh-transient's numbers
+want2=$(gh-read "$D/iso_N6000_s3_iso1500kPa.dump.gz" | gh-neighbors | gh-resist > "$T/net.gh" &&
+	gh-stats --coord < "$T/net.gh" | awk -F'\t' 'NR == 2 { print $6 }' &&
+	gh-transient -z --times 0.05 < "$T/net.gh" 2> /dev/null -o "$T/tr.tsv" > /dev/null &&
+	awk -F'\t' 'NR == 2 { print $4 }' "$T/tr.tsv")
+got2=$(cd "$T" && env -u GRANHEAT_LIB "$T/venv/bin/python" -c 'import granheat as gh, sys
+net = gh.resist(gh.neighbors(next(gh.read(sys.argv[1]))))
+print("%.17g" % gh.stats(net, tables="coord")["coord"]["z_contact"][0])
+print("%.17g" % gh.transient(net, [0.05], axis="z")["mean_T"][0])' "$D/iso_N6000_s3_iso1500kPa.dump.gz" 2>&1)
+[ -n "$want2" ] && [ "$got2" = "$want2" ] && ok "the venv's granheat: stats z_contact and transient mean_T of gh-stats, gh-transient bit for bit" ||
+	fail "the venv's granheat: stats z_contact and transient mean_T of gh-stats, gh-transient bit for bit" "expected '$want2', got '$got2'"
 "$T/venv/bin/pip" uninstall -y -q granheat > "$T/out" 2>&1
 left=$(find "$T/venv" -path '*site-packages/granheat*' | head -3)
 [ -z "$left" ] && ok "pip uninstall granheat removes it" || fail "pip uninstall granheat removes it" "left $left"
