@@ -1,7 +1,8 @@
 /* A C program of the API (granheat(3)): every frame of the files through
  * neighbors, resist (the scene "key=value" arguments after "--"), solve and
- * directed along z; prints "frame k_eff R" (%.17g) per frame, or the
- * library's message and exit 1.  tests/t_api_c.sh. */
+ * directed along z, the fabric's stats and a transient between z's plates
+ * to t = 0.05 s; prints "frame k_eff R anisotropy mean_T" (%.17g) per
+ * frame, or the library's message and exit 1.  tests/t_api_c.sh. */
 #include <stdio.h>
 #include <string.h>
 
@@ -33,10 +34,12 @@ main(int argc, char **argv)
 {
 	const char *files[64], *scene[64];
 	const char *zopts[] = { "axes=z", NULL };
+	const char *sopts[] = { "tables=fabric", NULL };
+	const char *topts[] = { "axis=z", "tout=283", "times=0.05", NULL };
 	int nf = 0, ns = 0, i, rc;
 	long n = 0;
 	granheat_reader *r;
-	granheat_frame *f, *nb, *net, *k, *R;
+	granheat_frame *f, *nb, *net, *k, *R, *st, *tr;
 
 	for (i = 1; i < argc && strcmp(argv[i], "--") && nf < 63; i++)
 		files[nf++] = argv[i];
@@ -49,16 +52,21 @@ main(int argc, char **argv)
 		return 1;
 	}
 	while ((rc = granheat_next(r, &f)) > 0) {
-		nb = net = k = R = NULL;
+		nb = net = k = R = st = tr = NULL;
 		if (granheat_neighbors(f, NULL, scene, &nb) ||
 		    granheat_resist(nb, NULL, scene, &net) ||
-		    granheat_solve(net, zopts, &k) || granheat_directed(net, zopts, &R)) {
+		    granheat_solve(net, zopts, &k) || granheat_directed(net, zopts, &R) ||
+		    granheat_stats(net, sopts, NULL, &st) ||
+		    granheat_transient(net, topts, NULL, &tr)) {
 			fprintf(stderr, "api_driver: frame %ld: %s\n", n, granheat_error());
 			rc = -1;
 		} else {
-			printf("%ld %.17g %.17g\n", n++, value(k, "solve", "k_eff"),
-			    value(R, "directed", "R"));
+			printf("%ld %.17g %.17g %.17g %.17g\n", n++, value(k, "solve", "k_eff"),
+			    value(R, "directed", "R"), value(st, "fabric", "anisotropy"),
+			    value(tr, "transient", "mean_T"));
 		}
+		granheat_frame_free(tr);
+		granheat_frame_free(st);
 		granheat_frame_free(R);
 		granheat_frame_free(k);
 		granheat_frame_free(net);

@@ -19,12 +19,14 @@ gh-read "$Q" 2> /dev/null | gh-neighbors --set gas=helium --set temperature=600 
 	gh-resist --set gas=helium --set temperature=600 > "$T/net.gh"
 gh-solve -z -H < "$T/net.gh" | cut -f1,4 > "$T/k.tsv"
 gh-directed -z -H < "$T/net.gh" | cut -f4 > "$T/R.tsv"
-paste "$T/k.tsv" "$T/R.tsv" | tr '\t' ' ' > "$T/tools.txt"
+gh-stats --fabric -H < "$T/net.gh" | cut -f19 > "$T/a.tsv"
+gh-transient -z --tout 283 --times 0.05 -H -o "$T/tr.tsv" < "$T/net.gh" > /dev/null
+cut -f4 "$T/tr.tsv" | paste "$T/k.tsv" "$T/R.tsv" "$T/a.tsv" - | tr '\t' ' ' > "$T/tools.txt"
 n=$(wc -l < "$T/api.txt")
 if [ "$n" -eq 9 ] && cmp -s "$T/api.txt" "$T/tools.txt"; then
-	ok "C API: k_eff and R of 9 frames == gh-solve -z, gh-directed -z (%.17g)"
+	ok "C API: k_eff, R, anisotropy, mean_T of 9 frames == gh-solve -z, gh-directed -z, gh-stats --fabric, gh-transient -z (%.17g)"
 else
-	fail "C API: k_eff and R of 9 frames == gh-solve -z, gh-directed -z (%.17g)" "$n rows: $(diff "$T/api.txt" "$T/tools.txt" | head -3) $(cat "$T/err")"
+	fail "C API: k_eff, R, anisotropy, mean_T of 9 frames == gh-solve -z, gh-directed -z, gh-stats --fabric, gh-transient -z (%.17g)" "$n rows: $(diff "$T/api.txt" "$T/tools.txt" | head -3) $(cat "$T/err")"
 fi
 "$T/api_driver" "$Q" -- gas.nosuch=1 > "$T/out" 2> "$T/err"
 rc=$?
