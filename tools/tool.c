@@ -527,17 +527,6 @@ frame_physics(gh_frame *f, long frameno, const gh_scene_args *a, gh_scene *s,
 		eprintf("frame %ld: %s", frameno, tool_error());
 }
 
-void
-check_types(const gh_physics *p, const int32_t *type, size_t np, int has_type,
-    long frameno, const char *keys)
-{
-	static int warned;
-
-	(void)frameno;          /* gh_warn names it */
-	if (!warned)
-		warned = gh_check_types(p, type, np, has_type, keys);
-}
-
 /* the fraction of the box's cross-section normal to ax that the particles'
  * projected squares (side 2r: a lattice's columns tile the section) cover,
  * on a raster of about r/4 (at most 4M cells) */

@@ -84,11 +84,6 @@ void frame_scene(gh_frame *, long frameno, const gh_scene_args *, gh_scene *);
  * numbers of the formulas); exits with a message naming the frame */
 void frame_physics(gh_frame *, long frameno, const gh_scene_args *, gh_scene *,
     gh_physics *);
-/* once a run: a warning when the scene gives a per-type value (keys:
- * 'k' solid.k.T, 'r' solid.rho.T, 'c' solid.cp.T, those the tool uses) for a
- * type no particle has, naming the types present */
-void check_types(const gh_physics *, const int32_t *type, size_t np, int has_type,
-    long frameno, const char *keys);
 /* once a run each: a warning when the plates' layers differ by more than a
  * factor 3 in particles, and (check_cover) when the particles cover less
  * than GH_COVER_MIN of the box's cross-section normal to ax */
