@@ -31,15 +31,12 @@ typedef struct {
 static int
 cerr(C *c, const char *fmt, ...)
 {
-	char m[400];
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(m, sizeof m, fmt, ap);
+	gh_vfail_at(c->file, c->line ? c->line : -1, fmt, ap);
 	va_end(ap);
-	if (c->line)
-		return gh_fail("%s:%ld: %s", c->file, c->line, m);
-	return gh_fail("%s: %s", c->file, m);
+	return -1;
 }
 
 /* split one line in place into fields; -1: a quote does not close */

@@ -43,6 +43,7 @@
 #define GH_H
 
 #include <signal.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -73,6 +74,9 @@ const char *gh_error(void);          /* the last error's message (per thread) */
  * line (GH_ABOUT_*): the tool names its flag (tools/tool.c, tool_error);
  * a message that wraps it ("FILE: %s") keeps it */
 int gh_fail_about(const char *about, const char *fmt, ...);
+/* the readers' gh_fail: "FILE:LINE: what is wrong" (line < 0: "FILE:
+ * what is wrong") */
+int gh_vfail_at(const char *file, long line, const char *fmt, va_list ap);
 /* the last error's quantity, or NULL; *at (if not NULL): where in
  * gh_error() the message about it begins */
 const char *gh_error_about(size_t *at);

@@ -159,13 +159,49 @@ gh_duplicate_id(const int64_t *id, size_t n)
 	return dup;
 }
 
+/* where row k is: its line (rowline[k], else line0 + k when line0 > 0),
+ * else "point K" */
 static void
-where(char *w, size_t len, const char *file, const long *rowline, size_t k)
+where(char *w, size_t len, const char *file, const long *rowline, long line0,
+    size_t k)
 {
 	if (rowline)
 		snprintf(w, len, "%s:%ld", file, rowline[k]);
+	else if (line0 > 0)
+		snprintf(w, len, "%s:%ld", file, line0 + (long)k);
 	else
 		snprintf(w, len, "%s: point %zu", file, k);
+}
+
+/* the one check of a value of a toolkit column, by its role, for every
+ * reader: ids integral (exact in a double when they came as one), types
+ * 32-bit integers, radii positive; 0, or -1 with "W: what is wrong" */
+static int
+value_check(int role, double v, int isint, const char *w)
+{
+	if (role == R_ID && !isint && (v != floor(v) || fabs(v) > 9e15))
+		return gh_fail("%s: id %.17g is not an integer", w, v);
+	if (role == R_TYPE && !gh_particle_type(v, &(int32_t){ 0 }))
+		return gh_fail("%s: type %.17g is not a 32-bit integer", w, v);
+	if ((role == R_R || role == R_D) && !(v > 0))
+		return gh_fail("%s: radius must be positive, got %g", w,
+		    role == R_D ? v / 2 : v);
+	return 0;
+}
+
+/* the one duplicate-id check of every reader: 0, or -1 naming the row
+ * of the second of the smallest id given twice */
+static int
+ids_check(const int64_t *ids, size_t n, const char *file, const long *rowline,
+    long line0)
+{
+	char w[300];
+	size_t i;
+
+	if ((i = gh_duplicate_id(ids, n)) == n)
+		return 0;
+	where(w, sizeof w, file, rowline, line0, i);
+	return gh_fail("%s: duplicate particle id %lld", w, (long long)ids[i]);
 }
 
 /* a column name the stream accepts: no white space, at most 255 bytes */
@@ -309,23 +345,10 @@ pm_values(pmake *m)
 		int role = m->role[k];
 		for (i = 0; i < m->n * (size_t)c->ncomp; i++) {
 			double v = c->isint ? (double)c->i[i] : c->d[i];
-			where(w, sizeof w, m->file, m->rowline, i / (size_t)c->ncomp);
-			if (role == R_ID && !c->isint && (v != floor(v) ||
-			    fabs(v) > 9e15)) {
-				gh_fail("%s: id %.17g is not an "
-				    "integer", w, v);
+			where(w, sizeof w, m->file, m->rowline, 0,
+			    i / (size_t)c->ncomp);
+			if (value_check(role, v, c->isint, w))
 				return -1;
-			}
-			if (role == R_TYPE && !gh_particle_type(v, &(int32_t){ 0 })) {
-				gh_fail("%s: type %.17g is not a 32-bit "
-				    "integer", w, v);
-				return -1;
-			}
-			if ((role == R_R || role == R_D) && !(v > 0)) {
-				gh_fail("%s: radius must be positive, "
-				    "got %g", w, role == R_D ? v / 2 : v);
-				return -1;
-			}
 			if (!isfinite(v)) {
 				gh_fail("%s: column '%.60s': not a "
 				    "finite number", w, c->name);
@@ -340,28 +363,21 @@ pm_values(pmake *m)
 static int
 pm_unique_ids(pmake *m)
 {
-	char w[300];
 	int64_t *ids;
 	size_t i, n = m->n;
-	int k;
+	int k, rc = 0;
 
-	for (k = 0; k < m->nc; k++) {
+	for (k = 0; k < m->nc && !rc; k++) {
 		const gh_pcol *c = &m->c[k];
 		if (m->role[k] != R_ID)
 			continue;
 		ids = ereallocarray(NULL, n, sizeof *ids);
 		for (i = 0; i < n; i++)
 			ids[i] = c->isint ? c->i[i] : (int64_t)c->d[i];
-		if ((i = gh_duplicate_id(ids, n)) < n) {
-			where(w, sizeof w, m->file, m->rowline, i);
-			gh_fail("%s: duplicate particle id %lld", w,
-			    (long long)ids[i]);
-			free(ids);
-			return -1;
-		}
+		rc = ids_check(ids, n, m->file, m->rowline, 0);
 		free(ids);
 	}
-	return 0;
+	return rc;
 }
 
 /* the toolkit's columns of the table being built */
@@ -490,13 +506,15 @@ gh_particles_make(gh_frame *f, const char *file, size_t n, const double *xyz,
 	return rc;
 }
 
-/* radius > 0, types 32-bit integers (stored as i32), ids unique; errors
- * name the row's line (line0 + row) */
+/* radius > 0, types 32-bit integers (stored as i32), ids unique, by the
+ * checks gh_particles_make makes (value_check, ids_check); errors name the
+ * row's line (line0 + row) */
 void
 text_check_particles(gh_text *t, gh_table *p, long line0)
 {
 	double *r = gh_f64(p, "r");
 	gh_col *idc = gh_col_get(p, "id"), *tc = gh_col_get(p, "type");
+	char w[300];
 	int64_t *id;
 	size_t i;
 
@@ -504,19 +522,19 @@ text_check_particles(gh_text *t, gh_table *p, long line0)
 		text_fail(t, "a frame with no particles");
 	if (!r)
 		text_fail(t, "%s", gh_error());
-	for (i = 0; i < p->nrows; i++)
-		if (!(r[i] > 0)) {
-			t->lineno = line0 + (long)i;
-			text_fail(t, "radius must be positive, got %g", r[i]);
-		}
+	for (i = 0; i < p->nrows; i++) {
+		where(w, sizeof w, t->name, NULL, line0, i);
+		if (value_check(R_R, r[i], 0, w))
+			text_failed(t);
+	}
 	if (tc && tc->type != GH_I32) {   /* a tsv's type column: as i32 */
 		int32_t *ty = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *ty));
-		for (i = 0; i < p->nrows; i++)
-			if (!gh_particle_type(gh_col_value(tc, i), &ty[i])) {
-				t->lineno = line0 + (long)i;
-				text_fail(t, "type %.17g is not a 32-bit integer",
-				    gh_col_value(tc, i));
-			}
+		for (i = 0; i < p->nrows; i++) {
+			where(w, sizeof w, t->name, NULL, line0, i);
+			if (value_check(R_TYPE, gh_col_value(tc, i), 0, w))
+				text_failed(t);
+			ty[i] = (int32_t)gh_col_value(tc, i);
+		}
 		text_unhold(t, ty);
 		free(tc->data);
 		tc->data = ty;
@@ -529,18 +547,14 @@ text_check_particles(gh_text *t, gh_table *p, long line0)
 	else {                  /* a hand-made tsv's ids: doubles */
 		id = text_hold(t, ereallocarray(NULL, p->nrows, sizeof *id));
 		for (i = 0; i < p->nrows; i++) {
-			double v = gh_col_value(idc, i);
-			if (!(v == floor(v) && fabs(v) < 9.2e18)) {
-				t->lineno = line0 + (long)i;
-				text_fail(t, "id %.17g is not an integer", v);
-			}
-			id[i] = (int64_t)v;
+			where(w, sizeof w, t->name, NULL, line0, i);
+			if (value_check(R_ID, gh_col_value(idc, i), 0, w))
+				text_failed(t);
+			id[i] = (int64_t)gh_col_value(idc, i);
 		}
 	}
-	if ((i = gh_duplicate_id(id, p->nrows)) < p->nrows) {
-		t->lineno = line0 + (long)i;
-		text_fail(t, "duplicate particle id %lld", (long long)id[i]);
-	}
+	if (ids_check(id, p->nrows, t->name, NULL, line0))
+		text_failed(t);
 	if (id != idc->data) {
 		text_unhold(t, id);
 		free(id);

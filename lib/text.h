@@ -22,7 +22,8 @@ struct gh_text {
 	double radius;          /* default radius for dumps without one */
 	long prow0;             /* tsv: line of the first particle row */
 	jmp_buf fail;           /* back to gh_text_next */
-	void *tmp[4];           /* blocks of the frame being read */
+	void **tmp;             /* blocks of the frame being read (held), */
+	int ntmp;               /* ntmp slots of them, NULL the free ones */
 	unsigned char **data;   /* tsv: the columns being read */
 	int ndata;
 };
@@ -32,6 +33,7 @@ void *text_hold(gh_text *t, void *p);
 void text_unhold(gh_text *t, void *p);
 void text_release(gh_text *t, void *p);
 _Noreturn void text_fail(gh_text *t, const char *fmt, ...);
+_Noreturn void text_failed(gh_text *t);   /* gh_error() set already */
 gh_table *text_table_add(gh_text *t, gh_frame *f, const char *name, size_t n);
 void *text_col_add(gh_text *t, gh_table *p, const char *name, int type);
 int text_line(gh_text *t);

@@ -16,17 +16,22 @@
 
 #include "text.h"
 
-/* a block freed if the frame fails */
+/* a block freed if the frame fails: every one held, however many (the
+ * slots grow; a block not held would leak on a bad frame) */
 void *
 text_hold(gh_text *t, void *p)
 {
 	int k;
 
-	for (k = 0; k < 4; k++)
-		if (!t->tmp[k]) {
-			t->tmp[k] = p;
+	for (k = 0; k < t->ntmp; k++)
+		if (!t->tmp[k])
 			break;
-		}
+	if (k == t->ntmp) {
+		t->tmp = ereallocarray(t->tmp, (size_t)t->ntmp + 4, sizeof *t->tmp);
+		memset(t->tmp + t->ntmp, 0, 4 * sizeof *t->tmp);
+		t->ntmp += 4;
+	}
+	t->tmp[k] = p;
 	return p;
 }
 
@@ -35,7 +40,7 @@ text_unhold(gh_text *t, void *p)
 {
 	int k;
 
-	for (k = 0; k < 4; k++)
+	for (k = 0; k < t->ntmp; k++)
 		if (p && t->tmp[k] == p)
 			t->tmp[k] = NULL;
 }
@@ -50,13 +55,17 @@ text_release(gh_text *t, void *p)
 _Noreturn void
 text_fail(gh_text *t, const char *fmt, ...)
 {
-	char msg[512];
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
+	gh_vfail_at(t->name, t->lineno, fmt, ap);
 	va_end(ap);
-	gh_fail("%s:%ld: %s", t->name, t->lineno, msg);
+	longjmp(t->fail, 1);
+}
+
+_Noreturn void
+text_failed(gh_text *t)
+{
 	longjmp(t->fail, 1);
 }
 
@@ -154,6 +163,7 @@ gh_text_close(gh_text *t)
 	if (rc == Z_BUF_ERROR)
 		st = gh_fail("%s: truncated compressed data", t->name);
 	free(t->line);
+	free(t->tmp);
 	free(t);
 	return st;
 }
@@ -165,7 +175,7 @@ gh_text_next(gh_text *t, gh_frame *f)
 
 	gh_frame_init(f);
 	if (setjmp(t->fail)) {      /* t is on the heap: defined here */
-		for (k = 0; k < 4; k++) {
+		for (k = 0; k < t->ntmp; k++) {
 			free(t->tmp[k]);
 			t->tmp[k] = NULL;
 		}

@@ -109,6 +109,17 @@ gh_fail_about(const char *about, const char *fmt, ...)
 	return -1;
 }
 
+int
+gh_vfail_at(const char *file, long line, const char *fmt, va_list ap)
+{
+	char m[512];
+
+	vsnprintf(m, sizeof m, fmt, ap);
+	if (line >= 0)
+		return gh_fail("%s:%ld: %s", file, line, m);
+	return gh_fail("%s: %s", file, m);
+}
+
 const char *
 gh_error_about(size_t *at)
 {

@@ -18,13 +18,11 @@
 _Noreturn void
 vtk_fail(P *p, const char *fmt, ...)
 {
-	char m[400];
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(m, sizeof m, fmt, ap);
+	gh_vfail_at(p->file, -1, fmt, ap);
 	va_end(ap);
-	gh_fail("%s: %s", p->file, m);
 	p->failed = 1;
 	longjmp(p->jb, 1);
 }

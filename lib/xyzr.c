@@ -1,27 +1,21 @@
 /* Plain x y z r columns: one frame, '#' comments and blank lines skipped,
- * ids 1..n and type 1. */
-#include <ctype.h>
-#include <errno.h>
-#include <math.h>
-#include <setjmp.h>
-#include <stdarg.h>
+ * ids 1..n and type 1; the table built and checked by particles.c, as the
+ * VTK and CSV readers' are. */
 #include <stdlib.h>
 #include <string.h>
-#include <zlib.h>
 
 #include "text.h"
+#include "vtk.h"
 
 int
 text_xyzr_frame(gh_text *t, gh_frame *f)
 {
-	size_t n = 0, cap = 0, k;
-	double *v = NULL;
+	static const char *names[4] = { "x", "y", "z", "r" };
+	size_t n = 0, cap = 0;
+	double *v[4] = { NULL, NULL, NULL, NULL };
+	long *line = NULL;
+	gh_pcol cols[4];
 	char *fld[8];
-	gh_table *p;
-	int64_t *id;
-	int32_t *type;
-	double *c[4];
-	long line0 = 0;
 	int i;
 
 	if (t->frames)
@@ -32,41 +26,27 @@ text_xyzr_frame(gh_text *t, gh_frame *f)
 			*h = 0;
 		if (text_blank(s))
 			continue;
-		if (!line0)
-			line0 = t->lineno;
 		if (text_split(s, fld, 4) != 4)
 			text_fail(t, "expected 4 columns: x y z r");
 		if (n == cap) {
 			cap = cap ? 2 * cap : 1024;
-			text_unhold(t, v);
-			v = text_hold(t, ereallocarray(v, cap, 4 * sizeof *v));
+			for (i = 0; i < 4; i++) {
+				text_unhold(t, v[i]);
+				v[i] = text_hold(t, ereallocarray(v[i], cap, sizeof *v[i]));
+			}
+			text_unhold(t, line);
+			line = text_hold(t, ereallocarray(line, cap, sizeof *line));
 		}
 		for (i = 0; i < 4; i++)
-			v[4 * n + i] = text_double(t, fld[i], i == 3 ? "r" : i == 0 ?
-			    "x" : i == 1 ? "y" : "z");
-		if (!(v[4 * n + 3] > 0))
-			text_fail(t, "radius must be positive, got %g", v[4 * n + 3]);
-		n++;
+			v[i][n] = text_double(t, fld[i], names[i]);
+		line[n++] = t->lineno;
 	}
-	if (!n)
-		text_fail(t, "no particles");
-	p = text_table_add(t, f, GH_PARTICLES, n);
-	id = text_col_add(t, p, "id", GH_I64);
-	type = text_col_add(t, p, "type", GH_I32);
-	for (i = 0; i < 3; i++)
-		c[i] = text_col_add(t, p, gh_xyz_col[i], GH_F64);
-	c[3] = text_col_add(t, p, "r", GH_F64);
-	for (k = 0; k < n; k++) {
-		id[k] = (int64_t)k + 1;
-		type[k] = 1;
-		for (i = 0; i < 4; i++)
-			c[i][k] = v[4 * k + i];
-	}
-	text_release(t, v);
-	gh_meta_set(f, "timestep", "0");
-	{
-		static const char *ff[3] = { "ff", "ff", "ff" };
-		gh_meta_set_boundary(f, ff);
-	}
+	for (i = 0; i < 4; i++)
+		cols[i] = (gh_pcol){ names[i], 1, 0, v[i], NULL };
+	if (gh_particles_make(f, t->name, n, NULL, cols, 4, "0", NULL, NULL, line))
+		text_failed(t);
+	for (i = 0; i < 4; i++)
+		text_release(t, v[i]);
+	text_release(t, line);
 	return 1;
 }

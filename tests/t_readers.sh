@@ -127,6 +127,27 @@ for f in d.dump d.tsv d.vtk d.vtp d.csv; do
 	    "duplicate particle id 7$" gh-read "$T/$f"
 done
 
+# a radius that is not positive, and a frame without particles: the same
+# words (particles.c's) from every reader, with the line where there is one
+neg=$(printf '%s\n' "$rows" | sed '3s/ 0.0004$/ -0.0004/')
+dump "" "$neg" > "$T/n.dump"
+htsv "$neg" > "$T/n.tsv"
+csv "" "$neg" > "$T/n.csv"
+printf '%s\n' "$neg" | awk '{print $3, $4, $5, $6}' > "$T/n.xyzr"
+for f in n.dump:12 n.tsv:7 n.csv:4 n.xyzr:3; do
+	expect_error "readers: ${f%:*}: a negative radius refused on its line" 1 \
+	    "^gh-read: $T/$f: radius must be positive, got -0.0004\$" gh-read "$T/${f%:*}"
+done
+legacy "" "$neg" > "$T/n.vtk"
+expect_error "readers: n.vtk: a negative radius refused, the point named" 1 \
+    "^gh-read: $T/n.vtk: point 2: radius must be positive, got -0.0004\$" gh-read "$T/n.vtk"
+printf '# only a comment\n' > "$T/e.xyzr"
+printf 'x,y,z,r\n' > "$T/e.csv"
+for f in e.xyzr e.csv; do
+	expect_error "readers: $f: no particles, in particles.c's words" 1 \
+	    "^gh-read: $T/$f: a frame with no particles" gh-read -f "${f#e.}" "$T/$f"
+done
+
 # gh-transient takes a tsv stream's types (i64 there) as gh-resist does:
 # solid.cp.2 acts on the same particles whichever reader made the frame
 tr() {
