@@ -16,9 +16,9 @@
 #   ZBS_CONTACTS  dem (the dump's own contacts, E = 1 GPa) and/or glass
 #            (young.sim = 1e9, young.real = 6.3e10: the same forces on glass
 #            beads, contact radii times 63^(-1/3) = 0.251); default dem
-#            (the element model in a gas stops on glass contacts: a contact
-#            radius below the spheres' intersection circle makes its matrix
-#            indefinite, a row that says so)
+#            (on glass contacts, inside the spheres' intersection circle,
+#            the element model's gas is bounded by spheres that meet on the
+#            contact's rim: gh-physics(7))
 #
 # The correlation, as VDI Heat Atlas, 2nd ed. (Springer 2010), D6.3
 # (E. Tsotsas, "Thermal conductivity of packed beds"), after
