@@ -6,7 +6,7 @@
  *   textread.c  the text readers' source: lines, errors, the format
  *   textfield.c fields and numbers of a text line
  *   dump.c      LIGGGHTS/LAMMPS text dumps
- *   xyzr.c      plain x y z r columns
+ *   xyzr.c      plain x y z r columns (through particles.c)
  *   tsvread.c   the toolkit's tsv view (gh-cat) read back
  *   particles.c the particles table built and checked for the readers
  *   cells.c     cell list for neighbour search
