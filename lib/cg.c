@@ -29,14 +29,19 @@
  * neighbour's (about 17 rows each in a packing); the same again on the
  * aggregates' network until they are CG_COARSE times fewer than the rows
  * (at 1.08e6 spheres two levels, 2619 aggregates: 108 iterations along x
- * against Jacobi's 291).  Measured and not kept: pairs of aggregates
+ * against Jacobi's 291; 117 built after Jacobi's first 20).  Measured and not kept: pairs of aggregates
  * after the first level, to 16192 (68 iterations) or 8294 (83) aggregates:
  * the coarse factor's set-up ate the gain in CPU, and the peak memory grew
  * (bench/results/speed.md).  An
  * iteration adds P^T r (one pass in the calling thread, so the iterates
  * still do not depend on the threads), the coarse solve and P zc (in the
- * direction's pass); r.z = r.D^-1 r + (P^T r).zc.  o->precond 1 (or below
- * CG_COARSE_FROM rows): Jacobi alone.
+ * direction's pass); r.z = r.D^-1 r + (P^T r).zc.  The coarse level is
+ * built only when Jacobi has not converged in CG_COARSE_AFTER iterations,
+ * and CG restarted from there with it: a warm start that converges fast
+ * (gh-transient's steps, --warm) never pays its set-up (gh-transient
+ * --solver cg at 1000 steps of 0.01 s cost 5 times its CPU when it was
+ * built first).  o->precond 1 (or below CG_COARSE_FROM rows): Jacobi
+ * alone.
  *
  * The stop: the relative residual below tol, and the error estimated
  * below tol too.  The A-norm error of iterate k is the sum of
@@ -51,6 +56,7 @@
 #define CG_WINDOW 10
 #define CG_COARSE 64            /* rows per aggregate, at least */
 #define CG_COARSE_FROM 4096     /* rows from which the coarse correction */
+#define CG_COARSE_AFTER 20      /* Jacobi's iterations before it */
 
 typedef struct {
 	size_t n, *rp;          /* rows, their offsets */
@@ -494,55 +500,77 @@ cg_team_start(cg_team *T, const cg_mat *M, const double *b, double *x,
 	}
 }
 
+/* r = b - A x, p = z = M^-1 r by the team (q = A x first); r.z, r.r, b.x */
+static void
+cg_init(cg_team *T, const cg_mat *M, cg_coarse *K, double *rz, double *rr,
+    double *bx)
+{
+	size_t n = M->n, i, blk, nb = T->nb;
+	const double *b = T->b, *x = T->x, *q = T->q;
+	double *r = T->r, *p = T->p;
+
+	memcpy(p, x, n * sizeof *p);
+	cg_run(T, 0);
+	for (*rz = 0, *rr = 0, *bx = 0, blk = 0; blk < nb; blk++) {  /* blocks' order */
+		size_t i0 = blk * CG_BLOCK, i1 = i0 + CG_BLOCK < n ? i0 + CG_BLOCK : n;
+		double s1 = 0, s2 = 0, s3 = 0;
+		for (i = i0; i < i1; i++) {
+			r[i] = b[i] - q[i];
+			p[i] = r[i] / M->d[i];
+			s1 += r[i] * r[i] / M->d[i];
+			s2 += r[i] * r[i];
+			s3 += b[i] * x[i];
+		}
+		*rz += s1; *rr += s2; *bx += s3;
+	}
+	T->agg = NULL;
+	if (K->on) {             /* p = D^-1 r + P zc */
+		*rz += cg_coarse_solve(K, r, n);
+		for (i = 0; i < n; i++)
+			p[i] += ((double *)K->X->x)[K->agg[i]];
+		T->agg = K->agg;
+	}
+}
+
 int
 solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 {
-	size_t n = A->n, i, nb = (n + CG_BLOCK - 1) / CG_BLOCK, blk;
+	size_t n = A->n, i, nb = (n + CG_BLOCK - 1) / CG_BLOCK;
 	double *r = emalloc(n * sizeof *r), *p = emalloc(n * sizeof *p),
-	    *q = emalloc(n * sizeof *q), nb2, rz, rr, bx, win[CG_WINDOW];
-	long it, maxit = o->maxit > 0 ? o->maxit : (long)(10 * n + 100);
+	    *q = emalloc(n * sizeof *q), nb2 = 0, rz, rr, bx, win[CG_WINDOW],
+	    t0 = now_seconds(), t1 = 0;
+	long it, it0 = 0, maxit = o->maxit > 0 ? o->maxit : (long)(10 * n + 100);
 	pthread_t tid[GH_CG_THREADS];
 	cg_team T;
 	cg_mat M;
 	cg_coarse K;
 	int st, t, conv = 0;
 
-	double t0 = now_seconds(), t1;
-
+	memset(&K, 0, sizeof K);
 	cg_mat_build(&M, A);
-	cg_coarse_build(&K, &M, o->precond);
-	t1 = now_seconds();
 	cg_team_start(&T, &M, b, x, r, p, q, nb, o, tid);
 	if (!o->guess)
 		memset(x, 0, n * sizeof *x);
-	/* r = b - A x, by the team: q = A x, then r = b - q */
-	memcpy(p, x, n * sizeof *p);
-	cg_run(&T, 0);
-	for (nb2 = 0, rz = 0, rr = 0, bx = 0, i = 0; i < n; i++) {
-		r[i] = b[i] - q[i];
+	cg_init(&T, &M, &K, &rz, &rr, &bx);
+	for (i = 0; i < n; i++)
 		nb2 += b[i] * b[i];
-	}
-	for (blk = 0; blk < nb; blk++) {    /* the sums in the blocks' order */
-		size_t i0 = blk * CG_BLOCK, i1 = i0 + CG_BLOCK < n ? i0 + CG_BLOCK : n;
-		double s1 = 0, s2 = 0, s3 = 0;
-		for (i = i0; i < i1; i++) {
-			p[i] = r[i] / M.d[i];
-			s1 += r[i] * r[i] / M.d[i];
-			s2 += r[i] * r[i];
-			s3 += b[i] * x[i];
-		}
-		rz += s1; rr += s2; bx += s3;
-	}
-	if (K.on) {              /* p = D^-1 r + P zc */
-		rz += cg_coarse_solve(&K, r, n);
-		for (i = 0; i < n; i++)
-			p[i] += ((double *)K.X->x)[K.agg[i]];
-		T.agg = K.agg;
-	}
 	for (it = 0; it < maxit && nb2 > 0 && !gh_interrupted; it++) {
 		double pq, rz1, xa, err;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
 			break;
+		/* not converged in CG_COARSE_AFTER: the coarse level, and CG
+		 * restarted from x with it (a warm start that converges fast
+		 * never pays for it) */
+		if (it == CG_COARSE_AFTER && !K.agg) {
+			t1 = now_seconds();
+			cg_coarse_build(&K, &M, o->precond);
+			if (K.on) {
+				cg_init(&T, &M, &K, &rz, &rr, &bx);
+				it0 = it;
+				conv = 0;
+			}
+			t1 = now_seconds() - t1;
+		}
 		cg_run(&T, 0);
 		pq = cg_sum(&T, 0);
 		T.alpha = rz / pq;
@@ -553,9 +581,9 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		/* ||e||_A^2 still to come, alpha_j r_j.z_j, extrapolated (the
 		 * same extrapolated on q's own steps alpha_j b.p_j was measured
 		 * 2 times short of the error at 96000 spheres: not used) */
-		win[it % CG_WINDOW] = T.alpha * rz;
+		win[(it - it0) % CG_WINDOW] = T.alpha * rz;
 		xa = sqrt(fabs(bx));
-		err = sqrt(cg_tail(win, it));
+		err = sqrt(cg_tail(win, it - it0));
 		err = o->qconst > 0 ? xa * err / fabs(o->qconst - bx) : err / xa;
 		conv = err <= o->tol;
 		o->error = err;
@@ -572,8 +600,8 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	}
 	o->iterations += it;
 	if (gh_debug)
-		weprintf("CG: set-up %.3f s, %ld iterations %.3f s", t1 - t0, it,
-		    now_seconds() - t1);
+		weprintf("CG: %ld iterations (%ld after the coarse level's set-up, %.3f "
+		    "s), %.3f s", it, K.on ? it - it0 : 0, t1, now_seconds() - t0);
 	/* stopped by maxit, not by the tolerance: say so */
 	st = nb2 > 0 && !(sqrt(rr) <= o->tol * sqrt(nb2) && conv) ? GH_NOT_CONVERGED :
 	    GH_CONVERGED;

@@ -335,15 +335,16 @@ test_solver(void)
 	free(A.colp); free(A.rowi); free(A.val); free(b); free(x);
 }
 
-/* a 20^3 lattice of unit conductances between plates at x = -1 (theta 1)
- * and x = 20 (theta 0), its sides insulated: theta = (20 - i) / 21 in the
- * layer x = i.  CG with the coarse correction (8000 rows, from 4096) and
- * Jacobi alone both solve it to the tolerance; the coarse correction in
- * fewer iterations */
+/* a 60 x 12 x 12 lattice of unit conductances between plates at x = -1
+ * (theta 1) and x = 60 (theta 0), its sides insulated: theta =
+ * (60 - i) / 61 in the layer x = i.  CG with the coarse correction (8640
+ * rows, from 4096; after 20 Jacobi iterations) and Jacobi alone both
+ * solve it to the tolerance; the coarse correction in fewer iterations
+ * (120 against 153) */
 static void
 test_cg_coarse(void)
 {
-	size_t m = 20, n = m * m * m, j, k = 0, it[2];
+	size_t m = 60, w = 12, n = m * w * w, j, k = 0, it[2];
 	gh_spd A;
 	double *b = calloc(n, sizeof *b), *x = calloc(n, sizeof *x), err[2];
 	int p;
@@ -352,14 +353,14 @@ test_cg_coarse(void)
 	A.colp = malloc((n + 1) * sizeof *A.colp);
 	A.rowi = malloc(4 * n * sizeof *A.rowi);
 	A.val = malloc(4 * n * sizeof *A.val);
-	for (j = 0; j < n; j++) {       /* j = i + m (y + m z) */
-		size_t i = j % m, y = j / m % m, z = j / (m * m);
+	for (j = 0; j < n; j++) {       /* j = i + m (y + w z) */
+		size_t i = j % m, y = j / m % w, z = j / (m * w);
 		A.colp[j] = k;
 		A.rowi[k] = (int32_t)j;
-		A.val[k++] = 2 + (y > 0) + (y + 1 < m) + (z > 0) + (z + 1 < m);
+		A.val[k++] = 2 + (y > 0) + (y + 1 < w) + (z > 0) + (z + 1 < w);
 		if (i + 1 < m) { A.rowi[k] = (int32_t)(j + 1); A.val[k++] = -1; }
-		if (y + 1 < m) { A.rowi[k] = (int32_t)(j + m); A.val[k++] = -1; }
-		if (z + 1 < m) { A.rowi[k] = (int32_t)(j + m * m); A.val[k++] = -1; }
+		if (y + 1 < w) { A.rowi[k] = (int32_t)(j + m); A.val[k++] = -1; }
+		if (z + 1 < w) { A.rowi[k] = (int32_t)(j + m * w); A.val[k++] = -1; }
 		b[j] = i == 0;
 	}
 	A.colp[n] = k;
