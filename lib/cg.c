@@ -22,26 +22,13 @@
  * order: the iterates do not depend on the number of threads.
  *
  * The preconditioner (o->precond 0, from CG_COARSE_FROM rows): additive
- * two-level, M^-1 = D^-1 + P Ac^-1 P^T, P the piecewise-constant
- * prolongation from aggregates of rows, Ac = P^T A P (a network of the
- * aggregates) factored once by CHOLMOD.  The aggregates: a row with its
- * neighbours where none is taken yet, the rest joined to their strongest
- * neighbour's (about 17 rows each in a packing); the same again on the
- * aggregates' network until they are CG_COARSE times fewer than the rows
- * (at 1.08e6 spheres two levels, 2619 aggregates: 108 iterations along x
- * against Jacobi's 291; 117 built after Jacobi's first 20).  Measured and not kept: pairs of aggregates
- * after the first level, to 16192 (68 iterations) or 8294 (83) aggregates:
- * the coarse factor's set-up ate the gain in CPU, and the peak memory grew
- * (bench/results/speed.md).  An
- * iteration adds P^T r (one pass in the calling thread, so the iterates
- * still do not depend on the threads), the coarse solve and P zc (in the
- * direction's pass); r.z = r.D^-1 r + (P^T r).zc.  The coarse level is
- * built only when Jacobi has not converged in CG_COARSE_AFTER iterations,
- * and CG restarted from there with it: a warm start that converges fast
- * (gh-transient's steps, --warm) never pays its set-up (gh-transient
- * --solver cg at 1000 steps of 0.01 s cost 5 times its CPU when it was
- * built first).  o->precond 1 (or below CG_COARSE_FROM rows): Jacobi
- * alone.
+ * two-level, M^-1 = D^-1 + P Ac^-1 P^T, P piecewise constant on
+ * aggregates of rows (cg_aggregate, repeated until CG_COARSE times fewer
+ * than the rows), Ac = P^T A P factored once by CHOLMOD; P^T r in the
+ * calling thread, P zc in the direction's pass; r.z = r.D^-1 r +
+ * (P^T r).zc.  Built only when Jacobi has not converged in
+ * CG_COARSE_AFTER iterations (a fast warm start never pays its set-up),
+ * CG restarted there (bench/results/speed.md).  o->precond 1: Jacobi.
  *
  * The stop: the relative residual below tol, and the error estimated
  * below tol too.  The A-norm error of iterate k is the sum of
@@ -108,8 +95,7 @@ cg_mat_free(cg_mat *M)
 	free(M->rp); free(M->ci); free(M->v); free(M->d);
 }
 
-/* the coarse level: agg[i] the aggregate of row i, Ac factored, rc and
- * zc = Ac^-1 rc */
+/* the coarse level: agg[i] the aggregate of row i, Ac's factor, rc, zc */
 typedef struct {
 	size_t nc;
 	int32_t *agg;
@@ -120,8 +106,7 @@ typedef struct {
 } cg_coarse;
 
 /* aggregates of M's rows: a row whose neighbours are all free with them,
- * then each free row to its strongest neighbour's aggregate (of the first
- * pass), then the rest alone; the count */
+ * then each free row to its strongest neighbour's, the rest alone: count */
 static size_t
 cg_aggregate(const cg_mat *M, int32_t *agg)
 {
@@ -173,21 +158,17 @@ cg_galerkin(const cg_mat *M, const int32_t *agg, size_t nc, cg_mat *C)
 		first[agg[i] + 1]++;
 	for (I = 0; I < nc; I++)
 		first[I + 1] += first[I];
-	{
-		size_t *at = emalloc((nc ? nc : 1) * sizeof *at);
-		memcpy(at, first, nc * sizeof *at);
-		for (i = 0; i < n; i++)
-			mem[at[agg[i]]++] = (int32_t)i;
-		free(at);
-	}
+	for (i = 0; i < n; i++)         /* first[I] to the end of I's, */
+		mem[first[agg[i]]++] = (int32_t)i;
+	memmove(first + 1, first, nc * sizeof *first);  /* then back */
+	first[0] = 0;
 	C->n = nc;
 	C->rp = ecalloc(nc + 1, sizeof *C->rp);
 	C->d = ecalloc(nc ? nc : 1, sizeof *C->d);
 	C->ci = NULL;
 	C->v = NULL;
 	cols = emalloc((nc ? nc : 1) * sizeof *cols);
-	for (I = 0; I < nc; I++)
-		mark[I] = -1;
+	memset(mark, -1, (nc ? nc : 1) * sizeof *mark);   /* all -1 */
 	for (I = 0; I < nc; I++) {
 		size_t q, nn = 0;
 		for (q = first[I]; q < first[I + 1]; q++) {
@@ -222,17 +203,15 @@ cg_galerkin(const cg_mat *M, const int32_t *agg, size_t nc, cg_mat *C)
 	free(first); free(mem); free(mark); free(acc); free(cols);
 }
 
-/* the coarse level of M: aggregates of aggregates until CG_COARSE times
- * fewer than the rows, Ac factored.  Off (Jacobi alone) below
- * CG_COARSE_FROM rows, or where CHOLMOD fails (not positive definite) */
+/* the coarse level of M, Ac factored; off below CG_COARSE_FROM rows, or
+ * where CHOLMOD fails (then Jacobi alone) */
 static void
 cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 {
 	size_t n = M->n, i, nc = n, J;
-	int32_t *a = NULL;
+	int32_t *a;
 	cg_mat C = *M, C2;
 	cholmod_sparse *S;
-	double t0 = now_seconds();
 	int lev;
 
 	memset(K, 0, sizeof *K);
@@ -253,8 +232,6 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 		free(a);
 	}
 	K->nc = nc;
-	if (gh_debug)
-		weprintf("CG: aggregates and Ac in %.3f s", now_seconds() - t0);
 	gh_cholmod_start(&K->c);
 	K->c.supernodal = CHOLMOD_SUPERNODAL;
 	S = cholmod_l_allocate_sparse(nc, nc, C.rp[nc] / 2 + nc, 1, 1, -1, CHOLMOD_REAL,
@@ -284,8 +261,8 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 	K->B = cholmod_l_zeros(nc, 1, CHOLMOD_REAL, &K->c);
 	K->on = K->L && K->B && K->c.status == CHOLMOD_OK && K->L->minor == nc;
 	if (gh_debug)
-		weprintf("CG: %zu rows, %zu aggregates (%d levels), %.3f s%s", n, nc, lev,
-		    now_seconds() - t0, K->on ? "" : ": coarse factor failed, Jacobi alone");
+		weprintf("CG: %zu rows, %zu aggregates (%d levels)%s", n, nc, lev,
+		    K->on ? "" : ": coarse factor failed, Jacobi alone");
 }
 
 static void
@@ -558,9 +535,7 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		double pq, rz1, xa, err;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
 			break;
-		/* not converged in CG_COARSE_AFTER: the coarse level, and CG
-		 * restarted from x with it (a warm start that converges fast
-		 * never pays for it) */
+		/* not converged in CG_COARSE_AFTER: restarted with the coarse level */
 		if (it == CG_COARSE_AFTER && !K.agg) {
 			t1 = now_seconds();
 			cg_coarse_build(&K, &M, o->precond);
@@ -600,8 +575,8 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 	}
 	o->iterations += it;
 	if (gh_debug)
-		weprintf("CG: %ld iterations (%ld after the coarse level's set-up, %.3f "
-		    "s), %.3f s", it, K.on ? it - it0 : 0, t1, now_seconds() - t0);
+		weprintf("CG: %ld iterations (%ld with the coarse level, set up in %.3f s), "
+		    "%.3f s", it, K.on ? it - it0 : 0, t1, now_seconds() - t0);
 	/* stopped by maxit, not by the tolerance: say so */
 	st = nb2 > 0 && !(sqrt(rr) <= o->tol * sqrt(nb2) && conv) ? GH_NOT_CONVERGED :
 	    GH_CONVERGED;
