@@ -355,7 +355,10 @@ print("after", gh.solve(small, axes="z")["status"][0], flush=True)
 p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
                      stderr=subprocess.PIPE, env=os.environ)
 line = p.stdout.readline().decode()
-time.sleep(1.0)
+# the solve starts right after "ready"; at tol 1e-300 the CG runs until its
+# recurrence's residual underflows (2062 iterations, 4.5 s here at load 15,
+# since the coarse level of 043913f): an interrupt 0.3 s in is inside it
+time.sleep(0.3)
 t0 = time.time()
 p.send_signal(signal.SIGINT)
 line2 = p.stdout.readline().decode()       # "interrupted" (or "finished")
