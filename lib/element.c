@@ -470,8 +470,9 @@ gh_element_gradient(const gh_net *N, const double *kp, const double *rc, double 
 	for (g = 0; g < 3; g++)
 		col[g] = pmask >> g & 1 ? nc++ : -1;
 	if (!nc)
-		return gh_fail("network=element: the tensor between walls is not "
-		    "implemented (a periodic cell, or gh-solve along an axis)");
+		return gh_fail_about(GH_ABOUT_WALLS_TENSOR, "network=element: the "
+		    "tensor between walls is not implemented (a periodic cell, or "
+		    "a solve along an axis)");
 	if (elems_build(&S.E, N, kp, rc, NULL, 0, NULL, kf, lam, NULL))
 		return -1;
 	grad_free(&S);

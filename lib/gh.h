@@ -91,6 +91,12 @@ const char *gh_error_about(size_t *at);
 #define GH_ABOUT_R "R"               /* no edge resistances yet */
 #define GH_ABOUT_STREAM "stream"     /* a particle file, not a stream */
 #define GH_ABOUT_NOT_STREAM "not-stream" /* not a stream at all */
+/* and the stages' (the tool puts its flag or name for lib's words) */
+#define GH_ABOUT_T0_COLUMN "t0-column" /* the initial-temperature column */
+#define GH_ABOUT_HOLD "hold"         /* a hold that selects no particle */
+#define GH_ABOUT_TOUT "tout"         /* T_out from T_in and the gradient */
+#define GH_ABOUT_DIRECTED "directed" /* the directed R on a tilted cell */
+#define GH_ABOUT_WALLS_TENSOR "walls-tensor" /* element tensor between walls */
 extern volatile sig_atomic_t gh_interrupted; /* stop long loops: -1 "interrupted" */
 void *emalloc(size_t n);
 void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */

@@ -29,7 +29,7 @@ int gh_frame_physics(const gh_frame *, const gh_scene_args *, gh_scene *,
 int gh_meta_tilt(const gh_frame *, double t[3]);
 /* -1 with a message naming what when the cell is tilted (or the tilt is
  * malformed), else 0 */
-int gh_refuse_tilt(const gh_frame *, const char *what);
+int gh_refuse_tilt(const gh_frame *, const char *about, const char *what);
 /* the axes of a mask as letters, "xz", or "none" */
 const char *gh_axes_name(int mask, char buf[4]);
 

@@ -128,7 +128,8 @@ gh_stage_directed(gh_frame *f, const gh_directed_opts *o)
 	gh_paths P[3] = { { 0 } };
 	int ax, pmask = gh_frame_periodic(f), rc = -1;
 
-	if (pmask && gh_refuse_tilt(f, "gh-directed on a periodic cell"))
+	if (pmask && gh_refuse_tilt(f, GH_ABOUT_DIRECTED,
+	    "the directed resistance on a periodic cell"))
 		return -1;
 	if (gh_net_view(f, NET_R | NET_GEOM | NET_NORMAL, &N))
 		return -1;

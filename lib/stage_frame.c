@@ -77,13 +77,14 @@ gh_meta_tilt(const gh_frame *f, double t[3])
 }
 
 int
-gh_refuse_tilt(const gh_frame *f, const char *what)
+gh_refuse_tilt(const gh_frame *f, const char *about, const char *what)
 {
 	double t[3];
 	int rc = gh_meta_tilt(f, t);
 
 	if (rc > 0)
-		return gh_fail("a tilted (triclinic) cell, tilt xy xz yz = %g %g %g: "
+		return gh_fail_about(about, "a tilted (triclinic) cell, tilt xy xz "
+		    "yz = %g %g %g: "
 		    "%s supports only orthogonal boxes (gh-format(5), TILTED CELLS)",
 		    t[0], t[1], t[2], what);
 	return rc;

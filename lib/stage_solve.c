@@ -329,7 +329,7 @@ gh_stage_solve(gh_frame *f, const gh_solve_stage_opts *o, gh_solve_state *st)
 		    "for: search them so", gh_axes_name(pmask, a),
 		    gh_axes_name(o->periodic, b));
 	}
-	if (pmask && pmask != 7 && gh_refuse_tilt(f, "a sample periodic along some axes only"))
+	if (pmask && pmask != 7 && gh_refuse_tilt(f, NULL, "a sample periodic along some axes only"))
 		return -1;
 	if (!o->tensor && !pmask && (el = frame_element(f, &P)) < 0)
 		return -1;

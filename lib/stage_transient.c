@@ -133,13 +133,15 @@ t0_column(const gh_transient_stage *o, gh_table *pt, double *T, double *mean)
 			if ((size_t)snprintf(names + strlen(names), sizeof names - strlen(names),
 			    "%s%s", k ? " " : "", pt->cols[k].name) >= sizeof names - strlen(names))
 				break;
-		return gh_fail("--t0 column:%s: the particles have no column '%s' "
+		return gh_fail_about(GH_ABOUT_T0_COLUMN, "the initial-temperature "
+		    "column %s: the particles have no column '%s' "
 		    "(columns: %s)", o->t0col, o->t0col, names);
 	}
 	for (i = 0; i < pt->nrows; i++) {
 		T[i] = gh_col_value(col, i);
 		if (!(T[i] > 0 && T[i] <= 1e9))
-			return gh_fail("particle %zu: --t0 column:%s: temperature %g K is "
+			return gh_fail_about(GH_ABOUT_T0_COLUMN, "particle %zu: the "
+			    "initial-temperature column %s: temperature %g K is "
 			    "outside (0, 1e9] K (a temperature in K? LIGGGHTS' f_Temp is)",
 			    i, o->t0col, T[i]);
 		s += T[i];
@@ -177,7 +179,8 @@ held_by_holds(const gh_transient_stage *o, const gh_net *N, gh_table *pt, double
 			}
 		}
 		if (!n)
-			return gh_fail("--hold %s selects no particle", H->text);
+			return gh_fail_about(GH_ABOUT_HOLD, "the hold %s selects no "
+			    "particle", H->text);
 	}
 	return 0;
 }
@@ -199,8 +202,9 @@ held_by_plates(gh_transient_stage *o, const gh_net *N, gh_table *pt, double *T,
 	L = box[2 * ax + 1] - box[2 * ax];
 	tout = o->have_tout ? o->tout : o->tin - o->gradient * L;
 	if (!(tout > 0))
-		return gh_fail("axis %c: T_out = %g K is not above 0 K (T_in %g K - %g "
-		    "K/m x L %g m): give --tout or a smaller --gradient", 'x' + ax, tout,
+		return gh_fail_about(GH_ABOUT_TOUT, "axis %c: T_out = %g K is not above "
+		    "0 K (T_in %g K - %g K/m x L %g m): give T_out or a smaller "
+		    "gradient", 'x' + ax, tout,
 		    o->tin, o->gradient, L);
 	role = o->wrole = ereallocarray(o->wrole, np ? np : 1, 1);
 	plates_roles(&o->plates, ax, np, N->xyz, N->r, box, role, &nin, &nout);

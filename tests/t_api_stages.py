@@ -184,8 +184,15 @@ ok("transient: solver auto is CHOLMOD below 1000 free particles",
    "solver=cholmod" in sres.frame.meta["transient"], sres.frame.meta["transient"])
 raises("transient without times raises", lambda: gh.transient(net, None, hold=HOLDS),
        "times")
-raises("transient a hold that selects nothing raises",
-       lambda: gh.transient(net, [0.1], hold="z>1:400"), "selects no particle")
+raises("transient a hold that selects nothing raises, in lib's words (no --hold)",
+       lambda: gh.transient(net, [0.1], hold="z>1:400"),
+       "the hold z>1:400 selects no particle")
+raises("transient T_out below 0 K raises, in lib's words (no --tout, --gradient)",
+       lambda: gh.transient(net, [0.1], axis="z", gradient=1e9),
+       "give T_out or a smaller gradient")
+raises("transient a missing t0 column raises, in lib's words (no --t0)",
+       lambda: gh.transient(net, [0.1], hold=HOLDS, t0="column:Temp"),
+       "the initial-temperature column Temp: the particles have no column 'Temp'")
 raises("transient a conductance key raises", lambda: gh.transient(
     net, [0.1], hold=HOLDS, scene={"gas": "air"}), "gas")
 raises("transient hold with the plates raises", lambda: gh.transient(

@@ -6,13 +6,12 @@
 # tool_error), with the message's place kept ("tool: file:line: ...").
 . "$top/tests/lib.sh"
 
-# the library's sources: strings naming --flags or gh-TOOL commands.  Left
-# to their owners (issue 24's report): element.c (elemcost), the stages'
-# and the API's glue (stage_*.c, api*.c: a stage names its own tool)
+# the library's sources, every .c file: strings naming --flags or gh-TOOL
+# commands
 hits=$(cd "$top/lib" && grep -n '"[^"]*\(--[a-z]\|gh-[a-z][a-z]* \|gh-[a-z][a-z]*)\)[^"]*"' \
-    $(ls *.c | grep -v -e '^api' -e '^stage_' -e '^element\.c$') |
+    *.c |
     grep -v '^[^:]*:[0-9]*:[[:space:]]*/\?\*')
-[ -z "$hits" ] && ok "messages: lib's readers, scene, plates, solver and frames name no flag or tool" \
+[ -z "$hits" ] && ok "messages: lib's sources (readers, scene, plates, solver, frames, stages, element model, API) name no flag or tool" \
 	|| fail "messages: lib's strings without flags" "$hits"
 
 # a particle file without radii: the reader's words, gh-read's flag
@@ -61,3 +60,24 @@ printf 'junkjunkjunkjunk' > "$T/junk"
 expect_error "messages: junk to a stage: what goes through gh-read" 1 \
 	"^gh-stats: $T/junk: frame 0: not a granheat stream (bad signature): dumps, VTK, CSV and tsv go through gh-read first (gh-read FILE | ...)\$" \
 	gh-stats --sample "$T/junk"
+
+# the stages' quantities: lib's words, the tool's flags in their place
+printf '0 0 0 0.001\n0.002 0 0 0.001\n0.004 0 0 0.001\n' > "$T/c2.xyzr"
+gh-read "$T/c2.xyzr" | gh-neighbors | gh-resist > "$T/c2.gh"
+expect_error "messages: a hold that selects nothing: --hold named" 1 \
+	"^gh-transient: frame 0: --hold x>1 selects no particle\$" \
+	gh-transient --times 1 --hold 'x>1' "$T/c2.gh"
+expect_error "messages: T_out below 0 K: give --tout or a smaller --gradient" 1 \
+	"^gh-transient: frame 0: axis x: T_out = -2107 K is not above 0 K (T_in 293 K - 400 K/m x L 6 m): give --tout or a smaller --gradient\$" \
+	gh-transient --times 1 -x "$T/chain.gh"
+expect_error "messages: no such t0 column: --t0 column:NAME named" 1 \
+	"^gh-transient: frame 0: --t0 column:Temp: the particles have no column 'Temp' (columns: id type x y z r)\$" \
+	gh-transient --times 1 -x --tout 280 --t0 column:Temp "$T/c2.gh"
+expect_error "messages: a t0 column out of range: particle N: --t0 column:NAME" 1 \
+	"^gh-transient: frame 0: particle 0: --t0 column:x: temperature 0 K is outside (0, 1e9\] K (a temperature in K? LIGGGHTS' f_Temp is)\$" \
+	gh-transient --times 1 -x --tout 280 --t0 column:x "$T/c2.gh"
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 40 1\n0 40 0\n0 40 0\nITEM: ATOMS id x y z radius\n1 1 1 1 1\n2 3 1 1 1\n' > "$T/tilt.dump"
+gh-read "$T/tilt.dump" | gh-neighbors | gh-resist > "$T/tilt.gh"
+expect_error "messages: gh-directed on a tilted cell: the tool named" 1 \
+	"^gh-directed: frame 0: a tilted (triclinic) cell, tilt xy xz yz = 1 0 0: gh-directed on a periodic cell supports only orthogonal boxes (gh-format(5), TILTED CELLS)\$" \
+	gh-directed -x "$T/tilt.gh"

@@ -34,38 +34,54 @@ usage_error(const char *fmt, ...)
 }
 
 /* the flags and stages of lib's quantities: where a message of lib's is
- * about one (gh_fail_about), the tool names it, before or after */
-static const struct { const char *about, *pre, *post; } flags[] = {
-	{ GH_ABOUT_RADIUS, "", " (give gh-read --radius R)" },
-	{ GH_ABOUT_BOX, "--box: ", "" },
-	{ GH_ABOUT_BOUNDARY, "--boundary ", "" },
-	{ GH_ABOUT_SCENE_ARG, "--set: ", "" },
-	{ GH_ABOUT_FACTOR, "", ": use --solver cg" },
+ * about one (gh_fail_about), the tool names it, before or after; or, where
+ * lib's message has its own words for it (word), in their place */
+static const struct { const char *about, *pre, *post, *word; } flags[] = {
+	{ GH_ABOUT_RADIUS, "", " (give gh-read --radius R)", NULL },
+	{ GH_ABOUT_BOX, "--box: ", "", NULL },
+	{ GH_ABOUT_BOUNDARY, "--boundary ", "", NULL },
+	{ GH_ABOUT_SCENE_ARG, "--set: ", "", NULL },
+	{ GH_ABOUT_FACTOR, "", ": use --solver cg", NULL },
 	{ GH_ABOUT_EDGES, "", ": run gh-neighbors before this stage (gh-read "
-	    "FILE | gh-neighbors | ...)" },
-	{ GH_ABOUT_TABLE, "", ": is a stage missing from the pipeline?" },
+	    "FILE | gh-neighbors | ...)", NULL },
+	{ GH_ABOUT_TABLE, "", ": is a stage missing from the pipeline?", NULL },
 	{ GH_ABOUT_R, "", ": run gh-resist before this stage (... | "
-	    "gh-neighbors | gh-resist | ...)" },
-	{ GH_ABOUT_STREAM, "", ": pipe it through gh-read (gh-read FILE | ...)" },
+	    "gh-neighbors | gh-resist | ...)", NULL },
+	{ GH_ABOUT_STREAM, "", ": pipe it through gh-read (gh-read FILE | ...)",
+	    NULL },
 	{ GH_ABOUT_NOT_STREAM, "", ": dumps, VTK, CSV and tsv go through "
-	    "gh-read first (gh-read FILE | ...)" },
+	    "gh-read first (gh-read FILE | ...)", NULL },
+	{ GH_ABOUT_T0_COLUMN, "--t0 column:", "", "the initial-temperature column " },
+	{ GH_ABOUT_HOLD, "--hold ", "", "the hold " },
+	{ GH_ABOUT_TOUT, "give --tout or a smaller --gradient", "",
+	    "give T_out or a smaller gradient" },
+	{ GH_ABOUT_DIRECTED, "gh-directed", "", "the directed resistance" },
+	{ GH_ABOUT_WALLS_TENSOR, "gh-solve along an axis", "",
+	    "a solve along an axis" },
 };
 
 const char *
 tool_error(void)
 {
 	static char m[1400];
-	const char *e = gh_error(), *about;
+	const char *e = gh_error(), *about, *w;
 	size_t at, k;
 
 	if (!(about = gh_error_about(&at)))
 		return e;
-	for (k = 0; k < sizeof flags / sizeof *flags; k++)
-		if (!strcmp(about, flags[k].about)) {
+	for (k = 0; k < sizeof flags / sizeof *flags; k++) {
+		if (strcmp(about, flags[k].about))
+			continue;
+		if (!flags[k].word)
 			snprintf(m, sizeof m, "%.*s%s%s%s", (int)at, e, flags[k].pre,
 			    e + at, flags[k].post);
-			return m;
-		}
+		else if ((w = strstr(e + at, flags[k].word)))
+			snprintf(m, sizeof m, "%.*s%s%s%s", (int)(w - e), e,
+			    flags[k].pre, w + strlen(flags[k].word), flags[k].post);
+		else
+			return e;
+		return m;
+	}
 	return e;
 }
 
@@ -619,7 +635,7 @@ frame_tilt(const gh_frame *f, long frameno, double t[3])
 void
 refuse_tilt(const gh_frame *f, long frameno, const char *what)
 {
-	if (gh_refuse_tilt(f, what))
+	if (gh_refuse_tilt(f, NULL, what))
 		eprintf("frame %ld: %s", frameno, tool_error());
 }
 
