@@ -32,6 +32,7 @@ set -- "$top"/examples/data/paper_*.dump.gz
 nframes=0
 for f; do nframes=$((nframes + $(zcat "$f" | grep -c '^ITEM: TIMESTEP'))); done
 
+# the loop's head, the same in both modes; then the stages' body
 cat > "$T/loop.py" <<'EOF'
 import sys
 sys.path.insert(0, sys.argv[1])
@@ -40,6 +41,8 @@ out = open(sys.argv[2], "w")
 for path in sys.argv[3:]:
     for f in gh.read(path):
         net = gh.resist(gh.neighbors(f))
+EOF
+[ "$STAGES" = stats ] || cat >> "$T/loop.py" <<'EOF'
         k = gh.solve(net, axes="xyz")
         R = gh.directed(net, axes="xyz")
         for a in range(len(k["axis"])):
@@ -56,14 +59,7 @@ for f; do
 done
 EOF
 if [ "$STAGES" = stats ]; then
-cat > "$T/loop.py" <<'EOF'
-import sys
-sys.path.insert(0, sys.argv[1])
-import granheat as gh
-out = open(sys.argv[2], "w")
-for path in sys.argv[3:]:
-    for f in gh.read(path):
-        net = gh.resist(gh.neighbors(f))
+cat >> "$T/loop.py" <<'EOF'
         st = gh.stats(net, tables="all")
         tr = gh.transient(net, [0.02, 0.05], axis="z")
         for k in range(2):
