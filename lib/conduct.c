@@ -290,6 +290,49 @@ mean_flux(const gh_net *N, const unsigned char *keep, const int32_t *fi,
 	}
 }
 
+/* The unit-gradient problems once the sample's fixed particles (role),
+ * kept particles (keep) and free numbering (fi, nf of them) are set: for
+ * every axis g of gmask, T = -x_g (about gc, if given) on the fixed and
+ * phi free, all solved with one factorisation; the mean fluxes (about mc,
+ * rows fmask) into res->K. */
+static int
+gradient_solve(const gh_net *N, int gmask, int pmask, const double *gc,
+    const double *mc, int fmask, const signed char *role,
+    const unsigned char *keep, const int32_t *fi, size_t nf, double V,
+    const gh_solve_opts *o, gh_tensor_result *res)
+{
+	double *T, *b, *x;
+	size_t nb;
+	gh_solve_opts so = *o;
+	gh_spd A;
+	int g, col[3], nc = 0, st = GH_CONVERGED;
+
+	for (g = 0; g < 3; g++)
+		col[g] = gmask >> g & 1 ? nc++ : -1;
+	nb = nc * (nf ? nf : 1);
+	T = ecalloc(N->np ? N->np : 1, sizeof *T);
+	b = ecalloc(nb, sizeof *b);
+	x = ecalloc(nb, sizeof *x);
+	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
+	memset(b, 0, nb * sizeof *b);
+	for (g = 0; g < 3; g++)
+		if (col[g] >= 0)
+			gh_assemble_gradient(N, pmask, g, gc, role, keep, fi, b + col[g] * nf);
+	so.guess = 0;
+	so.perm = NULL;
+	if (nf && (st = spd_solve(&A, b, x, nc, &so)) < 0)
+		goto done;
+	for (g = 0; g < 3; g++)     /* a row not in gmask: insulated, not defined */
+		if (col[g] >= 0)
+			mean_flux(N, keep, fi, x + col[g] * nf, g, mc, fmask, V, res->K);
+	res->residual = nf ? so.residual : 0;
+	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+done:
+	gh_spd_free(&A);
+	free(T); free(b); free(x);
+	return st < 0 ? -1 : 0;
+}
+
 /* Three unit gradients, one factorisation, three right-hand sides.
  * periodic: T = -G.x + phi, phi periodic, one particle per connected
  * component fixed at phi = 0 (the Laplacian is singular only by a
@@ -300,14 +343,12 @@ int
 gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
     const double box[6], double V, gh_solve_opts *o, gh_tensor_result *res)
 {
-	double t0 = now_seconds(), c[3], *T, *b, *x;
+	double t0 = now_seconds(), c[3];
 	unsigned char *keep;
 	signed char *role;
 	int32_t *fi;
 	size_t i, nf = 0, np1 = N->np ? N->np : 1;
-	gh_solve_opts so = *o;
-	gh_spd A;
-	int a, g, periodic = pmask == 7, st = GH_CONVERGED;
+	int a, periodic = pmask == 7, st;
 
 	memset(res, 0, sizeof *res);
 	if (pmask != 0 && pmask != 7)       /* gh_conduct_mixed's */
@@ -345,26 +386,11 @@ gh_conduct_tensor(const gh_net *N, int pmask, const gh_plates *plates,
 			fi[i] = (int32_t)nf++;
 		res->nremoved += !keep[i];
 	}
-	T = ecalloc(np1, sizeof *T);
-	b = ecalloc(3 * (nf ? nf : 1), sizeof *b);
-	x = ecalloc(3 * (nf ? nf : 1), sizeof *x);
-	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
-	memset(b, 0, 3 * (nf ? nf : 1) * sizeof *b);
-	for (g = 0; g < 3; g++)
-		gh_assemble_gradient(N, pmask, g, c, role, keep, fi, b + g * nf);
-	so.guess = 0;
-	so.perm = NULL;
-	if (nf && (st = spd_solve(&A, b, x, 3, &so)) < 0)
-		goto done;
-	for (g = 0; g < 3; g++)
-		mean_flux(N, keep, fi, x + g * nf, g, periodic ? NULL : c, 7, V, res->K);
-	res->residual = nf ? so.residual : 0;
-	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+	st = gradient_solve(N, 7, pmask, c, periodic ? NULL : c, 7, role, keep, fi,
+	    nf, V, o, res);
 	res->seconds = now_seconds() - t0;
-done:
-	gh_spd_free(&A);
-	free(T); free(b); free(x); free(keep); free(role); free(fi);
-	return st < 0 ? -1 : 0;
+	free(keep); free(role); free(fi);
+	return st;
 }
 
 /* A sample periodic along some axes only, k along a periodic axis g:
@@ -376,20 +402,16 @@ int
 gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
     gh_tensor_result *res)
 {
-	double t0 = now_seconds(), *T, *b, *x;
+	double t0 = now_seconds();
 	unsigned char *keep;
 	signed char *role;
 	int32_t *fi;
 	size_t i, nf = 0, np1 = N->np ? N->np : 1;
-	gh_solve_opts so = *o;
-	gh_spd A;
-	int g, col[3], nc = 0, st = GH_CONVERGED;
+	int st;
 
 	memset(res, 0, sizeof *res);
 	res->method = "mixed";
-	for (g = 0; g < 3; g++)
-		col[g] = pmask >> g & 1 ? nc++ : -1;
-	if (!nc)
+	if (!(pmask & 7))
 		return gh_fail("no periodic axis: use the plates");
 	keep = emalloc(np1);
 	role = ecalloc(np1, 1);
@@ -398,26 +420,9 @@ gh_conduct_mixed(const gh_net *N, int pmask, double V, gh_solve_opts *o,
 	memset(keep, 1, N->np);
 	for (i = 0; i < N->np; i++)
 		fi[i] = role[i] ? -1 : (int32_t)nf++;
-	T = ecalloc(np1, sizeof *T);
-	b = ecalloc(nc * (nf ? nf : 1), sizeof *b);
-	x = ecalloc(nc * (nf ? nf : 1), sizeof *x);
-	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);  /* the matrix; b stays 0 */
-	memset(b, 0, nc * (nf ? nf : 1) * sizeof *b);
-	for (g = 0; g < 3; g++)
-		if (col[g] >= 0)
-			gh_assemble_gradient(N, pmask, g, NULL, role, keep, fi, b + col[g] * nf);
-	so.guess = 0;
-	so.perm = NULL;
-	if (nf && (st = spd_solve(&A, b, x, nc, &so)) < 0)
-		goto done;
-	for (g = 0; g < 3; g++)     /* a walled row: insulated, not defined */
-		if (col[g] >= 0)
-			mean_flux(N, keep, fi, x + col[g] * nf, g, NULL, pmask, V, res->K);
-	res->residual = nf ? so.residual : 0;
-	res->status = st == GH_NOT_CONVERGED ? AXIS_MAXIT : AXIS_OK;
+	st = gradient_solve(N, pmask, pmask, NULL, NULL, pmask, role, keep, fi, nf,
+	    V, o, res);
 	res->seconds = now_seconds() - t0;
-done:
-	gh_spd_free(&A);
-	free(T); free(b); free(x); free(keep); free(role); free(fi);
-	return st < 0 ? -1 : 0;
+	free(keep); free(role); free(fi);
+	return st;
 }
