@@ -370,4 +370,24 @@ out = line + line2 + out.decode()
 ok("Ctrl-C stops a long CG solve with KeyboardInterrupt (after %.3f s)" % lat,
    line2.startswith("interrupted") and lat < 10, out + err.decode())
 ok("after Ctrl-C the interpreter solves again", "after ok" in out, out)
+
+# the same SIGINT delivered to another thread than the main one (a terminal's
+# Ctrl-C goes to any thread that does not block it: the solve's worker, a
+# BLAS thread): the main thread must still see it while the solve runs
+if os.path.isdir("/proc/self/task") and hasattr(os, "getpid"):
+    import ctypes
+    libc = ctypes.CDLL(None, use_errno=True)
+    p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, env=os.environ)
+    line = p.stdout.readline().decode()
+    time.sleep(0.3)
+    tid = max(int(t) for t in os.listdir("/proc/%d/task" % p.pid))
+    t0 = time.time()
+    libc.syscall(234, p.pid, tid, signal.SIGINT)     # tgkill(2) on x86-64
+    line2 = p.stdout.readline().decode()
+    lat = time.time() - t0
+    out, err = p.communicate(timeout=300)
+    ok("Ctrl-C reaching a thread other than the main one stops the solve "
+       "(after %.3f s)" % lat, line2.startswith("interrupted") and lat < 1.5,
+       line + line2 + out.decode() + err.decode())
 finish()

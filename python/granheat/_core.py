@@ -167,8 +167,12 @@ def _call(fn, *args):
     else:
         t = threading.Thread(target=run, name="granheat", daemon=True)
         t.start()
+        # joined in steps: SIGINT may reach any thread (the worker, a BLAS
+        # thread), and then a plain join() is not woken; Python runs the
+        # handler in this thread at the next step, within 50 ms
         try:
-            t.join()
+            while t.is_alive():
+                t.join(0.05)
         except KeyboardInterrupt:
             _interrupt()
             while t.is_alive():
