@@ -331,7 +331,10 @@ common.rss_flat("200 frames", rss)
 
 # ---- Ctrl-C: a long CG solve stops, the interpreter goes on ------------------------
 child = r"""
-import sys, time, os
+import sys, time, os, signal
+# Ctrl-C as in a terminal: a shell starts a background job (make test &,
+# nohup, CI) with SIGINT ignored, and Python then installs no handler
+signal.signal(signal.SIGINT, signal.default_int_handler)
 sys.path.insert(0, %r)
 import granheat as gh
 import numpy as np
