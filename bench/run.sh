@@ -8,21 +8,14 @@ set -e
 B=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd)
 R=$top/bench/results
-# work files in memory where there is a tmpfs: stage times then measure the
-# tools, not the disk
-[ -z "$TMPDIR" ] && [ -d /dev/shm ] && [ -w /dev/shm ] && TMPDIR=/dev/shm
-W=$(mktemp -d "${TMPDIR:-/tmp}/ghbench.XXXXXX")
-trap 'rm -rf "$W"' EXIT INT TERM
-# a private copy of the tools: a rebuild during the run cannot touch it
-mkdir -p "$W/bin"
-cp "$top/$B"/gh-* "$W/bin/"
-PATH=$W/bin:$PATH
+case $B in /*) ;; *) B=$top/$B ;; esac
+# work files in memory where there is a tmpfs (stage times then measure the
+# tools, not the disk), a private copy of the tools, the tiler, the sample
+work=ghbench
+. "$top/bench/setup.sh"
 mkdir -p "$R"
 MAX=${BENCH_MAX:-1100000}
 [ -n "$BENCH_QUICK" ] && MAX=30000
-CFLAGS="-std=c11 -O2 -I$top/lib -I$top/tools `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
-LIBS="$top/$B/tool.o $top/$B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm"
-cc $CFLAGS "$top/bench/tile.c" $LIBS -o "$W/tile"
 cc $CFLAGS "$top/bench/passthru.c" $LIBS -o "$W/passthru"
 PY=/usr/bin/python3
 sh "$top/tests/deps.sh" python3-scipy gnuplot-nox || exit 1   # the baseline, the plots
@@ -41,9 +34,7 @@ sh "$top/tests/deps.sh" python3-scipy gnuplot-nox || exit 1   # the baseline, th
 } > "$R/machine.tsv"
 
 # ---- samples: a real LIGGGHTS sample, mirror-tiled about its walls -------
-wbox=$(awk '$1=="s3_iso1500kPa"{printf "%s,%s,%s,%s,%s,%s",$5,$7,$9,$11,$13,$15}' \
-	"$top/examples/data/iso_N6000_walls_at_stages.txt")
-gh-read "$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz" > "$W/s6000.gh"
+# (wbox and $W/s6000.gh from bench/setup.sh)
 gh-read "$top/examples/data/k0_N1000_s2_iso100kPa.dump.gz" > "$W/p1000.gh"
 sizes=""
 make_size() {   # NAME NX NY NZ
@@ -167,7 +158,7 @@ done
 # the rows of knobs model and fem, kept when this section is rerun
 [ -f "$R/fem.tsv" ] && /usr/bin/python3 "$top/bench/fem/accuracy_rows.py" "$R"
 # the element model on the solver knob, beside the paper's (knob element_*)
-[ -n "$BENCH_QUICK" ] || GH_BIN=$top/$B sh "$top/bench/model/accuracy.sh"
+[ -n "$BENCH_QUICK" ] || GH_BIN=$B sh "$top/bench/model/accuracy.sh"
 
 # ---- R: paired against all, and how each predicts 1 / k_eff --------------
 M=$R/modes.tsv

@@ -12,17 +12,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 B=${1:-$top/build}
 case $B in /*) ;; *) B=$top/$B ;; esac
 R=$top/bench/results
-export LC_ALL=C
-W=$(mktemp -d "${TMPDIR:-/var/tmp}/ghspeed1e7.XXXXXX")
-trap 'rm -rf "$W"' EXIT INT TERM
-mkdir -p "$W/bin"
-cp "$B"/gh-* "$W/bin/"
-CFLAGS="-std=c11 -O2 -I$top/lib -I$top/tools `pkg-config --cflags cholmod 2>/dev/null || echo -I/usr/include/suitesparse`"
-LIBS="$B/tool.o $B/libgh.a `pkg-config --libs cholmod 2>/dev/null || echo -lcholmod -lsuitesparseconfig` -lz -lm -lpthread"
-cc $CFLAGS "$top/bench/tile.c" $LIBS -o "$W/tile"
-wbox=$(awk '$1=="s3_iso1500kPa"{printf "%s,%s,%s,%s,%s,%s",$5,$7,$9,$11,$13,$15}' \
-	"$top/examples/data/iso_N6000_walls_at_stages.txt")
-"$W/bin/gh-read" "$top/tests/data/iso_N6000_s3_iso1500kPa.dump.gz" > "$W/s6000.gh"
+work=ghspeed1e7 BENCH_DISK=1
+. "$top/bench/setup.sh"
 N=10368000
 label="$(basename "$(dirname "$B")")/$(basename "$B")@$(git -C "$B/.." log -1 --format=%h 2>/dev/null || echo ?)"
 one() {   # STAGE CMD: appends the stage's row

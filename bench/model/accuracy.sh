@@ -29,7 +29,7 @@ case $B in /*) ;; *) B=$top/$B ;; esac
 R=$top/bench/results
 A=$R/accuracy.tsv
 work=gh_acc
-. "$top/bench/model/setup.sh"
+. "$top/bench/setup.sh"
 head -1 "$A" | grep -qx 'n	knob	setting	seconds	k_z	rel_error	reference' ||
 	{ echo "accuracy.sh: $A:1: not the header of bench/run.sh" >&2; exit 1; }
 kz() { awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["axis"] == "z" { print $c["k_eff"] }'; }

@@ -29,7 +29,7 @@ case $B in /*) ;; *) B=$top/$B ;; esac
 R=$top/bench/results/model_cost.tsv
 M=$top/bench/results/model_cost_machine.txt
 work=gh_model_cost
-. "$top/bench/model/setup.sh"
+. "$top/bench/setup.sh"
 load() { cut -d' ' -f1 /proc/loadavg; }
 col() { awk -F'\t' -v c="$2" -v a="$3" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next }
 	a == "" || $3 == a { print $k; exit }' "$1"; }
