@@ -4,6 +4,7 @@ streams byte for byte, the TSV rows as %.17g), errors as exceptions with
 the interpreter alive, memory flat over 200 frames, Ctrl-C in a solve."""
 import io
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -376,21 +377,25 @@ ok("after Ctrl-C the interpreter solves again", "after ok" in out, out)
 
 # the same SIGINT delivered to another thread than the main one (a terminal's
 # Ctrl-C goes to any thread that does not block it: the solve's worker, a
-# BLAS thread): the main thread must still see it while the solve runs
-if os.path.isdir("/proc/self/task") and hasattr(os, "getpid"):
-    import ctypes
-    libc = ctypes.CDLL(None, use_errno=True)
-    p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, env=os.environ)
-    line = p.stdout.readline().decode()
+# BLAS thread): the main thread must still see it while the solve runs.
+# The child's own helper thread signals itself (pthread_kill) 0.3 s into
+# the solve: portable, and the signal lands on a thread that is not main.
+kick = """
+import threading
+def _kick():
     time.sleep(0.3)
-    tid = max(int(t) for t in os.listdir("/proc/%d/task" % p.pid))
-    t0 = time.time()
-    libc.syscall(234, p.pid, tid, signal.SIGINT)     # tgkill(2) on x86-64
-    line2 = p.stdout.readline().decode()
-    lat = time.time() - t0
-    out, err = p.communicate(timeout=300)
-    ok("Ctrl-C reaching a thread other than the main one stops the solve "
-       "(after %.3f s)" % lat, line2.startswith("interrupted") and lat < 1.5,
-       line + line2 + out.decode() + err.decode())
+    signal.pthread_kill(threading.get_ident(), signal.SIGINT)
+threading.Thread(target=_kick, daemon=True).start()
+t = time.time()
+"""
+child2 = child.replace('\nt = time.time()\n', kick, 1)
+p = subprocess.Popen([sys.executable, "-c", child2], stdout=subprocess.PIPE,
+                     stderr=subprocess.PIPE, env=os.environ)
+out, err = p.communicate(timeout=300)
+out = out.decode()
+m = re.search(r"interrupted ([0-9.]+)", out)
+ok("Ctrl-C reaching a thread other than the main one stops the solve "
+   "(%s s into it, the signal at 0.3 s)" % (m.group(1) if m else "-"),
+   child2 != child and m is not None and float(m.group(1)) < 1.8,
+   out + err.decode())
 finish()
