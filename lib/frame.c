@@ -301,6 +301,56 @@ gh_col_value(const gh_col *c, size_t i)
 	return 0;
 }
 
+static int
+named(char *const *names, int n, const char *s)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (!strcmp(names[i], s))
+			return 1;
+	return 0;
+}
+
+/* Columns by name (gh-read, gh-neighbors, gh-resist --keep and --drop): keep
+ * 1, every table keeps only the named columns; keep 0, the named columns
+ * leave every table that has them.  A table left without columns leaves
+ * the frame.  The data are freed, the other columns untouched.  0, or -1
+ * (gh_error()) when a name is no column of any of the frame's tables (a
+ * typo would otherwise keep or drop nothing, silently). */
+int
+gh_frame_select_cols(gh_frame *f, char *const *names, int n, int keep)
+{
+	gh_table *t;
+	int i, k, c, hit;
+
+	for (i = 0; i < n; i++) {
+		for (hit = k = 0; k < f->ntables && !hit; k++)
+			hit = gh_col_get(&f->tables[k], names[i]) != NULL;
+		if (!hit)
+			return gh_fail("no column '%s' in the frame's tables", names[i]);
+	}
+	for (k = 0; k < f->ntables; ) {
+		t = &f->tables[k];
+		for (c = 0; c < t->ncols; ) {
+			if (named(names, n, t->cols[c].name) == keep) {
+				c++;
+				continue;
+			}
+			free(t->cols[c].name);
+			free(t->cols[c].data);
+			memmove(&t->cols[c], &t->cols[c + 1],
+			    (t->ncols - c - 1) * sizeof *t->cols);
+			t->ncols--;
+		}
+		if (t->ncols)
+			k++;
+		else
+			gh_table_remove(f, t->name);
+	}
+	return 0;
+}
+
 void
 gh_table_keep_rows(gh_table *t, const unsigned char *keep)
 {

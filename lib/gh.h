@@ -178,6 +178,10 @@ int32_t *gh_i32(gh_table *, const char *name);
 uint8_t *gh_u8(gh_table *, const char *name);
 double gh_col_value(const gh_col *, size_t row); /* any type as double */
 void gh_table_keep_rows(gh_table *, const unsigned char *keep); /* compact */
+/* keep 1: every table keeps only the named columns; 0: the named columns
+ * leave their tables; a table left with none leaves the frame.  -1 when a
+ * name is no column of the frame */
+int gh_frame_select_cols(gh_frame *, char *const *names, int n, int keep);
 
 /* ---- meta.c: metadata, one encode/decode pair per key ----------------- */
 /* "domain": the simulation box, xlo xhi ylo yhi zlo zhi.

@@ -6,7 +6,7 @@
 
 static const char usage[] =
     "[--cutoff C] [--contacts-only] [--periodic AXES|none] [-s scene] "
-    "[--set key=value] ... [--progress] [FILE]";
+    "[--set key=value] ... [--keep COLS | --drop COLS] [--progress] [FILE]";
 
 enum { O_CUTOFF = 1, O_CONTACTS, O_PERIODIC, O_SCENE };
 static const gh_option options[] = {
@@ -14,6 +14,7 @@ static const gh_option options[] = {
 	{ "--contacts-only", O_CONTACTS, NULL },
 	{ "--periodic", O_PERIODIC, "AXES" },
 	{ "-s|--set", O_SCENE, "SCENE" },
+	OPT_COLUMNS_ENTRIES,
 	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
@@ -65,6 +66,7 @@ main(int argc, char **argv)
 				usage_error("--periodic: axes from xyz, or none");
 			break;
 		case O_SCENE: opt_scene(&a, &c.scene); break;
+		case OPT_KEEP: case OPT_DROP: opt_columns(&a); break;
 		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}

@@ -12,7 +12,7 @@
 static const char usage[] =
     "[-f auto|dump|vtk|csv|xyzr|tsv] [--radius R] [--periodic AXES]\n"
     "       [--first | --last] [--every N] [--from STEP] [--to STEP]\n"
-    "       [--shard K/N] [--progress] [file ...]";
+    "       [--shard K/N] [--keep COLS | --drop COLS] [--progress] [file ...]";
 
 enum { O_FORMAT = 1, O_RADIUS, O_FIRST, O_LAST, O_EVERY, O_FROM, O_TO,
     O_PERIODIC, O_SHARD };
@@ -26,6 +26,7 @@ static const gh_option options[] = {
 	{ "--from", O_FROM, "STEP" },
 	{ "--to", O_TO, "STEP" },
 	{ "--shard", O_SHARD, "K/N" },
+	OPT_COLUMNS_ENTRIES,
 	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
 };
@@ -101,6 +102,7 @@ frame_out(gh_frame *f, const char *path, int history)
 	nout++;
 	if (history && !gh_meta_get(f, "history"))
 		gh_history_add(f, "%s", path);
+	select_columns(f, index);
 	if (last) {
 		gh_frame_free(&held);
 		held = *f;
@@ -319,6 +321,7 @@ main(int argc, char **argv)
 		case O_FROM: tfrom = opt_double(&a); break;
 		case O_TO: tto = opt_double(&a); break;
 		case O_SHARD: parse_shard(a.arg); break;
+		case OPT_KEEP: case OPT_DROP: opt_columns(&a); break;
 		default: files[nfiles++] = (char *)a.arg;
 		}
 	if (first && last)

@@ -4,12 +4,14 @@
 
 #include "tool.h"
 
-static const char usage[] = "[-v] [-s scene] [--set key=value] ... [FILE]";
+static const char usage[] = "[-v] [-s scene] [--set key=value] ...\n"
+    "       [--keep COLS | --drop COLS] [FILE]";
 
 enum { O_VERBOSE = 1, O_SCENE };
 static const gh_option options[] = {
 	{ "-v", O_VERBOSE, NULL },
 	{ "-s|--set", O_SCENE, "SCENE" },
+	OPT_COLUMNS_ENTRIES,
 	{ NULL, 0, NULL }
 };
 
@@ -61,6 +63,7 @@ main(int argc, char **argv)
 		switch (o) {
 		case O_VERBOSE: c.verbose = 1; break;
 		case O_SCENE: opt_scene(&a, &c.scene); break;
+		case OPT_KEEP: case OPT_DROP: opt_columns(&a); break;
 		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
 		}

@@ -305,6 +305,54 @@ opt_scene(const gh_args *a, gh_scene_args *s)
 	}
 }
 
+/* --keep, --drop: the names, which of the two, the list as given */
+static char **colnames;
+static int ncolnames, colkeep = -1;
+static char *collist;
+
+void
+opt_columns(const gh_args *a)
+{
+	int keep = !strcmp(a->name, "--keep");
+	const char *s = a->arg, *e;
+	size_t n;
+
+	if (colkeep >= 0 && colkeep != keep)
+		usage_error("--keep and --drop exclude each other");
+	colkeep = keep;
+	for (;;) {
+		e = strchr(s, ',');
+		n = e ? (size_t)(e - s) : strlen(s);
+		if (!n)
+			usage_error("%s: column names separated by commas, not '%s'",
+			    a->name, a->arg);
+		colnames = ereallocarray(colnames, ncolnames + 1, sizeof *colnames);
+		colnames[ncolnames] = emalloc(n + 1);
+		memcpy(colnames[ncolnames], s, n);
+		colnames[ncolnames++][n] = 0;
+		if (!e)
+			break;
+		s = e + 1;
+	}
+	n = (collist ? strlen(collist) + 1 : 0) + strlen(a->arg) + 1;
+	collist = ereallocarray(collist, n, 1);
+	if (n == strlen(a->arg) + 1)
+		strcpy(collist, a->arg);
+	else
+		strcat(strcat(collist, ","), a->arg);
+}
+
+void
+select_columns(gh_frame *f, long frameno)
+{
+	if (colkeep < 0)
+		return;
+	if (gh_frame_select_cols(f, colnames, ncolnames, colkeep))
+		eprintf("frame %ld: %s: %s", frameno, colkeep ? "--keep" : "--drop",
+		    tool_error());
+	gh_history_add(f, "%s=%s", colkeep ? "keep" : "drop", collist);
+}
+
 /* ---- output ------------------------------------------------------------- */
 void
 close_stdout(void)
@@ -443,7 +491,8 @@ count_frame(gh_frame *f, long frameno, void *arg)
 	warn_frame = frameno;
 	gh_warn_to(warn_line, NULL);
 	rc = c->process(f, frameno, c->ctx);
-
+	if (!rc)
+		select_columns(f, frameno);
 	c->frames++;
 	progress("%ld frame%s done", c->frames, c->frames == 1 ? "" : "s");
 	return rc;

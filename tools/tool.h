@@ -31,6 +31,14 @@ enum { OPT_END = 0, OPT_OPERAND = -1, OPT_PROGRESS = 999 };
  * inside opt_next (sets opt_progress) */
 #define OPT_PROGRESS_ENTRY { "--progress", OPT_PROGRESS, NULL }
 extern int opt_progress;
+/* --keep COLS and --drop COLS (gh-read, gh-neighbors, gh-resist): the
+ * columns the tool writes, by name, comma-separated; in the table as
+ * OPT_COLUMNS_ENTRIES, handled by `case OPT_KEEP: case OPT_DROP:
+ * opt_columns(&a); break;`; filter() and select_columns() apply them */
+enum { OPT_KEEP = 997, OPT_DROP = 998 };
+#define OPT_COLUMNS_ENTRIES { "--keep", OPT_KEEP, "COLS" }, \
+	{ "--drop", OPT_DROP, "COLS" }
+void opt_columns(const gh_args *);
 /* -H (--no-header), a common option: a tool that prints TSV prints its
  * header line only when this is 0, so that outputs join with cat */
 extern int opt_noheader;
@@ -73,6 +81,9 @@ void progress_cg(void *what, long iterations, double residual);
 /* gh_filter or exit; counts the frames for progress() */
 void filter(gh_process *, void *ctx, int pass_on, FILE *report);
 void view(gh_frame *, long frameno, int need, gh_net *);
+/* --keep/--drop on a frame about to be written (filter() does it after
+ * process()); exits when a name is no column of the frame */
+void select_columns(gh_frame *, long frameno);
 gh_table *need_table(gh_frame *, long frameno, const char *name);
 void *need_col(void *col_or_null, long frameno);   /* exits on NULL */
 gh_table *add_table(gh_frame *, const char *name, size_t nrows);
