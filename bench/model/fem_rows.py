@@ -4,7 +4,10 @@ and the FEM cases the model was not designed on (bench/model/fem_new.jsonl,
 the JSON lines of bench/fem/lattice.py and random_pack.py), each with the
 paper's model beside it.
 
-  fem_rows.py [bench/results/fem.tsv]
+  fem_rows.py [--only ID[,ID..]] [bench/results/fem.tsv]
+
+--only: the paper and element rows of just these cases of fem_new.jsonl
+(their `id`), appended (or replaced); every other row kept as it is.
 
 Every element row comes from the tools (gh-read | gh-neighbors | gh-resist
 | gh-solve with network=element, $GH_BIN as bench/fem/network.py);
@@ -81,9 +84,30 @@ def fmt(v):
 
 
 def main():
-    path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "results", "fem.tsv")
+    args = sys.argv[1:]
+    only = None
+    if args[:1] == ["--only"]:
+        only = set(x.strip() for x in args[1].split(","))
+        args = args[2:]
+    path = args[0] if args else os.path.join(HERE, "..", "results", "fem.tsv")
     with open(path) as f:
         allrows = list(csv.DictReader(f, delimiter="\t"))
+    keep = []
+    if only is not None:
+        # the rows of the other cases as they are, these cases' redone
+        def key(r):
+            return (r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"], r["sample"])
+        redo = set()
+        for ln in open(os.path.join(HERE, "fem_new.jsonl")):
+            d = json.loads(ln)
+            if d.get("kind") == "result" and d["id"] in only:
+                redo.add(("random", "mixed", "", fmt(d["ks"]), fmt(d["kf"]), d["name"]) if "name" in d
+                         else (d["lattice"], d["case"], fmt(float(d["value"])), fmt(d["ks"]), fmt(d["kf"]), ""))
+        missing = only - set(json.loads(ln)["id"] for ln in open(os.path.join(HERE, "fem_new.jsonl")))
+        if missing:
+            sys.exit("fem_rows.py: --only %s: not in fem_new.jsonl" % ",".join(sorted(missing)))
+        keep = [r for r in allrows if not ("fem_new" in r.get("source", "") and key(r) in redo)]
+        allrows = []
     rows = [r for r in allrows if r["model"] != "element" and r.get("source", "").find("fem_new") < 0]
     # FEM_ROWS_KEEP_GAS=1: the prototype's gas rows as they are (minutes to redo)
     kept = {}
@@ -100,7 +124,7 @@ def main():
     new = []
     for ln in open(os.path.join(HERE, "fem_new.jsonl")):
         d = json.loads(ln)
-        if d.get("kind") != "result":
+        if d.get("kind") != "result" or (only is not None and d["id"] not in only):
             continue
         new.append(d)
     for d in new:
@@ -121,7 +145,7 @@ def main():
             rows.append(dict(base, model="paper", k_tnm=kp, ratio=kp / d["k_fem"], tnm_s=tp,
                              k_tnm_bulk=kbp, particles=n, source="gh-solve (fem_new)"))
     # every case, the element model
-    out = []
+    out = keep
     seen = set()
     for r in rows:
         out.append(r)
