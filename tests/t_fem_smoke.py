@@ -9,6 +9,9 @@ importable (`make deps` does not install them: `make fem` does).
    0.28173 +- 0.0003 W/(m K) (bench/results/fem.tsv, Richardson over three
    levels to 61 k elements): the coarse P2 energy is an upper bound, and
    within 2 % of it.
+3. the same two on the wedge (lattice.py --wedge: the half z <= y of the
+   octant, bounded by the mirror plane y = z, half the area): k_s exactly,
+   and the coarse vacuum k within 2 % above the octant's converged value.
 """
 import os
 import sys
@@ -59,4 +62,18 @@ else:
     print("FAIL fem sc vacuum 0.1: coarse k = %.6g, converged %.5g +- %.1g"
           % (k, K_CONV, K_CONV_ERR))
     fails += 1
+for name, kf, gas, hmax, kw0, lo, hi in (
+        ("patch test", 3.0, True, 0.5, kw, 3.0 - 1e-9, 3.0 + 1e-9),
+        ("sc vacuum 0.1", 0.0, False, 0.4, dict(hn_rel=0.1, grad=0.3, cw=0.8),
+         K_CONV - K_CONV_ERR, K_CONV * 1.02)):
+    info = fc.keff(geo, [0, 0, 0], [b, b, b], 3.0, kf, gas, hmax, sizer_kw=kw0,
+                   size_spheres=size, wedge=True)
+    k = info["k"]
+    if lo <= k <= hi:
+        print("ok fem wedge %s: k = %.15g (in [%.15g, %.15g], %d elements)"
+              % (name, k, lo, hi, info["elements"]))
+    else:
+        print("FAIL fem wedge %s: expected k in [%.15g, %.15g], got %.15g"
+              % (name, lo, hi, k))
+        fails += 1
 sys.exit(1 if fails else 0)

@@ -109,14 +109,23 @@ class Sizer:
         return max(s, self.hmin)
 
 
-def build(spheres, lo, hi, gas, per_sphere=False):
+def build(spheres, lo, hi, gas, per_sphere=False, wedge=False):
     """OpenCASCADE geometry. Returns dict of volume tag -> (material, set of
-    sphere indices), and surface tags of the cold and hot faces."""
+    sphere indices), and surface tags of the cold and hot faces. wedge:
+    the half z - lo_z <= y - lo_y of the box (a square cross-section): the
+    prism between the faces y = hi_y, z = lo_z and the diagonal plane."""
     occ = gmsh.model.occ
     lo = np.asarray(lo, float)
     hi = np.asarray(hi, float)
     L = hi - lo
-    box = occ.addBox(*lo, *L)
+    if wedge:
+        pts = [occ.addPoint(lo[0], y, z) for (y, z) in
+               ((lo[1], lo[2]), (hi[1], lo[2]), (hi[1], hi[2]))]
+        lines = [occ.addLine(pts[i], pts[(i + 1) % 3]) for i in range(3)]
+        tri = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+        box = [t for (d, t) in occ.extrude([(2, tri)], L[0], 0, 0) if d == 3][0]
+    else:
+        box = occ.addBox(*lo, *L)
     balls = []
     for (x, y, z, r) in spheres:
         balls.append(occ.addSphere(x, y, z, r))
@@ -220,7 +229,7 @@ def check_mesh(order):
 
 def mesh_problem(spheres, lo, hi, gas, hmax, algo=1, order=2,
                  gapmax=0.5, sizer_kw=None, verbose=False, mshfile=None,
-                 size_spheres=None, hoopt=False):
+                 size_spheres=None, hoopt=False, wedge=False):
     """Build and mesh; return (vols, cold, hot, info). gmsh stays
     initialised (the caller converts and finalises)."""
     gmsh.initialize()
@@ -228,7 +237,7 @@ def mesh_problem(spheres, lo, hi, gas, hmax, algo=1, order=2,
     gmsh.option.setNumber("General.NumThreads", 1)
     gmsh.model.add("cell")
     t0 = time.time()
-    vols, cold, hot = build(spheres, lo, hi, gas)
+    vols, cold, hot = build(spheres, lo, hi, gas, wedge=wedge)
     if not hot or not cold:
         raise MeshRefused("no hot or cold face found")
     pairs = pairs_of(spheres if size_spheres is None else size_spheres,
@@ -336,12 +345,16 @@ def solve(vols, ks, kf, degree=2, rtol=1e-12, means=None, verbose=False):
 
 
 def keff(spheres, lo, hi, ks, kf, gas, hmax, degree=2, algos=(1, 10),
-         sizer_kw=None, means_of=None, verbose=False, size_spheres=None):
-    """Mesh (first mesher whose mesh passes the checks), solve, k_eff."""
+         sizer_kw=None, means_of=None, verbose=False, size_spheres=None,
+         wedge=False):
+    """Mesh (first mesher whose mesh passes the checks), solve, k_eff.
+    wedge: the box's half z - lo_z <= y - lo_y (build()), of half the area;
+    exact for a cell whose plane y - lo_y = z - lo_z is a mirror plane
+    along the gradient (adiabatic)."""
     lo = np.asarray(lo, float)
     hi = np.asarray(hi, float)
     L = hi[0] - lo[0]
-    A = (hi[1] - lo[1]) * (hi[2] - lo[2])
+    A = (hi[1] - lo[1]) * (hi[2] - lo[2]) * (0.5 if wedge else 1.0)
     errs = []
     # attempts: each mesher as is; then HXT with high-order untangling
     attempts = [(a, False) for a in algos] + [(10, True)]
@@ -351,7 +364,8 @@ def keff(spheres, lo, hi, ks, kf, gas, hmax, degree=2, algos=(1, 10),
                                                  hmax, algo=algo, hoopt=hoopt,
                                                  sizer_kw=sizer_kw,
                                                  verbose=verbose,
-                                                 size_spheres=size_spheres)
+                                                 size_spheres=size_spheres,
+                                                 wedge=wedge)
         except MeshRefused as e:
             errs.append("algo %d: %s" % (algo, e))
             print("fem: mesh refused (algo %d): %s" % (algo, e), file=sys.stderr)

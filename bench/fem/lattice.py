@@ -4,10 +4,14 @@
 side A. The planes x = 0 and x = A/2 are mirror planes of the lattice normal
 to the gradient, hence isothermal; the planes y, z = 0, A/2 are mirror planes
 along it, hence adiabatic: the octant with fixed T on its x faces and
-insulated sides is exactly the infinite lattice.
+insulated sides is exactly the infinite lattice. The diagonal plane y = z
+is a mirror plane of the three lattices along x too (the swap of y and z),
+hence adiabatic: --wedge solves the half z <= y of the octant, 1/16 of the
+cube, the same k on about half the elements (checked against the octant
+on stored cases: README.md).
 
   lattice.py sc|bcc|fcc contact|gap VALUE KS KF [--levels N] [--check]
-             [--degree 2|3] [--algo 1,10] [--id ID]
+             [--degree 2|3] [--algo 1,10] [--wedge] [--id ID]
 
 VALUE is r_c/r (contact: centre distance 2 r sqrt(1 - (r_c/r)^2)) or h/r
 (gap: 2 r + h). KF = 0 is vacuum (no gas domain). Prints one JSON line per
@@ -79,6 +83,8 @@ def main():
     ap.add_argument("--degree", type=int, default=2)
     ap.add_argument("--algo", default="1,10",
                     help="gmsh 3D meshers to try in order (1 Delaunay, 10 HXT)")
+    ap.add_argument("--wedge", action="store_true",
+                    help="the half z <= y of the octant (a mirror plane: exact)")
     ap.add_argument("--id", default=None,
                     help="the result's id (default: the five positional arguments)")
     a = ap.parse_args()
@@ -94,7 +100,8 @@ def main():
         par = level_params(a.case, gas, l)
         info = fc.keff(geo, [0, 0, 0], [b, b, b], a.ks, a.kf, gas,
                        par["hmax"], degree=a.degree, algos=algos,
-                       sizer_kw=par["sizer_kw"], size_spheres=size)
+                       sizer_kw=par["sizer_kw"], size_spheres=size,
+                       wedge=a.wedge)
         info.update(level=l, h=par["sizer_kw"]["hn_rel"])
         rows.append(info)
         print(json.dumps(dict(kind="level", **info)), flush=True)
@@ -105,7 +112,7 @@ def main():
                k_levels=[r["k"] for r in rows],
                elements=[r["elements"] for r in rows],
                algos=[r["algo"] for r in rows],
-               fem_s=time.time() - t0, A=A, d=d)
+               fem_s=time.time() - t0, A=A, d=d, wedge=a.wedge)
     if a.check:
         # P3 on the middle level's mesh (the finest one needs > 8 GB with gas)
         l = a.first + a.levels - 2
@@ -116,7 +123,8 @@ def main():
             info = fc.keff(geo, [0, 0, 0], [b, b, b], a.ks, a.kf, gas,
                            par["hmax"], degree=3,
                            algos=(rows[-2]["algo"],) if isinstance(rows[-2]["algo"], int) else (1, 10),
-                           sizer_kw=par["sizer_kw"], size_spheres=size)
+                           sizer_kw=par["sizer_kw"], size_spheres=size,
+                           wedge=a.wedge)
             out["check_p3_k"] = info["k"]
             out["check_level"] = l
             out["check_elements"] = info["elements"]
