@@ -136,6 +136,11 @@ typedef struct {
 	FILE *fp;
 	const char *name;      /* file name for messages, "<stdin>" */
 	long frameno;          /* frames read so far */
+	/* NULL, or names (NULL-terminated) of columns whose data are checked
+	 * (the CRC) and not kept: the tables read as without them.  For a
+	 * stage that passes nothing on and reads none of them: the frame's
+	 * memory is what it reads (gh_reader_open: NULL) */
+	const char *const *skip;
 } gh_reader;
 
 size_t gh_type_size(int type);
@@ -157,6 +162,10 @@ typedef int gh_process(gh_frame *, long frameno, void *ctx);
 int gh_filter(gh_process *, void *ctx, int pass_on, FILE *report);
 int gh_filter_from(FILE *in, const char *name, gh_process *, void *ctx,
     int pass_on, FILE *report);
+/* gh_filter_from whose reader skips the columns named in skip (gh_reader)
+ * when pass_on is 0 */
+int gh_filter_skip(FILE *in, const char *name, const char *const *skip,
+    gh_process *, void *ctx, int pass_on, FILE *report);
 
 /* at most GH_MAX_META_KEYS keys a frame (gh-format(5)): readers refuse
  * more, gh_frame_write too; get and set are O(1) (a hash index) */

@@ -244,6 +244,7 @@ gh_reader_open(gh_reader *r, FILE *fp, const char *name)
 	r->fp = fp;
 	r->name = name;
 	r->frameno = 0;
+	r->skip = NULL;
 }
 
 typedef struct {
@@ -370,6 +371,52 @@ rgrow(rctx *c, size_t n)
 	return p ? p : emalloc(1);
 }
 
+static int
+skipped(const gh_reader *r, const char *name)
+{
+	const char *const *s;
+
+	for (s = r->skip; s && *s; s++)
+		if (!strcmp(*s, name))
+			return 1;
+	return 0;
+}
+
+/* a column not kept (gh_reader.skip): its n bytes through a small buffer
+ * into the CRC, so that the frame is checked as a whole and the column's
+ * pages are never faulted in */
+static void
+rdiscard(rctx *c, size_t n)
+{
+	size_t want, cap = n < CHUNK / 16 ? n : CHUNK / 16;
+	unsigned char *p = c->tmp = emalloc(cap ? cap : 1);
+
+	for (; n; n -= want) {
+		want = n < cap ? n : cap;
+		if (fread(p, 1, want, c->r->fp) != want)
+			rfail(c, "truncated table data");
+		c->crc = crc32_z(c->crc, p, want);
+	}
+	c->tmp = NULL;
+	free(p);
+}
+
+/* the columns read and not kept leave the table */
+static void
+drop_skipped(const gh_reader *r, gh_table *t)
+{
+	int i, k;
+
+	for (i = k = 0; i < t->ncols; i++) {
+		if (skipped(r, t->cols[i].name) && !t->cols[i].data) {
+			free(t->cols[i].name);
+			continue;
+		}
+		t->cols[k++] = t->cols[i];
+	}
+	t->ncols = k;
+}
+
 static void
 read_table(rctx *c, gh_table *t)
 {
@@ -400,10 +447,15 @@ read_table(rctx *c, gh_table *t)
 		sz = gh_type_size(t->cols[i].type);
 		if (t->nrows > SIZE_MAX / 8)
 			rfail(c, "absurd row count");
+		if (skipped(c->r, t->cols[i].name)) {
+			rdiscard(c, t->nrows * sz);
+			continue;
+		}
 		t->cols[i].data = rgrow(c, t->nrows * sz);
 		swap_bytes(t->cols[i].data, t->nrows, sz);
 	}
 	rcheck(c, "data CRC mismatch (corrupt or truncated)");
+	drop_skipped(c->r, t);
 }
 
 /* a metadata key is a name without white space or control characters
@@ -526,11 +578,19 @@ int
 gh_filter_from(FILE *in, const char *name, gh_process *process, void *ctx,
     int pass_on, FILE *report)
 {
+	return gh_filter_skip(in, name, NULL, process, ctx, pass_on, report);
+}
+
+int
+gh_filter_skip(FILE *in, const char *name, const char *const *skip,
+    gh_process *process, void *ctx, int pass_on, FILE *report)
+{
 	gh_reader rd;
 	gh_frame f;
 	int rc, st = 0;
 
 	gh_reader_open(&rd, in, name);
+	rd.skip = pass_on ? NULL : skip;     /* what is passed on is whole */
 	while ((rc = gh_frame_read(&rd, &f)) > 0) {
 		st = process(&f, rd.frameno - 1, ctx);
 		if (!st && pass_on)

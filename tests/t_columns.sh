@@ -55,3 +55,37 @@ expect_error "--drop: a name no column has" 1 "gh-resist: frame 0: --drop: no co
 expect_error "--keep and --drop together" 2 "exclude each other" gh-resist --keep x --drop y "$T/n.gh"
 expect_error "--drop: an empty name" 2 "column names separated by commas" gh-neighbors --drop vx,,vy "$T/k.gh"
 expect_error "gh-read --keep: a name no column has" 1 "gh-read: frame 0: --keep: no column 'R' in the frame's tables" gh-read --keep x,R "$dump"
+# gh-solve and gh-directed hold no column they never read (R_pi, vx, ...)
+# but still check it: a flipped bit in R_pi's data is caught by the CRC
+python3 - "$T/e.gh" "$T/flip.gh" <<'PY'
+import struct, sys
+b = bytearray(open(sys.argv[1], "rb").read())
+def name(p):
+    n = struct.unpack_from("<H", b, p)[0]
+    return b[p + 2:p + 2 + n].decode(), p + 2 + n
+nmeta, ntab, mlen = struct.unpack_from("<III", b, 16)
+p = 28 + mlen + 4
+for _ in range(ntab):
+    t, p = name(p)
+    nrows, ncols = struct.unpack_from("<QI", b, p); p += 12
+    cols = []
+    for _ in range(ncols):
+        c, p = name(p); cols.append((c, b[p])); p += 1
+    p += 4
+    for c, ty in cols:
+        size = {1: 8, 2: 4, 3: 8, 4: 4, 5: 1}[ty] * nrows
+        if t == "edges" and c == "R_pi":
+            b[p + size // 2] ^= 0x04
+        p += size
+    p += 4
+open(sys.argv[2], "wb").write(bytes(b))
+PY
+expect_error "gh-solve: a flipped bit in a column it does not hold" 1 "frame 0, table 'edges': data CRC mismatch" gh-solve -a "$T/flip.gh"
+expect_error "gh-directed: a flipped bit in a column it does not hold" 1 "frame 0, table 'edges': data CRC mismatch" gh-directed -a "$T/flip.gh"
+# the stream they pass on (--temps, --paths) is whole
+for c in "gh-solve -x --temps" "gh-directed -x --paths"; do
+	h=$($c < "$T/e.gh" 2>/dev/null | gh-cat -t edges | head -1)
+	case $h in *R_pi*R_m*R_pj*) ok "$c: R_pi, R_m, R_pj passed on" ;; *) fail "$c: R_pi, R_m, R_pj passed on" "$h" ;; esac
+	h=$($c < "$T/e.gh" 2>/dev/null | gh-cat -t particles | head -1)
+	case $h in *vx*fz*) ok "$c: vx..fz passed on" ;; *) fail "$c: vx..fz passed on" "$h" ;; esac
+done

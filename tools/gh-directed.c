@@ -10,6 +10,11 @@ static const char usage[] =
     "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE] [--progress] [FILE]";
 
 enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
+/* columns gh-directed never reads: not held in memory unless --paths
+ * passes the stream on */
+static const char *const unread[] = { "vx", "vy", "vz", "fx", "fy", "fz",
+	"rc", "rc_eff", "R_pi", "R_m", "R_pj", NULL };
+
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--mode", O_MODE, "paired|all" },
@@ -94,6 +99,7 @@ main(int argc, char **argv)
 	if (c.o.paths)
 		refuse_tty_stdout();
 	c.out = report_open(ofile, c.o.paths);
+	filter_skip(unread);
 	filter(process, &c, c.o.paths, c.out);
 	report_close(c.out, ofile);
 	close_stdout();

@@ -17,6 +17,12 @@ static const char usage[] =
 enum { O_AXIS = 1, O_PLATES, O_LENGTH, O_TIN, O_TOUT, O_GRADIENT, O_SOLVER,
 	O_TOL, O_MAXIT, O_ORDERING, O_MEM, O_TEMPS, O_TENSOR, O_PERIODIC,
 	O_WALLS, O_OUT, O_WARM, O_AREA, O_THREADS, O_LAST_OPTION };
+/* columns gh-solve never reads (the element model reads rc_eff): not held
+ * in memory unless --temps passes the stream on (1.08e6 spheres: 227 MB
+ * of the 986 MB peak) */
+static const char *const unread[] = { "vx", "vy", "vz", "fx", "fy", "fz",
+	"rc", "R_pi", "R_m", "R_pj", NULL };
+
 static const gh_option options[] = {
 	{ "-x|-y|-z|-a", O_AXIS, NULL },
 	{ "--boundary|--box", O_PLATES, "ARG" },
@@ -310,6 +316,7 @@ main(int argc, char **argv)
 	if (c.so.temps)
 		refuse_tty_stdout();
 	c.out = report_open(ofile, c.so.temps);
+	filter_skip(unread);
 	filter(process, &c, c.so.temps, c.out);
 	if (getenv("GH_DEBUG") && c.state.warm)
 		weprintf("--warm: %ld orderings computed, %ld reused", c.state.ordered,

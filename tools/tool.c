@@ -498,6 +498,14 @@ count_frame(gh_frame *f, long frameno, void *arg)
 	return rc;
 }
 
+static const char *const *skip_cols;
+
+void
+filter_skip(const char *const *cols)
+{
+	skip_cols = cols;
+}
+
 void
 filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 {
@@ -507,8 +515,8 @@ filter(gh_process *process, void *ctx, int pass_on, FILE *report)
 
 	if (input && strcmp(input, "-") && !(in = fopen(input, "rb")))
 		eprintf("%s: cannot open:", input);
-	rc = gh_filter_from(in, in == stdin ? "<stdin>" : input, count_frame, &c,
-	    pass_on, report);
+	rc = gh_filter_skip(in, in == stdin ? "<stdin>" : input, skip_cols,
+	    count_frame, &c, pass_on, report);
 	if (in != stdin)
 		fclose(in);
 	if (rc)

@@ -80,6 +80,9 @@ void progress_cg(void *what, long iterations, double residual);
 /* ---- frames: lib's statuses made exits ----------------------------------- */
 /* gh_filter or exit; counts the frames for progress() */
 void filter(gh_process *, void *ctx, int pass_on, FILE *report);
+/* before filter(): columns (NULL-terminated names) the tool never reads,
+ * checked and not kept in memory when it passes nothing on (gh_reader) */
+void filter_skip(const char *const *cols);
 void view(gh_frame *, long frameno, int need, gh_net *);
 /* --keep/--drop on a frame about to be written (filter() does it after
  * process()); exits when a name is no column of the frame */
