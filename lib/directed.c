@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "gh.h"
 
@@ -19,57 +20,6 @@ crosses(const double *x, const double *d, const double *na, int32_t a, int32_t b
     size_t k, double L)
 {
 	return L > 0 && fabs(x[b] - x[a] - d[k] * na[k]) > 0.5 * L;
-}
-
-void
-gh_dag_build(gh_dag *G, const gh_net *N, int axis, double L)
-{
-	size_t np = N->np, ne = N->ne, k, *fo, *fi;
-	const int32_t *ei = N->i, *ej = N->j;
-	const double *R = N->R, *na = N->n[axis], *x = N->xyz[axis], *d = N->d;
-	double *g = ecalloc(np ? np : 1, sizeof *g);
-
-	G->n = np;
-	G->op = ecalloc(np + 1, sizeof *G->op);
-	G->ip = ecalloc(np + 1, sizeof *G->ip);
-	for (k = 0; k < ne; k++) {
-		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
-			continue;
-		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
-		G->op[a + 1]++;
-		G->ip[b + 1]++;
-		g[b] += 1 / directed_edge_resistance(R[k], na[k]);
-	}
-	for (k = 0; k < np; k++) {
-		G->op[k + 1] += G->op[k];
-		G->ip[k + 1] += G->ip[k];
-	}
-	G->oj = ereallocarray(NULL, G->op[np] + 1, sizeof *G->oj);
-	G->ii = ereallocarray(NULL, G->ip[np] + 1, sizeof *G->ii);
-	fo = emalloc((np + 1) * sizeof *fo);
-	fi = emalloc((np + 1) * sizeof *fi);
-	memcpy(fo, G->op, np * sizeof *fo);
-	memcpy(fi, G->ip, np * sizeof *fi);
-	for (k = 0; k < ne; k++) {
-		int32_t a = ei[k], b = ej[k];
-		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
-			continue;
-		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
-		G->oj[fo[a]++] = b;
-		G->ii[fi[b]++] = a;
-	}
-	G->rho = g;            /* in place: rho = 1 / sum of in-conductances */
-	for (k = 0; k < np; k++)
-		G->rho[k] = resist_local(g[k]);
-	free(fo);
-	free(fi);
-}
-
-void
-gh_dag_free(gh_dag *G)
-{
-	free(G->op); free(G->ip); free(G->oj); free(G->ii); free(G->rho);
 }
 
 /* idx sorted by ascending key[idx], ties by idx: keyed pairs, no
@@ -89,14 +39,15 @@ cmp_keyed(const void *a, const void *b)
 	return (x->v > y->v) - (x->v < y->v);
 }
 
+/* idx sorted by key[at[idx]] (at NULL: key[idx]) */
 static void
-sort_by_key(int32_t *idx, size_t n, const double *key)
+sort_by_key(int32_t *idx, size_t n, const double *key, const int32_t *at)
 {
 	keyed *t = emalloc((n ? n : 1) * sizeof *t);
 	size_t i;
 
 	for (i = 0; i < n; i++) {
-		t[i].k = key[idx[i]];
+		t[i].k = key[at ? at[idx[i]] : idx[i]];
 		t[i].v = idx[i];
 	}
 	qsort(t, n, sizeof *t, cmp_keyed);
@@ -105,34 +56,97 @@ sort_by_key(int32_t *idx, size_t n, const double *key)
 	free(t);
 }
 
-/* Least path from every node to any outlet: one sweep against the
- * direction of the edges (ascending coordinate).  nxt: next node. */
-int32_t *
-gh_least_to_outlet(const gh_dag *G, const double *x, const signed char *role,
-    double *dist, int32_t *nxt)
+void
+gh_dag_build(gh_dag *G, const gh_net *N, int axis, double L)
 {
-	int32_t *order = emalloc((G->n ? G->n : 1) * sizeof *order);
+	size_t np = N->np, ne = N->ne, k, m, *fo, *fi;
+	const int32_t *ei = N->i, *ej = N->j;
+	const double *R = N->R, *na = N->n[axis], *x = N->xyz[axis], *d = N->d;
+	int32_t *rank;
+	double *g = ecalloc(np ? np : 1, sizeof *g);
+
+	G->n = np;
+	G->order = emalloc((np ? np : 1) * sizeof *G->order);
+	G->rank = rank = emalloc((np ? np : 1) * sizeof *G->rank);
+	for (m = 0; m < np; m++)
+		G->order[m] = (int32_t)m;
+	sort_by_key(G->order, np, x, NULL);
+	for (m = 0; m < np; m++)
+		rank[G->order[m]] = (int32_t)m;
+	G->op = ecalloc(np + 1, sizeof *G->op);
+	G->ip = ecalloc(np + 1, sizeof *G->ip);
+	for (k = 0; k < ne; k++) {
+		int32_t a = ei[k], b = ej[k];
+		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
+			continue;
+		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
+		G->op[rank[a] + 1]++;
+		G->ip[rank[b] + 1]++;
+		g[rank[b]] += 1 / directed_edge_resistance(R[k], na[k]);
+	}
+	for (m = 0; m < np; m++) {
+		G->op[m + 1] += G->op[m];
+		G->ip[m + 1] += G->ip[m];
+	}
+	G->oj = ereallocarray(NULL, G->op[np] + 1, sizeof *G->oj);
+	G->ii = ereallocarray(NULL, G->ip[np] + 1, sizeof *G->ii);
+	fo = emalloc((np + 1) * sizeof *fo);
+	fi = emalloc((np + 1) * sizeof *fi);
+	memcpy(fo, G->op, np * sizeof *fo);
+	memcpy(fi, G->ip, np * sizeof *fi);
+	for (k = 0; k < ne; k++) {
+		int32_t a = ei[k], b = ej[k];
+		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
+			continue;
+		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
+		G->oj[fo[rank[a]]++] = rank[b];
+		G->ii[fi[rank[b]]++] = rank[a];
+	}
+	G->rho = g;            /* in place: rho = 1 / sum of in-conductances */
+	for (m = 0; m < np; m++)
+		G->rho[m] = resist_local(g[m]);
+	free(fo);
+	free(fi);
+}
+
+void
+gh_dag_free(gh_dag *G)
+{
+	free(G->order); free(G->rank);
+	free(G->op); free(G->ip); free(G->oj); free(G->ii); free(G->rho);
+}
+
+/* Least path from every node to any outlet: one sweep against the
+ * direction of the edges (ascending coordinate: position order).  nxt:
+ * next position. */
+void
+gh_least_to_outlet(const gh_dag *G, const signed char *role, double *dist,
+    int32_t *nxt)
+{
 	size_t m, k;
 
-	for (m = 0; m < G->n; m++)
-		order[m] = (int32_t)m;
-	sort_by_key(order, G->n, x);
 	for (m = 0; m < G->n; m++) {
-		int32_t v = order[m];
-		dist[v] = role[v] < 0 ? 0 : INFINITY;
-		nxt[v] = -1;
-		if (role[v] < 0)
+		int out = role[G->order[m]] < 0;
+		dist[m] = out ? 0 : INFINITY;
+		nxt[m] = -1;
+		if (out)
 			continue;
-		for (k = G->op[v]; k < G->op[v + 1]; k++) {
+		for (k = G->op[m]; k < G->op[m + 1]; k++) {
 			int32_t w = G->oj[k];
 			double c = G->rho[w] + dist[w];
-			if (c < dist[v]) {
-				dist[v] = c;
-				nxt[v] = w;
+			if (c < dist[m]) {
+				dist[m] = c;
+				nxt[m] = w;
 			}
 		}
 	}
-	return order;           /* the sweep order, for the caller */
+}
+
+/* CPU seconds between two clock() readings (GH_DEBUG's phase times) */
+static double
+cpu(clock_t a, clock_t b)
+{
+	return (double)(b - a) / CLOCKS_PER_SEC;
 }
 
 static gh_path *
@@ -160,9 +174,11 @@ path_add(gh_path *p, int32_t v)
 	p->nodes[p->n++] = v;
 }
 
-/* follow pred back from v to the search source, appended source first */
+/* follow pred back from position v to the search source, appended
+ * source first, as particles */
 static void
-path_from_pred(gh_path *p, const gh_search *S, int32_t v, int reverse)
+path_from_pred(gh_path *p, const gh_dag *G, const gh_search *S, int32_t v,
+    int reverse)
 {
 	size_t n = 0, i;
 	int32_t u;
@@ -172,7 +188,7 @@ path_from_pred(gh_path *p, const gh_search *S, int32_t v, int reverse)
 	p->nodes = ereallocarray(NULL, n, sizeof *p->nodes);
 	p->n = n;
 	for (u = v, i = 0; u >= 0; u = S->pred[u], i++)
-		p->nodes[reverse ? i : n - 1 - i] = u;
+		p->nodes[reverse ? i : n - 1 - i] = G->order[u];
 }
 
 static int
@@ -183,16 +199,16 @@ on_resistor(int32_t v, const void *arg)
 
 /* mode all: every reached inlet's least path, in the order of ins */
 static void
-all_paths(gh_paths *P, const int32_t *ins, size_t nin, const double *dist,
-    const int32_t *nxt)
+all_paths(const gh_dag *G, gh_paths *P, const int32_t *ins, size_t nin,
+    const double *dist, const int32_t *nxt)
 {
 	size_t m;
 
-	for (m = 0; m < nin && isfinite(dist[ins[m]]); m++) {
-		gh_path *p = path_new(P, PATH_RESISTOR, -1, dist[ins[m]]);
+	for (m = 0; m < nin && isfinite(dist[G->rank[ins[m]]]); m++) {
+		gh_path *p = path_new(P, PATH_RESISTOR, -1, dist[G->rank[ins[m]]]);
 		int32_t v;
-		for (v = ins[m]; v >= 0; v = nxt[v])
-			path_add(p, v);
+		for (v = G->rank[ins[m]]; v >= 0; v = nxt[v])
+			path_add(p, G->order[v]);
 	}
 }
 
@@ -205,7 +221,8 @@ claim_outlets(gh_forest *F, const int32_t *ins, const gh_directed_result *res,
 {
 	size_t maxpairs = res->nin < res->nout ? res->nin : res->nout, m;
 
-	for (m = 0; m < res->nin && P->n < maxpairs && isfinite(dist[ins[m]]); m++) {
+	for (m = 0; m < res->nin && P->n < maxpairs &&
+	    isfinite(dist[F->rank[ins[m]]]); m++) {
 		int32_t u = ins[m], end;
 		double d = gh_forest_dist(F, u);
 		gh_path *p;
@@ -226,32 +243,31 @@ claim_outlets(gh_forest *F, const int32_t *ins, const gh_directed_result *res,
 }
 
 /* mode paired (2): every boundary particle left over joins the nearest
- * resistor (owner: the resistor of each particle, -1 none) */
+ * resistor (owner: the resistor of each position, -1 none) */
 static void
-join_leftovers(const gh_dag *G, gh_search *S, size_t np,
-    const signed char *role, const signed char *claim,
-    const unsigned char *paired, int32_t *owner, const double *dist,
-    gh_directed_result *res, gh_paths *P)
+join_leftovers(const gh_dag *G, gh_search *S, const signed char *role,
+    const signed char *claim, const unsigned char *paired, int32_t *owner,
+    const double *dist, gh_directed_result *res, gh_paths *P)
 {
-	size_t nres = P->n, i, k;
+	size_t np = G->n, nres = P->n, i, k;
 
 	for (k = nres; k-- > 0;)
 		for (i = 0; i < P->p[k].n; i++)
-			owner[P->p[k].nodes[i]] = (int32_t)k;
+			owner[G->rank[P->p[k].nodes[i]]] = (int32_t)k;
 	for (i = 0; i < np && nres; i++) {
-		int32_t v;
+		int32_t v, at = G->rank[i];
 		gh_path *p;
 		if (!((role[i] > 0 && !paired[i]) || (role[i] < 0 && claim[i] == 1)))
 			continue;
-		if (owner[i] >= 0)
+		if (owner[at] >= 0)
 			continue;   /* already on a resistor's path */
-		v = gh_dijkstra(G, S, (int32_t)i, role[i] > 0, on_resistor, owner);
+		v = gh_dijkstra(G, S, at, role[i] > 0, on_resistor, owner);
 		if (v < 0) {
-			res->nunreached += role[i] < 0 || isfinite(dist[i]);
+			res->nunreached += role[i] < 0 || isfinite(dist[at]);
 			continue;
 		}
 		p = path_new(P, role[i] > 0 ? PATH_INLET : PATH_OUTLET, owner[v], S->cost[v]);
-		path_from_pred(p, S, v, role[i] < 0);
+		path_from_pred(p, G, S, v, role[i] < 0);
 		P->p[owner[v]].R += S->cost[v];
 	}
 	if (!nres)
@@ -261,26 +277,33 @@ join_leftovers(const gh_dag *G, gh_search *S, size_t np,
 
 /* mode paired: outlets claimed, then the leftovers joined */
 static void
-paired_paths(const gh_dag *G, size_t np, const signed char *role,
-    const int32_t *ins, const double *dist, const int32_t *nxt,
-    const int32_t *order, gh_directed_result *res, gh_paths *P)
+paired_paths(const gh_dag *G, const signed char *role, const int32_t *ins,
+    const double *dist, const int32_t *nxt, gh_directed_result *res,
+    gh_paths *P)
 {
+	size_t np = G->n, i;
 	signed char *claim = ecalloc(np ? np : 1, 1);  /* 1 free outlet, 2 taken */
 	unsigned char *paired = ecalloc(np ? np : 1, 1);
 	int32_t *owner = emalloc((np ? np : 1) * sizeof *owner);
 	gh_search S;
 	gh_forest F;
-	size_t i;
 
-	gh_search_init(&S, np ? np : 1);
-	gh_forest_init(&F, G, dist, nxt, order);
+	clock_t c0 = clock(), c1, c2;
+
+	gh_forest_init(&F, G, dist, nxt);
 	for (i = 0; i < np; i++) {
 		claim[i] = role[i] < 0;
 		owner[i] = -1;
 	}
+	c1 = clock();
 	claim_outlets(&F, ins, res, dist, claim, paired, P);
 	gh_forest_free(&F);
-	join_leftovers(G, &S, np, role, claim, paired, owner, dist, res, P);
+	c2 = clock();
+	gh_search_init(&S, np ? np : 1);
+	join_leftovers(G, &S, role, claim, paired, owner, dist, res, P);
+	if (gh_debug)
+		weprintf("paired: CPU s: forest %.3f, claims %.3f, joins %.3f",
+		    cpu(c0, c1), cpu(c1, c2), cpu(c2, clock()));
 	gh_search_free(&S);
 	free(claim);
 	free(paired);
@@ -293,29 +316,36 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 {
 	double t0 = now_seconds(), *dist, sum = 0;
 	size_t np = N->np, i, m, k, hops = 0;
-	int32_t *nxt, *ins, *order;
+	int32_t *nxt, *ins;
 	gh_dag G;
 
 	memset(res, 0, sizeof *res);
 	res->nin = nin;
 	res->nout = nout;
+	clock_t c0 = clock(), c1, c2;
+
 	gh_dag_build(&G, N, ax, period);
+	c1 = clock();
 	dist = emalloc((np ? np : 1) * sizeof *dist);
 	nxt = emalloc((np ? np : 1) * sizeof *nxt);
-	order = gh_least_to_outlet(&G, N->xyz[ax], role, dist, nxt);
+	gh_least_to_outlet(&G, role, dist, nxt);
+	c2 = clock();
+	if (gh_debug)
+		weprintf("axis %c: CPU s: DAG %.3f, sweep %.3f", 'x' + ax, cpu(c0, c1),
+		    cpu(c1, c2));
 
 	ins = emalloc((res->nin ? res->nin : 1) * sizeof *ins);
 	for (i = 0, m = 0; i < np; i++)
 		if (role[i] > 0)
 			ins[m++] = (int32_t)i;
 	for (m = 0; m < res->nin; m++)
-		res->nunreached += !isfinite(dist[ins[m]]);
-	sort_by_key(ins, res->nin, dist);
+		res->nunreached += !isfinite(dist[G.rank[ins[m]]]);
+	sort_by_key(ins, res->nin, dist, G.rank);
 
 	if (mode == R_ALL)
-		all_paths(P, ins, res->nin, dist, nxt);
+		all_paths(&G, P, ins, res->nin, dist, nxt);
 	else
-		paired_paths(&G, np, role, ins, dist, nxt, order, res, P);
+		paired_paths(&G, role, ins, dist, nxt, res, P);
 	for (k = 0; k < P->n; k++) {
 		hops += P->p[k].n - 1;
 		if (P->p[k].kind == PATH_RESISTOR) {
@@ -326,10 +356,9 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 	res->R = res->nres ? resist_parallel(sum) : INFINITY;
 	res->mean_hops = res->nres ? (double)hops / res->nres : 0;
 	res->seconds = now_seconds() - t0;
-	free(ins); free(dist); free(nxt); free(order);
+	free(ins); free(dist); free(nxt);
 	gh_dag_free(&G);
 }
-
 
 void
 gh_paths_free(gh_paths *P)

@@ -624,20 +624,22 @@ int gh_conduct_mixed(const gh_net *, int pmask, double V, gh_solve_opts *,
 
 
 /* ---- directed.c ------------------------------------------------------ */
-typedef struct {          /* the directed graph of one axis, CSR both ways */
-	size_t n;
-	size_t *op, *ip;        /* out- and in-edge offsets, n+1 */
-	int32_t *oj, *ii;       /* heads of out-edges, tails of in-edges */
-	double *rho;            /* local resistance of each node (Eq. 4) */
+typedef struct {          /* the directed graph of one axis, CSR both ways, */
+	size_t n;               /* its nodes numbered in sweep order (ascending */
+	int32_t *order, *rank;  /* coordinate, ties by particle): the particle */
+	size_t *op, *ip;        /* at each position and back; out- and in-edge */
+	int32_t *oj, *ii;       /* offsets (n+1), heads of out-edges, tails of */
+	double *rho;            /* in-edges; each node's local resistance (Eq. 4) */
 } gh_dag;
 /* edges directed from the higher coordinate x to the lower; equal x, or
- * crossing a periodic face (period L > 0), dropped; R_d = R |n_a| */
+ * crossing a periodic face (period L > 0), dropped; R_d = R |n_a|.  Every
+ * out-edge leads to a lower position; a node's edges in the net's order */
 void gh_dag_build(gh_dag *, const gh_net *, int axis, double period);
 void gh_dag_free(gh_dag *);
-/* least path to any outlet (role < 0) from every node: dist, nxt (next
- * node, -1); returns the sweep order (ascending x), to be freed */
-int32_t *gh_least_to_outlet(const gh_dag *, const double *x,
-    const signed char *role, double *dist, int32_t *nxt);
+/* least path to any outlet (role < 0, by particle) from every position:
+ * dist, nxt (next position, -1), by one sweep in position order */
+void gh_least_to_outlet(const gh_dag *, const signed char *role, double *dist,
+    int32_t *nxt);
 
 typedef struct {          /* an entry of the heap */
 	double c;
@@ -666,10 +668,10 @@ typedef struct {          /* a particle of the forest, in one cache line: */
 } gh_fnode;
 typedef struct {          /* least paths to the unclaimed outlets */
 	size_t n;               /* particles; below, numbered in sweep order: */
-	const int32_t *order;   /* the particle at each position */
-	int32_t *rank;          /* the position of each particle */
-	size_t *op;             /* the DAG's out-edges */
-	int32_t *oj;
+	const int32_t *order;   /* the particle at each position (the DAG's) */
+	const int32_t *rank;    /* the position of each particle (the DAG's) */
+	const size_t *op;       /* the DAG's out-edges */
+	const int32_t *oj;
 	gh_fnode *nd;           /* what the search reads of a particle */
 	int32_t *nxt;           /* next position of the last sweep's path */
 	unsigned char *outlet;  /* 1 a free outlet, 2 a claimed one */
@@ -679,8 +681,9 @@ typedef struct {          /* least paths to the unclaimed outlets */
 	size_t searched;        /* particles settled by the searches, for the cost */
 	size_t since, sweeps;   /* settled since the last sweep; sweeps */
 } gh_forest;
+/* from the sweep's dist and nxt (by position); uses G's arrays */
 void gh_forest_init(gh_forest *, const gh_dag *, const double *dist,
-    const int32_t *nxt, const int32_t *order);
+    const int32_t *nxt);
 void gh_forest_claim(gh_forest *, int32_t outlet);
 /* the least resistance from v to an unclaimed outlet, its path in
  * F->path (v first); INFINITY when none is left */
@@ -688,9 +691,10 @@ double gh_forest_dist(gh_forest *, int32_t v);
 void gh_forest_free(gh_forest *);
 void gh_search_init(gh_search *, size_t n);
 void gh_search_free(gh_search *);
-/* from src, forward (entering w costs rho_w) or backward (stepping from v
- * back to w costs rho_v); the first settled node != src with
- * target(node, arg), or -1; costs and predecessors in S */
+/* from position src, forward (entering w costs rho_w) or backward
+ * (stepping from v back to w costs rho_v), equal costs settled in the
+ * order of their particles; the first settled position != src with
+ * target(position, arg), or -1; costs and predecessors (positions) in S */
 int32_t gh_dijkstra(const gh_dag *, gh_search *S, int32_t src, int forward,
     int (*target)(int32_t, const void *), const void *arg);
 

@@ -77,19 +77,18 @@ heap_pop(gh_heap *h, double *c)
  * subtrees, which grow as the outlets are taken: at 1e6 spheres 14 times
  * the particles per claim, 18 times the time of this.) */
 void
-gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t *nxt,
-    const int32_t *order)
+gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t *nxt)
 {
-	size_t n = G->n ? G->n : 1, m, k, e = 0;
+	size_t n = G->n ? G->n : 1, m, k;
 
-	/* the forest's own copy of the DAG, numbered in sweep order: a
-	 * particle's out-neighbours lie a few layers before it, in cache */
+	/* the DAG is numbered in sweep order: a particle's out-neighbours
+	 * lie a few layers before it, in cache */
 	F->n = G->n;
-	F->order = order;
+	F->order = G->order;
+	F->rank = G->rank;
+	F->op = G->op;
+	F->oj = G->oj;
 	F->searched = F->since = F->sweeps = 0;
-	F->rank = emalloc(n * sizeof *F->rank);
-	F->op = emalloc((n + 1) * sizeof *F->op);
-	F->oj = emalloc((G->op[G->n] ? G->op[G->n] : 1) * sizeof *F->oj);
 	if (!(F->nd = aligned_alloc(64, n * sizeof *F->nd)))
 		eprintf("out of memory (%zu x %zu bytes)", n, sizeof *F->nd);
 	F->nxt = emalloc(n * sizeof *F->nxt);
@@ -99,26 +98,19 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 	memset(&F->S, 0, sizeof F->S);   /* its cost and pred are in nd */
 	F->S.done = ecalloc(n, 1);
 	F->S.touched = emalloc(n * sizeof *F->S.touched);
-	for (m = 0; m < G->n; m++)
-		F->rank[order[m]] = (int32_t)m;
+	memcpy(F->nxt, nxt, G->n * sizeof *F->nxt);
 	for (m = 0; m < G->n; m++) {
-		int32_t v = order[m];
-		F->op[m] = e;
-		F->nd[m].deg = (int32_t)(G->op[v + 1] - G->op[v]);
-		for (k = G->op[v]; k < G->op[v + 1]; k++, e++) {
-			F->oj[e] = F->rank[G->oj[k]];
-			if (e - F->op[m] < GH_FNODE_E)
-				F->nd[m].e[e - F->op[m]] = F->oj[e];
-		}
-		F->nd[m].rho = G->rho[v];
-		F->nd[m].dist = dist[v];
-		F->nd[m].cost = INFINITY;
-		F->nd[m].pred = -1;
-		F->nxt[m] = nxt[v] < 0 ? -1 : F->rank[nxt[v]];
-		F->outlet[m] = nxt[v] < 0 && dist[v] == 0;  /* the roots */
-		F->nd[m].root = nxt[v] < 0 ? (int32_t)m : F->nd[F->nxt[m]].root;
+		gh_fnode *a = &F->nd[m];
+		a->deg = (int32_t)(G->op[m + 1] - G->op[m]);
+		for (k = 0; k < GH_FNODE_E && (int32_t)k < a->deg; k++)
+			a->e[k] = G->oj[G->op[m] + k];
+		a->rho = G->rho[m];
+		a->dist = dist[m];
+		a->cost = INFINITY;
+		a->pred = -1;
+		F->outlet[m] = nxt[m] < 0 && dist[m] == 0;  /* the roots */
+		a->root = nxt[m] < 0 ? (int32_t)m : F->nd[nxt[m]].root;
 	}
-	F->op[G->n] = e;
 }
 
 /* the i-th out-edge of position m (its record a) */
@@ -268,7 +260,7 @@ gh_forest_dist(gh_forest *F, int32_t particle)
 void
 gh_forest_free(gh_forest *F)
 {
-	free(F->rank); free(F->op); free(F->oj); free(F->nd);
+	free(F->nd);
 	free(F->nxt); free(F->outlet); free(F->path);
 	gh_search_free(&F->S);
 }
@@ -312,15 +304,16 @@ gh_search_free(gh_search *S)
 	free(S->h.e);
 }
 
+/* the heap holds particles: equal costs are settled in particle order */
 static void
-relax(gh_search *S, int32_t v, double c, int32_t from)
+relax(const gh_dag *G, gh_search *S, int32_t v, double c, int32_t from)
 {
 	if (c < S->cost[v]) {
 		if (S->cost[v] == INFINITY && !S->done[v])
 			S->touched[S->nt++] = v;
 		S->cost[v] = c;
 		S->pred[v] = from;
-		heap_push(&S->h, c, v);
+		heap_push(&S->h, c, G->order[v]);
 	}
 }
 
@@ -336,9 +329,9 @@ gh_dijkstra(const gh_dag *G, gh_search *S, int32_t src, int forward,
 	search_reset(S);
 	S->touched[S->nt++] = src;
 	S->cost[src] = 0;
-	heap_push(&S->h, 0, src);
+	heap_push(&S->h, 0, G->order[src]);
 	while (S->h.n) {
-		int32_t v = heap_pop(&S->h, &c);
+		int32_t v = G->rank[heap_pop(&S->h, &c)];
 		size_t k;
 		if (S->done[v] || c > S->cost[v])
 			continue;
@@ -347,10 +340,10 @@ gh_dijkstra(const gh_dag *G, gh_search *S, int32_t src, int forward,
 			return v;
 		if (forward)
 			for (k = G->op[v]; k < G->op[v + 1]; k++)
-				relax(S, G->oj[k], c + G->rho[G->oj[k]], v);
+				relax(G, S, G->oj[k], c + G->rho[G->oj[k]], v);
 		else
 			for (k = G->ip[v]; k < G->ip[v + 1]; k++)
-				relax(S, G->ii[k], c + G->rho[v], v);
+				relax(G, S, G->ii[k], c + G->rho[v], v);
 	}
 	return -1;
 }

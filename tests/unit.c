@@ -551,7 +551,7 @@ test_directed(void)
 	static const double g[4] = { 1, 1, 1, 1 };
 	signed char role[4] = { 1, 0, 0, -1 };
 	double dist[4], s2 = sqrt(2.0);
-	int32_t nxt[4], *order, D = 3;
+	int32_t nxt[4], D;
 	gh_dag G;
 	gh_search S;
 	gh_directed_result res;
@@ -560,20 +560,30 @@ test_directed(void)
 
 	hand_net(&H, 4, p, 4, e, g, NULL);
 	gh_dag_build(&G, &H.N, 2, 0);
-	check("DAG: A has two out-edges, D two in-edges", G.op[1] - G.op[0] == 2 &&
-	    G.ip[4] - G.ip[3] == 2, "expected 2 and 2, got %zu and %zu", G.op[1] - G.op[0],
-	    G.ip[4] - G.ip[3]);
-	close_rel("DAG: rho_D = 1 / (2 sqrt2) (Eq. 4)", G.rho[3], 1 / (2 * s2), 1e-15);
-	order = gh_least_to_outlet(&G, H.x[2], role, dist, nxt);
-	close_rel("least path A -> D = rho_B + rho_D", dist[0], 1 / s2 + 1 / (2 * s2), 1e-15);
-	check("least path from A steps to B (ties by index)", nxt[0] == 1 && nxt[1] == 3,
-	    "expected next 1 then 3, got %d then %d", nxt[0], nxt[1]);
+	/* positions in sweep order (ascending z, ties by particle): D 0, B 1,
+	 * C 2, A 3 */
+	check("DAG: positions in ascending z, ties by particle",
+	    G.order[0] == 3 && G.order[1] == 1 && G.order[2] == 2 && G.order[3] == 0 &&
+	    G.rank[0] == 3 && G.rank[3] == 0, "expected order 3 1 2 0, got %d %d %d %d",
+	    G.order[0], G.order[1], G.order[2], G.order[3]);
+	check("DAG: A has two out-edges, D two in-edges", G.op[4] - G.op[3] == 2 &&
+	    G.ip[1] - G.ip[0] == 2, "expected 2 and 2, got %zu and %zu", G.op[4] - G.op[3],
+	    G.ip[1] - G.ip[0]);
+	close_rel("DAG: rho_D = 1 / (2 sqrt2) (Eq. 4)", G.rho[0], 1 / (2 * s2), 1e-15);
+	gh_least_to_outlet(&G, role, dist, nxt);
+	close_rel("least path A -> D = rho_B + rho_D", dist[3], 1 / s2 + 1 / (2 * s2), 1e-15);
+	check("least path from A steps to B (ties by index)", nxt[3] == 1 && nxt[1] == 0,
+	    "expected next 1 then 0, got %d then %d", nxt[3], nxt[1]);
 	gh_search_init(&S, 4);
-	check("Dijkstra A -> D forward", gh_dijkstra(&G, &S, 0, 1, is_node, &D) == 3 &&
-	    fabs(S.cost[3] - (1 / s2 + 1 / (2 * s2))) < 1e-15, "expected node 3 at %.17g, got %.17g",
-	    1 / s2 + 1 / (2 * s2), S.cost[3]);
+	D = 0;
+	check("Dijkstra A -> D forward", gh_dijkstra(&G, &S, 3, 1, is_node, &D) == 0 &&
+	    fabs(S.cost[0] - (1 / s2 + 1 / (2 * s2))) < 1e-15 && S.pred[0] == 1,
+	    "expected position 0 at %.17g by B, got %.17g", 1 / s2 + 1 / (2 * s2), S.cost[0]);
+	D = 3;
+	check("Dijkstra D -> A backward", gh_dijkstra(&G, &S, 0, 0, is_node, &D) == 3 &&
+	    fabs(S.cost[3] - (1 / s2 + 1 / (2 * s2))) < 1e-15 && S.pred[3] == 1,
+	    "expected position 3 at %.17g by B, got %.17g", 1 / s2 + 1 / (2 * s2), S.cost[3]);
 	gh_search_free(&S);
-	free(order);
 	gh_directed_axis(&H.N, 2, role, 1, 1, 0, R_PAIRED, &res, &P);
 	close_rel("diamond: R (paired)", res.R, 1.5 / s2, 1e-15);
 	gh_paths_free(&P);
@@ -589,16 +599,16 @@ test_directed(void)
 		gh_forest F;
 		hand_net(&H, 4, q, 3, f, gf, NULL);
 		gh_dag_build(&G, &H.N, 2, 0);
-		order = gh_least_to_outlet(&G, H.x[2], rl, dist, nxt);
-		gh_forest_init(&F, &G, dist, nxt, order);
-		check("forest: A2 reaches the outlet before the claim", isfinite(F.nd[1].dist),
-		    "expected finite, got %g", F.nd[1].dist);
+		gh_least_to_outlet(&G, rl, dist, nxt);
+		gh_forest_init(&F, &G, dist, nxt);
+		check("forest: A2 reaches the outlet before the claim",
+		    isfinite(F.nd[G.rank[1]].dist), "expected finite, got %g",
+		    F.nd[G.rank[1]].dist);
 		gh_forest_claim(&F, 3);
 		check("forest: claiming O leaves A2 and M without an outlet",
 		    isinf(gh_forest_dist(&F, 1)) && isinf(gh_forest_dist(&F, 2)),
 		    "expected inf, inf, got %g, %g", gh_forest_dist(&F, 1), gh_forest_dist(&F, 2));
 		gh_forest_free(&F);
-		free(order);
 		gh_dag_free(&G);
 	}
 }
