@@ -212,7 +212,7 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 	int32_t *a;
 	cg_mat C = *M, C2;
 	cholmod_sparse *S;
-	int lev;
+	int lev, blas = 0;
 
 	memset(K, 0, sizeof *K);
 	if (precond != 0 || n < CG_COARSE_FROM)
@@ -252,9 +252,10 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 		}
 		sp[nc] = m;
 		S->sorted = 0;
-		K->L = cholmod_l_analyze(S, &K->c);
+		blas = (K->L = cholmod_l_analyze(S, &K->c)) ? gh_blas_serial(K->c.fl) : 0;
 		if (K->L)
 			cholmod_l_factorize(S, K->L, &K->c);
+		gh_blas_restore(blas);
 		cholmod_l_free_sparse(&S, &K->c);
 	}
 	cg_mat_free(&C);

@@ -129,6 +129,46 @@ residual(const gh_spd *A, const double *b, const double *x, double *tmp)
 	return nb > 0 ? norm2(tmp, A->n) / nb : norm2(tmp, A->n);
 }
 
+/* OpenBLAS, where it is the BLAS (a weak reference: another BLAS leaves
+ * these NULL), threads a supernodal factor's dense blocks; on a small
+ * factor its threads cost more than they do (spinning, sched_yield: at
+ * 6000 spheres gh-solve -a's CPU 0.22-1.12 s by run, 0.19-0.35 s with one
+ * thread, bench/results/speed.md).  One thread below GH_BLAS_THREADS_FROM
+ * flops, the caller's number restored after. */
+#if defined(__GNUC__) || defined(__clang__)
+extern int openblas_get_num_threads(void) __attribute__((weak));
+extern void openblas_set_num_threads(int) __attribute__((weak));
+#define HAVE_WEAK 1
+#endif
+
+int
+gh_blas_serial(double flops)
+{
+#ifdef HAVE_WEAK
+	int t;
+
+	if (!openblas_get_num_threads || !openblas_set_num_threads ||
+	    flops >= GH_BLAS_THREADS_FROM || (t = openblas_get_num_threads()) <= 1)
+		return 0;
+	openblas_set_num_threads(1);
+	return t;
+#else
+	(void)flops;
+	return 0;
+#endif
+}
+
+void
+gh_blas_restore(int threads)
+{
+#ifdef HAVE_WEAK
+	if (threads > 1 && openblas_set_num_threads)
+		openblas_set_num_threads(threads);
+#else
+	(void)threads;
+#endif
+}
+
 static double
 phys_bytes(void)
 {
@@ -223,7 +263,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 	cholmod_dense *B = NULL, *X = NULL;
 	double need, limit, t0, t1, t2;
 	size_t j, n = A->n;
-	int rc = -1;
+	int rc = -1, blas = 0;
 
 	if (!(S = ss_start(&c, A, o)))
 		return -1;
@@ -251,6 +291,7 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 		    limit / 1e9);
 		goto done;
 	}
+	blas = gh_blas_serial(c.fl);   /* the factor and its solve */
 	cholmod_l_factorize(S, L, &c);
 	if (gh_cholmod_check(&c, "cholmod_factorize"))
 		goto done;
@@ -269,11 +310,12 @@ solve_cholmod(const gh_spd *A, const double *b, double *x, int nrhs,
 		goto done;
 	memcpy(x, X->x, n * nrhs * sizeof(double));
 	if (gh_debug)
-		weprintf("analyze %.3f s, factorize %.3f s, solve %.3f s", t1 - t0, t2 - t1,
-		    now_seconds() - t2);
+		weprintf("analyze %.3f s, factorize %.3f s (%.3g flops, BLAS %s), solve %.3f s",
+		    t1 - t0, t2 - t1, c.fl, blas ? "one thread" : "as set", now_seconds() - t2);
 	o->iterations = 0;
 	rc = GH_CONVERGED;
 done:
+	gh_blas_restore(blas);
 	cholmod_l_free_dense(&X, &c);
 	cholmod_l_free_dense(&B, &c);
 	cholmod_l_free_factor(&L, &c);

@@ -182,4 +182,14 @@ ok("CG at maxit: warned on stderr", "CG stopped at 2 iterations" in err, err, wa
 # the default solver: auto, CHOLMOD at this size
 rows, _ = solve(lattice_frame("sc", 3, 1e-3)[3], "-x")
 ok("default solver at small size: cholmod", rows[0]["solver"] == "cholmod", rows[0]["solver"], want="cholmod")
+# the direct solution whatever the BLAS's threads: a small factor is
+# factored on one (with OpenBLAS on two threads the last digits of k moved
+# by 1-3 units; on another BLAS the variable is ignored, the same holds)
+net, _ = run("gh-read %s | gh-neighbors | gh-resist" % REAL)
+ks = []
+for t in (1, 2, 4):
+    rows, _ = tsv("OPENBLAS_NUM_THREADS=%d gh-solve -a --solver cholmod" % t, net)
+    ks.append([(r["k_eff"], r["q_in"], r["q_out"]) for r in rows])
+ok("CHOLMOD: k, q_in, q_out to the last digit on 1, 2 and 4 BLAS threads",
+   ks[0] == ks[1] == ks[2] and len(ks[0]) == 3, ks)
 finish()
