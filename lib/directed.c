@@ -56,25 +56,100 @@ sort_by_key(int32_t *idx, size_t n, const double *key, const int32_t *at)
 	free(t);
 }
 
+/* order: 0 .. n-1 sorted by ascending x, ties by index: an LSD radix
+ * sort (stable) of the doubles' bits mapped to an unsigned order, -0 as
+ * +0; a pass whose byte is the same for all is skipped.  tmp: 20 n bytes */
+static void
+sort_positions(int32_t *order, size_t n, const double *x, void *tmp)
+{
+	uint64_t *ka = tmp, *kb = ka + n, *t;
+	int32_t *ib = (int32_t *)(kb + n), *ia = order, *u;
+	size_t (*h)[256] = ecalloc(8, sizeof *h), i, pass, s, c;
+
+	for (i = 0; i < n; i++) {
+		double d = x[i] + 0.0;
+		uint64_t b;
+		memcpy(&b, &d, sizeof b);
+		ka[i] = b >> 63 ? ~b : b | (uint64_t)1 << 63;
+		ia[i] = (int32_t)i;
+		for (pass = 0; pass < 8; pass++)
+			h[pass][ka[i] >> 8 * pass & 255]++;
+	}
+	for (pass = 0; pass < 8; pass++) {
+		if (n == 0 || h[pass][ka[0] >> 8 * pass & 255] == n)
+			continue;
+		for (c = 0, s = 0; c < 256; c++) {
+			size_t k = h[pass][c];
+			h[pass][c] = s;
+			s += k;
+		}
+		for (i = 0; i < n; i++) {
+			size_t at = h[pass][ka[i] >> 8 * pass & 255]++;
+			kb[at] = ka[i];
+			ib[at] = ia[i];
+		}
+		t = ka; ka = kb; kb = t;
+		u = ia; ia = ib; ib = u;
+	}
+	if (ia != order)
+		memcpy(order, ia, n * sizeof *order);
+	free(h);
+}
+
+/* G's arrays for np particles and up to ne edges, kept from before where
+ * they are large enough */
+static void
+dag_room(gh_dag *G, size_t np, size_t ne)
+{
+	size_t n = np ? np : 1;
+
+	if (G->cap_n < n) {
+		free(G->order); free(G->rank); free(G->op); free(G->ip);
+		free(G->rho); free(G->tmp);
+		G->order = emalloc(n * sizeof *G->order);
+		G->rank = emalloc(n * sizeof *G->rank);
+		G->op = emalloc((n + 1) * sizeof *G->op);
+		G->ip = emalloc((n + 1) * sizeof *G->ip);
+		G->rho = emalloc(n * sizeof *G->rho);
+		G->tmp = emalloc(n * (2 * sizeof(uint64_t) + sizeof(int32_t)));
+		G->cap_n = n;
+	}
+	if (G->cap_e < ne + 1) {
+		free(G->oj); free(G->ii);
+		G->oj = ereallocarray(NULL, ne + 1, sizeof *G->oj);
+		G->ii = ereallocarray(NULL, ne + 1, sizeof *G->ii);
+		G->cap_e = ne + 1;
+	}
+}
+
+/* offsets used as cursors while filling: back to the starts */
+static void
+unshift(size_t *o, size_t n)
+{
+	for (; n > 0; n--)
+		o[n] = o[n - 1];
+	o[0] = 0;
+}
+
 void
 gh_dag_build(gh_dag *G, const gh_net *N, int axis, double L)
 {
-	size_t np = N->np, ne = N->ne, k, m, *fo, *fi;
+	size_t np = N->np, ne = N->ne, k, m;
 	const int32_t *ei = N->i, *ej = N->j;
 	const double *R = N->R, *na = N->n[axis], *x = N->xyz[axis], *d = N->d;
 	int32_t *rank;
-	double *g = ecalloc(np ? np : 1, sizeof *g);
+	double *g;
 
+	dag_room(G, np, ne);
 	G->n = np;
-	G->order = emalloc((np ? np : 1) * sizeof *G->order);
-	G->rank = rank = emalloc((np ? np : 1) * sizeof *G->rank);
-	for (m = 0; m < np; m++)
-		G->order[m] = (int32_t)m;
-	sort_by_key(G->order, np, x, NULL);
+	rank = G->rank;
+	g = G->rho;
+	sort_positions(G->order, np, x, G->tmp);
 	for (m = 0; m < np; m++)
 		rank[G->order[m]] = (int32_t)m;
-	G->op = ecalloc(np + 1, sizeof *G->op);
-	G->ip = ecalloc(np + 1, sizeof *G->ip);
+	memset(G->op, 0, (np + 1) * sizeof *G->op);
+	memset(G->ip, 0, (np + 1) * sizeof *G->ip);
+	memset(g, 0, np * sizeof *g);
 	for (k = 0; k < ne; k++) {
 		int32_t a = ei[k], b = ej[k];
 		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
@@ -88,32 +163,26 @@ gh_dag_build(gh_dag *G, const gh_net *N, int axis, double L)
 		G->op[m + 1] += G->op[m];
 		G->ip[m + 1] += G->ip[m];
 	}
-	G->oj = ereallocarray(NULL, G->op[np] + 1, sizeof *G->oj);
-	G->ii = ereallocarray(NULL, G->ip[np] + 1, sizeof *G->ii);
-	fo = emalloc((np + 1) * sizeof *fo);
-	fi = emalloc((np + 1) * sizeof *fi);
-	memcpy(fo, G->op, np * sizeof *fo);
-	memcpy(fi, G->ip, np * sizeof *fi);
 	for (k = 0; k < ne; k++) {
 		int32_t a = ei[k], b = ej[k];
 		if (x[a] == x[b] || crosses(x, d, na, a, b, k, L))
 			continue;
 		if (x[a] < x[b]) { int32_t t = a; a = b; b = t; }
-		G->oj[fo[rank[a]]++] = rank[b];
-		G->ii[fi[rank[b]]++] = rank[a];
+		G->oj[G->op[rank[a]]++] = rank[b];
+		G->ii[G->ip[rank[b]]++] = rank[a];
 	}
-	G->rho = g;            /* in place: rho = 1 / sum of in-conductances */
-	for (m = 0; m < np; m++)
+	unshift(G->op, np);
+	unshift(G->ip, np);
+	for (m = 0; m < np; m++)     /* in place: rho = 1 / sum of in-conductances */
 		G->rho[m] = resist_local(g[m]);
-	free(fo);
-	free(fi);
 }
 
 void
 gh_dag_free(gh_dag *G)
 {
-	free(G->order); free(G->rank);
+	free(G->order); free(G->rank); free(G->tmp);
 	free(G->op); free(G->ip); free(G->oj); free(G->ii); free(G->rho);
+	memset(G, 0, sizeof *G);
 }
 
 /* Least path from every node to any outlet: one sweep against the
@@ -277,58 +346,87 @@ join_leftovers(const gh_dag *G, gh_search *S, const signed char *role,
 
 /* mode paired: outlets claimed, then the leftovers joined */
 static void
-paired_paths(const gh_dag *G, const signed char *role, const int32_t *ins,
-    const double *dist, const int32_t *nxt, gh_directed_result *res,
-    gh_paths *P)
+paired_paths(gh_directed_ws *ws, const signed char *role, const int32_t *ins,
+    gh_directed_result *res, gh_paths *P)
 {
+	const gh_dag *G = &ws->G;
 	size_t np = G->n, i;
-	signed char *claim = ecalloc(np ? np : 1, 1);  /* 1 free outlet, 2 taken */
-	unsigned char *paired = ecalloc(np ? np : 1, 1);
-	int32_t *owner = emalloc((np ? np : 1) * sizeof *owner);
-	gh_search S;
-	gh_forest F;
-
 	clock_t c0 = clock(), c1, c2;
 
-	gh_forest_init(&F, G, dist, nxt);
+	gh_forest_init(&ws->F, G, ws->dist, ws->nxt);
 	for (i = 0; i < np; i++) {
-		claim[i] = role[i] < 0;
-		owner[i] = -1;
+		ws->claim[i] = role[i] < 0;     /* 1 free outlet, 2 taken */
+		ws->paired[i] = 0;
+		ws->owner[i] = -1;
 	}
 	c1 = clock();
-	claim_outlets(&F, ins, res, dist, claim, paired, P);
-	gh_forest_free(&F);
+	claim_outlets(&ws->F, ins, res, ws->dist, ws->claim, ws->paired, P);
 	c2 = clock();
-	gh_search_init(&S, np ? np : 1);
-	join_leftovers(G, &S, role, claim, paired, owner, dist, res, P);
+	if (ws->scap < (np ? np : 1)) {
+		if (ws->scap)
+			gh_search_free(&ws->S);
+		gh_search_init(&ws->S, np ? np : 1);
+		ws->scap = np ? np : 1;
+	}
+	join_leftovers(G, &ws->S, role, ws->claim, ws->paired, ws->owner, ws->dist,
+	    res, P);
 	if (gh_debug)
 		weprintf("paired: CPU s: forest %.3f, claims %.3f, joins %.3f",
 		    cpu(c0, c1), cpu(c1, c2), cpu(c2, clock()));
-	gh_search_free(&S);
-	free(claim);
-	free(paired);
-	free(owner);
+}
+
+/* the axis' arrays for np particles, kept from before where large enough */
+static void
+ws_room(gh_directed_ws *ws, size_t np)
+{
+	size_t n = np ? np : 1;
+
+	if (ws->cap >= n)
+		return;
+	free(ws->dist); free(ws->nxt); free(ws->owner); free(ws->claim);
+	free(ws->paired);
+	ws->dist = emalloc(n * sizeof *ws->dist);
+	ws->nxt = emalloc(n * sizeof *ws->nxt);
+	ws->owner = emalloc(n * sizeof *ws->owner);
+	ws->claim = emalloc(n);
+	ws->paired = emalloc(n);
+	ws->cap = n;
+}
+
+void
+gh_directed_ws_free(gh_directed_ws *ws)
+{
+	gh_dag_free(&ws->G);
+	gh_forest_free(&ws->F);
+	if (ws->scap)
+		gh_search_free(&ws->S);
+	free(ws->dist); free(ws->nxt); free(ws->owner); free(ws->claim);
+	free(ws->paired);
+	memset(ws, 0, sizeof *ws);
 }
 
 void
 gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
-    size_t nout, double period, int mode, gh_directed_result *res, gh_paths *P)
+    size_t nout, double period, int mode, gh_directed_result *res, gh_paths *P,
+    gh_directed_ws *ws)
 {
-	double t0 = now_seconds(), *dist, sum = 0;
+	double t0 = now_seconds(), sum = 0;
 	size_t np = N->np, i, m, k, hops = 0;
-	int32_t *nxt, *ins;
-	gh_dag G;
+	int32_t *ins;
+	gh_directed_ws own;
+	clock_t c0 = clock(), c1, c2;
 
+	if (!ws) {
+		memset(&own, 0, sizeof own);
+		ws = &own;
+	}
 	memset(res, 0, sizeof *res);
 	res->nin = nin;
 	res->nout = nout;
-	clock_t c0 = clock(), c1, c2;
-
-	gh_dag_build(&G, N, ax, period);
+	gh_dag_build(&ws->G, N, ax, period);
 	c1 = clock();
-	dist = emalloc((np ? np : 1) * sizeof *dist);
-	nxt = emalloc((np ? np : 1) * sizeof *nxt);
-	gh_least_to_outlet(&G, role, dist, nxt);
+	ws_room(ws, np);
+	gh_least_to_outlet(&ws->G, role, ws->dist, ws->nxt);
 	c2 = clock();
 	if (gh_debug)
 		weprintf("axis %c: CPU s: DAG %.3f, sweep %.3f", 'x' + ax, cpu(c0, c1),
@@ -339,13 +437,13 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 		if (role[i] > 0)
 			ins[m++] = (int32_t)i;
 	for (m = 0; m < res->nin; m++)
-		res->nunreached += !isfinite(dist[G.rank[ins[m]]]);
-	sort_by_key(ins, res->nin, dist, G.rank);
+		res->nunreached += !isfinite(ws->dist[ws->G.rank[ins[m]]]);
+	sort_by_key(ins, res->nin, ws->dist, ws->G.rank);
 
 	if (mode == R_ALL)
-		all_paths(&G, P, ins, res->nin, dist, nxt);
+		all_paths(&ws->G, P, ins, res->nin, ws->dist, ws->nxt);
 	else
-		paired_paths(&G, role, ins, dist, nxt, res, P);
+		paired_paths(ws, role, ins, res, P);
 	for (k = 0; k < P->n; k++) {
 		hops += P->p[k].n - 1;
 		if (P->p[k].kind == PATH_RESISTOR) {
@@ -356,8 +454,9 @@ gh_directed_axis(const gh_net *N, int ax, const signed char *role, size_t nin,
 	res->R = res->nres ? resist_parallel(sum) : INFINITY;
 	res->mean_hops = res->nres ? (double)hops / res->nres : 0;
 	res->seconds = now_seconds() - t0;
-	free(ins); free(dist); free(nxt);
-	gh_dag_free(&G);
+	free(ins);
+	if (ws == &own)
+		gh_directed_ws_free(&own);
 }
 
 void

@@ -635,10 +635,13 @@ typedef struct {          /* the directed graph of one axis, CSR both ways, */
 	size_t *op, *ip;        /* at each position and back; out- and in-edge */
 	int32_t *oj, *ii;       /* offsets (n+1), heads of out-edges, tails of */
 	double *rho;            /* in-edges; each node's local resistance (Eq. 4) */
+	size_t cap_n, cap_e;    /* kept for the next build (zeroed: none yet) */
+	void *tmp;              /* the sort's scratch */
 } gh_dag;
 /* edges directed from the higher coordinate x to the lower; equal x, or
  * crossing a periodic face (period L > 0), dropped; R_d = R |n_a|.  Every
- * out-edge leads to a lower position; a node's edges in the net's order */
+ * out-edge leads to a lower position; a node's edges in the net's order.
+ * G zeroed, or built before: its arrays are reused (freed by gh_dag_free) */
 void gh_dag_build(gh_dag *, const gh_net *, int axis, double period);
 void gh_dag_free(gh_dag *);
 /* least path to any outlet (role < 0, by particle) from every position:
@@ -685,8 +688,10 @@ typedef struct {          /* least paths to the unclaimed outlets */
 	gh_search S;
 	size_t searched;        /* particles settled by the searches, for the cost */
 	size_t since, sweeps;   /* settled since the last sweep; sweeps */
+	size_t cap;             /* kept for the next init (zeroed: none yet) */
 } gh_forest;
-/* from the sweep's dist and nxt (by position); uses G's arrays */
+/* from the sweep's dist and nxt (by position); uses G's arrays; F zeroed,
+ * or initialised before: its arrays are reused (freed by gh_forest_free) */
 void gh_forest_init(gh_forest *, const gh_dag *, const double *dist,
     const int32_t *nxt);
 void gh_forest_claim(gh_forest *, int32_t outlet);
@@ -716,10 +721,22 @@ typedef struct {
 	double R, mean_hops, seconds;
 	size_t nres, nin, nout, nunreached;
 } gh_directed_result;
-/* R along axis ax with plates role; paths appended to P */
+typedef struct {          /* an axis' arrays, kept for the next axis: */
+	gh_dag G;               /* pages touched once a frame, not once an axis */
+	gh_forest F;
+	gh_search S;
+	size_t cap, scap;
+	double *dist;
+	int32_t *nxt, *owner;
+	signed char *claim;
+	unsigned char *paired;
+} gh_directed_ws;
+/* R along axis ax with plates role; paths appended to P; ws zeroed or
+ * used before (NULL: the call's own) */
 void gh_directed_axis(const gh_net *, int ax, const signed char *role,
     size_t nin, size_t nout, double period, int mode, gh_directed_result *,
-    gh_paths *P);
+    gh_paths *P, gh_directed_ws *ws);
+void gh_directed_ws_free(gh_directed_ws *);
 void gh_paths_free(gh_paths *);
 
 /* ---- linalg.c -------------------------------------------------------- */

@@ -83,21 +83,27 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 
 	/* the DAG is numbered in sweep order: a particle's out-neighbours
 	 * lie a few layers before it, in cache */
+	F->searched = F->since = F->sweeps = 0;
+	if (F->cap < n) {
+		gh_forest_free(F);
+		if (!(F->nd = aligned_alloc(64, n * sizeof *F->nd)))
+			eprintf("out of memory (%zu x %zu bytes)", n, sizeof *F->nd);
+		F->nxt = emalloc(n * sizeof *F->nxt);
+		F->outlet = emalloc(n);
+		F->path = emalloc(n * sizeof *F->path);
+		F->S.done = emalloc(n);   /* its cost and pred are in nd */
+		F->S.touched = emalloc(n * sizeof *F->S.touched);
+		F->cap = n;
+	}
 	F->n = G->n;
 	F->order = G->order;
 	F->rank = G->rank;
 	F->op = G->op;
 	F->oj = G->oj;
-	F->searched = F->since = F->sweeps = 0;
-	if (!(F->nd = aligned_alloc(64, n * sizeof *F->nd)))
-		eprintf("out of memory (%zu x %zu bytes)", n, sizeof *F->nd);
-	F->nxt = emalloc(n * sizeof *F->nxt);
-	F->outlet = ecalloc(n, 1);
-	F->path = emalloc(n * sizeof *F->path);
 	F->npath = 0;
-	memset(&F->S, 0, sizeof F->S);   /* its cost and pred are in nd */
-	F->S.done = ecalloc(n, 1);
-	F->S.touched = emalloc(n * sizeof *F->S.touched);
+	F->S.nt = F->S.h.n = 0;
+	memset(F->outlet, 0, n);
+	memset(F->S.done, 0, n);
 	memcpy(F->nxt, nxt, G->n * sizeof *F->nxt);
 	for (m = 0; m < G->n; m++) {
 		gh_fnode *a = &F->nd[m];
@@ -263,6 +269,7 @@ gh_forest_free(gh_forest *F)
 	free(F->nd);
 	free(F->nxt); free(F->outlet); free(F->path);
 	gh_search_free(&F->S);
+	memset(F, 0, sizeof *F);
 }
 
 void

@@ -90,10 +90,12 @@ directed_axes(const gh_directed_opts *o, const gh_net *N, int pmask,
 {
 	gh_directed_event ev;
 	gh_directed_result res;
+	gh_directed_ws ws;
 	double box[6], period;
 	signed char *role = emalloc(N->np);
 	int ax, rc = -1;
 
+	memset(&ws, 0, sizeof ws);
 	sample_box(&o->plates, N->np, N->xyz, N->r, box);
 	ev.N = N;
 	ev.box = box;
@@ -109,13 +111,15 @@ directed_axes(const gh_directed_opts *o, const gh_net *N, int pmask,
 			gh_fail("axis %c: %s", 'x' + ax, msg);
 			goto done;
 		}
-		gh_directed_axis(N, ax, role, ev.nin, ev.nout, period, o->mode, &res, &P[ax]);
+		gh_directed_axis(N, ax, role, ev.nin, ev.nout, period, o->mode, &res, &P[ax],
+		    &ws);
 		ev.ax = ax;
 		if (o->hook && o->hook(o->hook_ctx, &ev))
 			goto done;
 	}
 	rc = 0;
 done:
+	gh_directed_ws_free(&ws);
 	free(role);
 	return rc;
 }

@@ -552,7 +552,7 @@ test_directed(void)
 	signed char role[4] = { 1, 0, 0, -1 };
 	double dist[4], s2 = sqrt(2.0);
 	int32_t nxt[4], D;
-	gh_dag G;
+	gh_dag G = { 0 };
 	gh_search S;
 	gh_directed_result res;
 	gh_paths P = { 0 };
@@ -584,10 +584,33 @@ test_directed(void)
 	    fabs(S.cost[3] - (1 / s2 + 1 / (2 * s2))) < 1e-15 && S.pred[3] == 1,
 	    "expected position 3 at %.17g by B, got %.17g", 1 / s2 + 1 / (2 * s2), S.cost[3]);
 	gh_search_free(&S);
-	gh_directed_axis(&H.N, 2, role, 1, 1, 0, R_PAIRED, &res, &P);
+	gh_directed_axis(&H.N, 2, role, 1, 1, 0, R_PAIRED, &res, &P, NULL);
 	close_rel("diamond: R (paired)", res.R, 1.5 / s2, 1e-15);
 	gh_paths_free(&P);
 	gh_dag_free(&G);
+
+	/* the sweep order: ascending z, equal z by particle, -0 equal to +0
+	 * (a sort of the doubles' bits alone puts -0 first), negatives first;
+	 * the DAG reused for a second net of more particles */
+	{
+		static const double q[6][3] = { { 0, 0, 0.5 }, { 0, 0, 0.0 }, { 0, 0, -2 },
+		    { 0, 0, -0.0 }, { 0, 0, -2 }, { 0, 0, 1e300 } };
+		static const int f[1][2] = { { 0, 2 } };
+		static const double gf[1] = { 1 };
+		hand_net(&H, 5, q, 1, f, gf, NULL);
+		gh_dag_build(&G, &H.N, 2, 0);
+		check("DAG: sweep order 2 4 1 3 0 (ties by particle, -0 = +0)",
+		    G.order[0] == 2 && G.order[1] == 4 && G.order[2] == 1 &&
+		    G.order[3] == 3 && G.order[4] == 0, "got %d %d %d %d %d", G.order[0],
+		    G.order[1], G.order[2], G.order[3], G.order[4]);
+		hand_net(&H, 6, q, 1, f, gf, NULL);
+		gh_dag_build(&G, &H.N, 2, 0);
+		check("DAG rebuilt in place for 6 particles: 1e300 last, one edge 0 -> 2",
+		    G.n == 6 && G.order[5] == 5 && G.order[4] == 0 && G.op[6] == 1 &&
+		    G.oj[G.op[4]] == 0 && G.rank[2] == 0, "got n %zu, order[5] %d, edges %zu",
+		    G.n, G.order[5], G.op[6]);
+		gh_dag_free(&G);
+	}
 
 	/* the paired forest: inlets A1, A2 -> M -> O; once A1 claims O no
 	 * outlet is left for A2: its distance turns infinite */
@@ -596,7 +619,7 @@ test_directed(void)
 		static const int f[3][2] = { { 0, 2 }, { 1, 2 }, { 2, 3 } };
 		static const double gf[3] = { 1, 1, 1 };
 		signed char rl[4] = { 1, 1, 0, -1 };
-		gh_forest F;
+		gh_forest F = { 0 };
 		hand_net(&H, 4, q, 3, f, gf, NULL);
 		gh_dag_build(&G, &H.N, 2, 0);
 		gh_least_to_outlet(&G, rl, dist, nxt);
