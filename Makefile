@@ -34,6 +34,7 @@ LIBSRC = lib/util.c lib/stream.c lib/frame.c lib/meta.c lib/textread.c lib/textf
 	lib/scene.c lib/scenefile.c lib/resolve.c lib/scenemeta.c lib/edge.c lib/sample.c \
 	lib/plates.c lib/network.c lib/pairsearch.c lib/assemble.c lib/conduct.c lib/element.c \
 	lib/element_green.c lib/element_gas.c lib/element_build.c lib/element_assemble.c \
+	lib/element_op.c lib/element_cg.c \
 	lib/directed.c lib/leastpath.c lib/solver.c lib/cg.c \
 	lib/linalg.c lib/transient.c lib/vtkparse.c lib/vtklegacy.c lib/xmllex.c \
 	lib/vtkxml.c lib/vtk.c lib/csv.c lib/stage_frame.c lib/stage_neighbors.c \

@@ -40,7 +40,6 @@
  * error on a badly conditioned network (a chain of 1e5 spheres: residual
  * 1e-8, k off by 8e-4). */
 #define CG_BLOCK 4096           /* rows a block of the sums */
-#define CG_WINDOW 10
 #define CG_COARSE 64            /* rows per aggregate, at least */
 #define CG_COARSE_FROM 4096     /* rows from which the coarse correction */
 #define CG_COARSE_AFTER 20      /* Jacobi's iterations before it */
@@ -427,7 +426,7 @@ cg_threads(const gh_solve_opts *o, size_t nnz, size_t nb)
  * half's sum over the earlier half's is the decay r over half a window;
  * a geometric tail beyond, r / (1 - r) times the later half (r >= 1, or
  * too few terms: not known, infinite) */
-static double
+double
 cg_tail(const double *win, long it)
 {
 	double s1 = 0, s2 = 0, r;

@@ -267,6 +267,67 @@ axis_heat(const el_sys *S, const gh_net *N, double dT, double *q, double *qin,
 		q[E->bedge[i]] += E->bg[i] * (Tn[E->ba[i]] - Tn[E->bb[i]]) * dT;
 }
 
+/* the direct path: the matrix assembled (its own b) for spd_solve */
+static int
+axis_matrix(el_sys *S, double *x, gh_solve_opts *so)
+{
+	double *b = ecalloc(S->nr ? S->nr : 1, sizeof *b), t0 = now_seconds(), t1;
+	gh_spd A;
+	int st;
+
+	so->qconst = el_assemble(&S->E, S->ri, S->nr, S->E.fixT, S->cond, &A, b);
+	t1 = now_seconds();
+	st = spd_solve(&A, b, x, 1, so);
+	if (gh_debug)
+		weprintf("element: %zu unknowns, %zu entries (lower), assembly %.3f s, "
+		    "solve %.3f s, %ld iterations", S->nr, A.colp[S->nr], t1 - t0,
+		    now_seconds() - t1, so->iterations);
+	gh_spd_free(&A);
+	free(b);
+	return st;
+}
+
+/* CG element by element (element_cg.c); auto's (so->fallback) within
+ * solver.c's budget, then the direct solver if its factor fits, else CG
+ * on to maxit, as spd_solve does */
+static int
+axis_cg(el_sys *S, const gh_net *N, const double *b, double *x, gh_solve_opts *so)
+{
+	long maxit = so->maxit > 0 ? so->maxit : (long)(10 * S->nr + 100),
+	    budget = 200 + (long)(20 * cbrt((double)S->nr));
+	gh_solve_opts c = *so;
+	int st;
+
+	if (!so->fallback || budget >= maxit)
+		return el_cg_solve(&S->E, N, S->ri, S->nr, S->cond, b, x, so);
+	c.maxit = budget;
+	st = el_cg_solve(&S->E, N, S->ri, S->nr, S->cond, b, x, &c);
+	so->iterations = c.iterations;
+	so->residual = c.residual;
+	so->error = c.error;
+	so->used = c.used;
+	if (st != GH_NOT_CONVERGED)
+		return st;
+	c = *so;
+	c.method = SOLVE_CHOLMOD;
+	if (axis_matrix(S, x, &c) == GH_CONVERGED) {
+		weprintf("CG not converged in %ld iterations (badly conditioned: a "
+		    "chain?): solved by CHOLMOD", budget);
+		so->used = SOLVE_CHOLMOD;
+		so->iterations = 0;
+		so->residual = c.residual;
+		so->error = 0;
+		return GH_CONVERGED;
+	}
+	c = *so;                /* no room for the factor: CG on */
+	c.maxit = maxit - so->iterations;
+	st = el_cg_solve(&S->E, N, S->ri, S->nr, S->cond, b, x, &c);
+	c.iterations += so->iterations;
+	*so = c;
+	so->maxit = maxit;
+	return st;
+}
+
 /* the free nodes' temperatures solved for: 0, -1 (the solver's status in
  * *st); so's iterations and residual */
 static int
@@ -274,22 +335,21 @@ axis_solve(el_sys *S, const gh_net *N, int ax, const double cin[2],
     gh_solve_opts *so, int *st)
 {
 	double *b = ecalloc(S->nr ? S->nr : 1, sizeof *b),
-	    *x = ecalloc(S->nr ? S->nr : 1, sizeof *x);
-	double t0 = now_seconds(), t1;
-	gh_spd A;
+	    *x = ecalloc(S->nr ? S->nr : 1, sizeof *x), t0 = now_seconds();
 
-	/* CG bounds the error of the heat into the inlet, qconst - b.x */
-	so->qconst = el_assemble(&S->E, S->ri, S->nr, S->E.fixT, S->cond, &A, b);
 	axis_start(S, N, ax, cin, x);
 	so->guess = 1;
 	so->perm = NULL;
-	t1 = now_seconds();
-	*st = spd_solve(&A, b, x, 1, so);
-	if (gh_debug)
-		weprintf("element: %zu unknowns, %zu entries (lower), assembly %.3f s, "
-		    "solve %.3f s, %ld iterations", S->nr, A.colp[S->nr], t1 - t0,
-		    now_seconds() - t1, so->iterations);
-	gh_spd_free(&A);
+	if (so->method == SOLVE_CG) {
+		/* CG bounds the error of the heat into the inlet, qconst - b.x */
+		so->qconst = el_rhs(&S->E, S->ri, S->E.fixT, S->cond, b);
+		*st = axis_cg(S, N, b, x, so);
+		if (gh_debug)
+			weprintf("element: %zu unknowns, CG element by element %.3f s, %ld "
+			    "iterations", S->nr, now_seconds() - t0, so->iterations);
+	} else {
+		*st = axis_matrix(S, x, so);
+	}
 	if (*st >= 0)
 		sys_temps(S, x, NULL);
 	free(b);

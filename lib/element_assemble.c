@@ -33,8 +33,8 @@ elem_rowsums(const elems *E, size_t p, size_t Z, double *w)
 /* particle p's element matrix K (nk x nk, returned) on its nodes nd: its
  * Z disks, then its centre; condensed (cond), the centre eliminated:
  * K = C - w w' / s on the disks.  w: Z scratch */
-static size_t
-elem_matrix(const elems *E, size_t p, int cond, int32_t *nd, double *K, double *w)
+size_t
+el_matrix(const elems *E, size_t p, int cond, int32_t *nd, double *K, double *w)
 {
 	size_t Z = E->ps[p + 1] - E->ps[p], nk = cond ? Z : Z + 1, m, l;
 	const double *C = E->C + E->cs[p];
@@ -120,11 +120,10 @@ asm_count(const elems *E, const int32_t *ri, const unsigned char *cond, size_t *
 
 #define PUT(col, r, x) (A->rowi[fill[col]] = (r), A->val[fill[col]++] = (x))
 
-/* the entries, unsorted, into their columns; b -= A_free,held T_held;
- * *qc += T_held' A_held,held T_held */
+/* the entries, unsorted, into their columns */
 static void
-asm_fill(const elems *E, const int32_t *ri, const double *Tfix,
-    const unsigned char *cond, size_t *fill, gh_spd *A, double *b, double *qc)
+asm_fill(const elems *E, const int32_t *ri, const unsigned char *cond, size_t *fill,
+    gh_spd *A)
 {
 	size_t Zmax = el_max_z(E) + 1, p, m, l, j;
 	int32_t *nd = emalloc(Zmax * sizeof *nd);
@@ -134,38 +133,67 @@ asm_fill(const elems *E, const int32_t *ri, const double *Tfix,
 		size_t nk;
 		if (E->ps[p + 1] == E->ps[p])
 			continue;
-		nk = elem_matrix(E, p, cond[p], nd, K, w);
+		nk = el_matrix(E, p, cond[p], nd, K, w);
 		for (m = 0; m < nk; m++) {
 			int32_t a = ri[nd[m]];
-			if (a < 0 && Tfix && isfinite(Tfix[nd[m]]))
-				for (l = 0; l < nk; l++)    /* T_held' A_held,held T_held */
-					if (isfinite(Tfix[nd[l]]))
-						*qc += Tfix[nd[m]] * K[m * nk + l] * Tfix[nd[l]];
 			if (a < 0)
 				continue;
 			for (l = 0; l < nk; l++) {
 				int32_t c = ri[nd[l]];
 				if (c >= a)
 					PUT(a, c, K[m * nk + l]);
-				else if (c < 0 && Tfix && isfinite(Tfix[nd[l]]))
-					b[a] -= K[m * nk + l] * Tfix[nd[l]];
 			}
 		}
 	}
 	for (j = 0; j < E->nb; j++) {
 		int32_t a = ri[E->ba[j]], c = ri[E->bb[j]];
-		double g = E->bg[j], ta = Tfix ? Tfix[E->ba[j]] : NAN,
-		    tb = Tfix ? Tfix[E->bb[j]] : NAN;
-		if (a < 0 && isfinite(ta))
-			*qc += g * ta * (ta - (isfinite(tb) ? tb : 0));
-		if (c < 0 && isfinite(tb))
-			*qc += g * tb * (tb - (isfinite(ta) ? ta : 0));
+		double g = E->bg[j];
 		if (a >= 0) PUT(a, a, g);
 		if (c >= 0) PUT(c, c, g);
 		if (a >= 0 && c >= 0)
 			PUT(a < c ? a : c, a < c ? c : a, -g);
 	}
 	free(nd); free(K); free(w);
+}
+
+/* b -= A_free,held T_held (Tfix: the held nodes' temperatures, NULL
+ * none); returns T_held' A_held,held T_held: the heat into the held
+ * nodes is that less b.x (CG's qconst) */
+double
+el_rhs(const elems *E, const int32_t *ri, const double *Tfix,
+    const unsigned char *cond, double *b)
+{
+	size_t Zmax = el_max_z(E) + 1, p, m, l, j;
+	int32_t *nd = emalloc(Zmax * sizeof *nd);
+	double *K = emalloc(Zmax * Zmax * sizeof *K), *w = emalloc(Zmax * sizeof *w), qc = 0;
+
+	for (p = 0; Tfix && p < E->np; p++) {
+		size_t nk;
+		if (E->ps[p + 1] == E->ps[p])
+			continue;
+		nk = el_matrix(E, p, cond[p], nd, K, w);
+		for (m = 0; m < nk; m++) {
+			int32_t a = ri[nd[m]];
+			if (a < 0 && isfinite(Tfix[nd[m]]))
+				for (l = 0; l < nk; l++)    /* T_held' A_held,held T_held */
+					if (isfinite(Tfix[nd[l]]))
+						qc += Tfix[nd[m]] * K[m * nk + l] * Tfix[nd[l]];
+			if (a < 0)
+				continue;
+			for (l = 0; l < nk; l++)
+				if (ri[nd[l]] < 0 && isfinite(Tfix[nd[l]]))
+					b[a] -= K[m * nk + l] * Tfix[nd[l]];
+		}
+	}
+	for (j = 0; Tfix && j < E->nb; j++) {
+		double g = E->bg[j], ta = Tfix[E->ba[j]], tb = Tfix[E->bb[j]];
+		if (ri[E->ba[j]] < 0 && isfinite(ta))
+			qc += g * ta * (ta - (isfinite(tb) ? tb : 0));
+		if (ri[E->bb[j]] < 0 && isfinite(tb))
+			qc += g * tb * (tb - (isfinite(ta) ? ta : 0));
+	}
+	free(nd); free(K); free(w);
+	return qc;
 }
 
 /* every column's entries sorted by row (insertion: a column is short),
@@ -203,14 +231,13 @@ asm_pack(gh_spd *A, const size_t *cnt, size_t n)
 
 /* the free block (ri: the unknown's index per node, -1 held, removed or
  * a condensed centre; cond per particle) as a lower CSC matrix, straight
- * into its arrays, and b -= A_free,held T_held.  Returns T_held' A_held,held
- * T_held: the heat into the held nodes is that less b.x (CG's qconst) */
+ * into its arrays, and b and the return as el_rhs's */
 double
 el_assemble(const elems *E, const int32_t *ri, size_t nr, const double *Tfix,
     const unsigned char *cond, gh_spd *A, double *b)
 {
 	size_t j, *cnt = ecalloc(nr + 1, sizeof *cnt), *fill;
-	double qc = 0;
+	double qc = el_rhs(E, ri, Tfix, cond, b);
 
 	asm_count(E, ri, cond, cnt);
 	for (j = 0; j < nr; j++)
@@ -221,7 +248,7 @@ el_assemble(const elems *E, const int32_t *ri, size_t nr, const double *Tfix,
 	A->val = ereallocarray(NULL, cnt[nr] ? cnt[nr] : 1, sizeof *A->val);
 	fill = emalloc((nr ? nr : 1) * sizeof *fill);
 	memcpy(fill, cnt, nr * sizeof *fill);
-	asm_fill(E, ri, Tfix, cond, fill, A, b, &qc);
+	asm_fill(E, ri, cond, fill, A);
 	free(fill);
 	asm_pack(A, cnt, nr);
 	free(cnt);

@@ -65,5 +65,36 @@ void el_fold_rhs(const elems *, size_t p, const int32_t *ri, double f, double *b
 void elem_heat(const elems *, size_t p, const double *T, const double *u, double *Q);
 size_t el_max_z(const elems *);
 void el_node_components(const elems *, size_t *root);
+size_t el_matrix(const elems *, size_t p, int cond, int32_t *nd, double *K, double *w);
+double el_rhs(const elems *, const int32_t *ri, const double *Tfix,
+    const unsigned char *cond, double *b);
+
+/* element_op.c: the free block element by element, for element_cg.c */
+#define EL_PARTS 8              /* the product's parts (fixed: the sums' order) */
+typedef struct {
+	size_t n, ne;           /* unknowns; elements (particles, gas bonds) */
+	size_t *eo, *vo;        /* ne+1: element e's unknowns and values */
+	int32_t *idx, *agg;     /* agg: each unknown's cell */
+	double *v, *d;          /* the packed lower triangles; the diagonal */
+	int32_t *perm;          /* the system's unknown u is perm[u] here */
+	size_t ncell, kmax;
+	size_t e0[EL_PARTS + 1], lo[EL_PARTS], hi[EL_PARTS];
+	double *buf[EL_PARTS];  /* part t's product over lo[t]..hi[t]-1 */
+	double *scr;            /* the parts' scratch, 2 kmax each */
+} el_op;
+void el_op_build(el_op *, const elems *, const gh_net *, const int32_t *ri, size_t nr,
+    const unsigned char *cond);
+void el_op_free(el_op *);
+void el_op_part(const el_op *, int t, const double *x);
+void el_op_gather(const el_op *, size_t i0, size_t i1, double *q);
+typedef struct el_coarse el_coarse;
+el_coarse *el_coarse_build(const el_op *);
+const int32_t *el_coarse_agg(const el_coarse *);
+double el_coarse_solve(el_coarse *, const double *r, size_t n, const double **zc);
+void el_coarse_free(el_coarse *);
+
+/* element_cg.c */
+int el_cg_solve(const elems *, const gh_net *, const int32_t *ri, size_t nr,
+    const unsigned char *cond, const double *b, double *x, gh_solve_opts *);
 
 #endif

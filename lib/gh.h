@@ -571,6 +571,10 @@ void gh_blas_restore(int threads);
 /* spd_solve's CG alone, one right-hand side (cg.c): 0, GH_NOT_CONVERGED,
  * -1 (gh_error()) */
 int solve_cg(const gh_spd *, const double *b, double *x, gh_solve_opts *);
+/* CG's error still to come, from its last CG_WINDOW terms alpha r.z
+ * (win, it the iteration): INFINITY not known (cg.c; element_cg.c too) */
+#define CG_WINDOW 10
+double cg_tail(const double *win, long it);
 const char *spd_method_name(int method);
 
 /* ---- conduct.c ------------------------------------------------------- */
