@@ -246,7 +246,7 @@ struct el_coarse {
 	cholmod_common c;
 	cholmod_factor *L;
 	cholmod_dense *B, *X, *Y, *E;
-	int on;
+	int on, blas;           /* blas: gh_blas_serial's, restored at the end */
 };
 
 /* an open-addressing table of Ac's off-diagonal lower entries (I > J) */
@@ -347,7 +347,8 @@ el_coarse_build(const el_op *A)
 			}
 		free(cnt);
 		S->sorted = 0;
-		K->L = cholmod_l_analyze(S, &K->c);
+		/* OpenBLAS on one thread for the factor and the solves */
+		K->blas = (K->L = cholmod_l_analyze(S, &K->c)) ? gh_blas_serial(K->c.fl) : 0;
 		if (K->L)
 			cholmod_l_factorize(S, K->L, &K->c);
 		cholmod_l_free_sparse(&S, &K->c);
@@ -378,6 +379,7 @@ el_coarse_free(el_coarse *K)
 	cholmod_l_free_dense(&K->E, &K->c);
 	cholmod_l_free_factor(&K->L, &K->c);
 	cholmod_l_finish(&K->c);
+	gh_blas_restore(K->blas);
 	free(K->agg);
 	free(K);
 }
