@@ -100,6 +100,7 @@ const char *gh_error_about(size_t *at);
 extern volatile sig_atomic_t gh_interrupted; /* stop long loops: -1 "interrupted" */
 void *emalloc(size_t n);
 void *bigpages(void *p, size_t n);  /* huge pages for a large block; p */
+void gh_heap_setup(void);  /* a tool's heap: reused, in huge pages (util.c) */
 void *ecalloc(size_t n, size_t size);
 void *ereallocarray(void *p, size_t n, size_t size);
 char *estrdup(const char *);

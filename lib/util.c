@@ -9,7 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <unistd.h>
 #include <sys/mman.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "gh.h"
 
@@ -134,6 +140,23 @@ gh_error(void)
 	return errbuf[0] ? errbuf : "unknown error";
 }
 
+/* The heap's growth hinted as huge pages, as a large block is: the part
+ * of the heap above the last hint, after an allocation moved its end */
+static _Atomic uintptr_t heap_hinted;
+
+static void
+heap_hint(void)
+{
+#ifdef MADV_HUGEPAGE
+	uintptr_t h = atomic_load(&heap_hinted), e;
+
+	if (!h || (e = (uintptr_t)sbrk(0) & ~(uintptr_t)4095) <= h)
+		return;
+	if (atomic_compare_exchange_strong(&heap_hinted, &h, e))
+		madvise((void *)h, e - h, MADV_HUGEPAGE);
+#endif
+}
+
 /* Large blocks (whole columns of a frame) in transparent huge pages where
  * the kernel offers them: a first touch then faults once per 2 MiB, not
  * once per 4 KiB, which on virtual machines is most of the cost of moving
@@ -153,10 +176,41 @@ bigpages(void *p, size_t n)
 
 	if (p && n >= ((size_t)4 << 20) && e > a)
 		madvise((void *)a, e - a, MADV_HUGEPAGE);
+	heap_hint();
 #else
 	(void)n;
 #endif
 	return p;
+}
+
+/* Once, at a tool's start (opt_init): the blocks below 32 MiB from one
+ * heap that grows 64 MiB at a time, in huge pages (heap_hint), and keeps
+ * what is freed for the next block instead of giving it back and taking
+ * fresh pages again.  A stage's columns of a 2e4-sphere frame (a few
+ * hundred KB each) were each a fresh mapping, faulted in 4 KiB at a time:
+ * 3000-5000 faults a stage, a fifth to a half of its time on this VM
+ * (bench/results/speed.md).  Larger blocks stay mappings of their own,
+ * which realloc grows without copying (bigpages). */
+void
+gh_heap_setup(void)
+{
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+	void *p;
+	uintptr_t a, e;
+
+	mallopt(M_MMAP_THRESHOLD, 32 << 20);
+	mallopt(M_TRIM_THRESHOLD, 256 << 20);
+	mallopt(M_TOP_PAD, 64 << 20);
+	if (!(p = malloc(1)))
+		return;
+	a = (uintptr_t)p & ~(uintptr_t)4095;
+	e = (uintptr_t)sbrk(0) & ~(uintptr_t)4095;
+	if (e > a && e - a < ((uintptr_t)1 << 30)) {   /* p on the heap */
+		madvise((void *)a, e - a, MADV_HUGEPAGE);
+		atomic_store(&heap_hinted, e);
+	}
+	free(p);
+#endif
 }
 
 void *

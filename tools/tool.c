@@ -89,6 +89,7 @@ void
 opt_init(gh_args *a, int argc, char **argv, const gh_option *table, const char *usage)
 {
 	memset(a, 0, sizeof *a);
+	gh_heap_setup();
 	setprogname(argv[0]);
 	gh_debug = getenv("GH_DEBUG") != NULL;
 	a->argc = argc;
