@@ -565,10 +565,11 @@ int spd_solve(const gh_spd *, const double *b, double *x, int nrhs,
     gh_solve_opts *);
 int32_t *spd_order(const gh_spd *, const gh_solve_opts *); /* NULL: gh_error() */
 /* a factor of fewer flops than this with OpenBLAS on one thread:
- * gh_blas_serial(flops) returns the number to restore (0: nothing changed) */
+ * gh_blas_serial(flops) returns a token for gh_blas_restore (0: nothing
+ * changed); safe from several threads at once */
 #define GH_BLAS_THREADS_FROM 1e10
 int gh_blas_serial(double flops);
-void gh_blas_restore(int threads);
+void gh_blas_restore(int token);
 /* spd_solve's CG alone, one right-hand side (cg.c): 0, GH_NOT_CONVERGED,
  * -1 (gh_error()) */
 int solve_cg(const gh_spd *, const double *b, double *x, gh_solve_opts *);

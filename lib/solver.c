@@ -5,6 +5,7 @@
  * stopping at maxit is GH_NOT_CONVERGED. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -134,24 +135,29 @@ residual(const gh_spd *A, const double *b, const double *x, double *tmp)
  * factor its threads cost more than they do (spinning, sched_yield: at
  * 6000 spheres gh-solve -a's CPU 0.22-1.12 s by run, 0.19-0.35 s with one
  * thread, bench/results/speed.md).  One thread below GH_BLAS_THREADS_FROM
- * flops, the caller's number restored after. */
+ * flops while any such factor is in hand (the API's callers may factor in
+ * several threads at once: the setting is the process's), the number
+ * found restored when the last is done. */
 #if defined(__GNUC__) || defined(__clang__)
 extern int openblas_get_num_threads(void) __attribute__((weak));
 extern void openblas_set_num_threads(int) __attribute__((weak));
 #define HAVE_WEAK 1
 #endif
+static pthread_mutex_t blas_mu = PTHREAD_MUTEX_INITIALIZER;
+static int blas_users, blas_saved;
 
 int
 gh_blas_serial(double flops)
 {
 #ifdef HAVE_WEAK
-	int t;
-
 	if (!openblas_get_num_threads || !openblas_set_num_threads ||
-	    flops >= GH_BLAS_THREADS_FROM || (t = openblas_get_num_threads()) <= 1)
+	    flops >= GH_BLAS_THREADS_FROM)
 		return 0;
-	openblas_set_num_threads(1);
-	return t;
+	pthread_mutex_lock(&blas_mu);
+	if (blas_users++ == 0 && (blas_saved = openblas_get_num_threads()) > 1)
+		openblas_set_num_threads(1);
+	pthread_mutex_unlock(&blas_mu);
+	return 1;
 #else
 	(void)flops;
 	return 0;
@@ -159,13 +165,17 @@ gh_blas_serial(double flops)
 }
 
 void
-gh_blas_restore(int threads)
+gh_blas_restore(int token)
 {
 #ifdef HAVE_WEAK
-	if (threads > 1 && openblas_set_num_threads)
-		openblas_set_num_threads(threads);
+	if (!token)
+		return;
+	pthread_mutex_lock(&blas_mu);
+	if (--blas_users == 0 && blas_saved > 1)
+		openblas_set_num_threads(blas_saved);
+	pthread_mutex_unlock(&blas_mu);
 #else
-	(void)threads;
+	(void)token;
 #endif
 }
 
