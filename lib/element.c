@@ -178,7 +178,7 @@ axis_free(el_sys *S, const signed char *role)
 		if (role[p]) {
 			int cut = 0;
 			for (m = E->ps[p]; m < E->ps[p + 1]; m++)
-				cut |= E->edge[m] < 0;
+				cut |= E->edge[m] == -1;
 			if (!cut)
 				E->fixT[p] = role[p] > 0;
 		}
@@ -253,8 +253,8 @@ axis_heat(const el_sys *S, const gh_net *N, double dT, double *q, double *qin,
 			int32_t nd = E->node[E->ps[p] + m], k = E->edge[E->ps[p] + m];
 			if (k >= 0 && q && N->i[k] == (int32_t)p && nd == E->enode[k])
 				q[k] -= Q[m] * dT;     /* heat from i to j: the contact's */
-			if (k < 0 && E->fixT[nd] > 0.5) *qin += Q[m];   /* a held plate disk */
-			if (k < 0 && E->fixT[nd] < 0.5) *qout -= Q[m];
+			if (k == -1 && E->fixT[nd] > 0.5) *qin += Q[m];   /* a held plate disk */
+			if (k == -1 && E->fixT[nd] < 0.5) *qout -= Q[m];
 			sum += Q[m];
 		}
 		if (isfinite(E->fixT[p])) {  /* a held centre gives -sum Q */
@@ -263,8 +263,15 @@ axis_heat(const el_sys *S, const gh_net *N, double dT, double *q, double *qin,
 		}
 	}
 	free(Q);
-	for (i = 0; q && i < E->nb; i++)    /* and the gas's */
-		q[E->bedge[i]] += E->bg[i] * (Tn[E->ba[i]] - Tn[E->bb[i]]) * dT;
+	for (i = 0; i < E->nb; i++) {       /* and the gas's */
+		double g = E->bg[i] * (Tn[E->ba[i]] - Tn[E->bb[i]]);
+		if (E->bedge[i] >= 0) {
+			if (q) q[E->bedge[i]] += g * dT;
+		} else if (E->fixT[E->bb[i]] > 0.5)   /* a plate's gas */
+			*qin -= g;
+		else
+			*qout += g;
+	}
 }
 
 /* the direct path: the matrix assembled (its own b) for spd_solve */

@@ -191,6 +191,10 @@ el_rhs(const elems *E, const int32_t *ri, const double *Tfix,
 			qc += g * ta * (ta - (isfinite(tb) ? tb : 0));
 		if (ri[E->bb[j]] < 0 && isfinite(tb))
 			qc += g * tb * (tb - (isfinite(ta) ? ta : 0));
+		if (ri[E->ba[j]] >= 0 && ri[E->bb[j]] < 0 && isfinite(tb))
+			b[ri[E->ba[j]]] += g * tb;     /* a held end: b -= -g T_held */
+		if (ri[E->bb[j]] >= 0 && ri[E->ba[j]] < 0 && isfinite(ta))
+			b[ri[E->bb[j]]] += g * ta;
 	}
 	free(nd); free(K); free(w);
 	return qc;

@@ -80,7 +80,7 @@ el_plate_cut(const gh_net *N, const signed char *role, int ax, const double box[
  * contacts' nodes (E->enode) and the count of nodes; *ng the gas edges */
 static void
 build_count(elems *E, const gh_net *N, const double *rc, const signed char *role,
-    int ax, const double box[6], double kf, size_t *ng)
+    int ax, const double box[6], double kf, size_t *ng, size_t *npg)
 {
 	size_t p, k, np = N->np, K = GH_ELEMENT_RINGS;
 	int32_t nn = (int32_t)np;
@@ -103,6 +103,11 @@ build_count(elems *E, const gh_net *N, const double *rc, const signed char *role
 		}
 	}
 	nn += (int32_t)(2 * K * *ng);
+	*npg = 0;
+	if (kf > 0 && role) {   /* the plate's gas: K bands, K + 1 nodes each */
+		*npg = el_plate_gas_count(N, ax, box, E->ps);
+		nn += (int32_t)((K + 1) * *npg);
+	}
 	for (p = 0; p < np; p++) {
 		double dd, a;
 		if (el_plate_cut(N, role, ax, box, p, &dd, &a))
@@ -113,16 +118,17 @@ build_count(elems *E, const gh_net *N, const double *rc, const signed char *role
 	E->nn = (size_t)nn;
 }
 
-/* the arrays of E->ps[np] entries, (K + 1) ng gas bonds and the nodes */
+/* the arrays of E->ps[np] entries, (K + 1) ng + K npg gas bonds and the
+ * nodes */
 static void
-build_alloc(elems *E, size_t ng)
+build_alloc(elems *E, size_t ng, size_t npg)
 {
 	size_t e = E->ps[E->np] ? E->ps[E->np] : 1, k;
 
 	E->node = emalloc(e * sizeof *E->node);
 	E->edge = emalloc(e * sizeof *E->edge);
 	E->dx = emalloc(3 * e * sizeof *E->dx);
-	E->nb = (size_t)(GH_ELEMENT_RINGS + 1) * ng;
+	E->nb = (size_t)(GH_ELEMENT_RINGS + 1) * ng + (size_t)GH_ELEMENT_RINGS * npg;
 	E->ba = emalloc((E->nb ? E->nb : 1) * sizeof *E->ba);
 	E->bb = emalloc((E->nb ? E->nb : 1) * sizeof *E->bb);
 	E->bedge = emalloc((E->nb ? E->nb : 1) * sizeof *E->bedge);
@@ -226,10 +232,12 @@ build_gas_edge(elems *E, const gh_net *N, const double *kp, const double *rc,
 	}
 }
 
-/* the plate disks of the axis case: a held node where the face cuts */
+/* the plate disks of the axis case: a held node where the face cuts (in a
+ * gas its lens as the wider disk, as a contact's: el_plate_gas's bands
+ * start at its rim) */
 static void
 build_plates(elems *E, const gh_net *N, const signed char *role, int ax,
-    const double box[6], size_t *fill, int32_t *next, flux *fx)
+    const double box[6], double kf, size_t *fill, int32_t *next, flux *fx)
 {
 	size_t p, w;
 	int a;
@@ -242,8 +250,8 @@ build_plates(elems *E, const gh_net *N, const signed char *role, int ax,
 		E->node[w] = *next;
 		E->edge[w] = -1;
 		E->fixT[(*next)++] = role[p] > 0;
-		fx[w].a = r;
-		fx[w].t1 = asin(fmin(r / N->r[p], 1));
+		fx[w].a = kf > 0 ? el_lens_radius(r, N->r[p]) : r;
+		fx[w].t1 = asin(fmin(fx[w].a / N->r[p], 1));
 		for (a = 0; a < 3; a++) {
 			fx[w].n[a] = a == ax ? (role[p] > 0 ? 1 : -1) : 0;
 			E->dx[3 * w + a] = a == ax ? (role[p] > 0 ? dd : -dd) : 0;
@@ -342,15 +350,15 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
     const signed char *role, int ax, const double box[6], double kf, double lam,
     const elems *prev)
 {
-	size_t k, e, ng, *fill;
+	size_t k, e, ng, npg, *fill;
 	double *zg = NULL;
 	int32_t next;
 	flux *fx;
 	int st;
 
 	memset(E, 0, sizeof *E);
-	build_count(E, N, rc, role, ax, box, kf, &ng);
-	build_alloc(E, ng);
+	build_count(E, N, rc, role, ax, box, kf, &ng, &npg);
+	build_alloc(E, ng, npg);
 	e = E->ps[N->np];
 	fx = ecalloc(e ? e : 1, sizeof *fx);
 	fill = emalloc((N->np ? N->np : 1) * sizeof *fill);
@@ -371,8 +379,10 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 			build_gas_edge(E, N, kp, rc, kf, lam, 0.5 * (zg[2 * k] + zg[2 * k + 1]), k,
 			    fill, &ng, &next, fx);
 	}
+	build_plates(E, N, role, ax, box, kf, fill, &next, fx);
+	if (npg)
+		el_plate_gas(E, N, kp, kf, lam, ax, box, fill, &next, &ng, fx);
 	E->nb = ng;
-	build_plates(E, N, role, ax, box, fill, &next, fx);
 	st = build_matrices(E, N, kp, kf, fx, prev);
 	for (k = 0; k < e; k++)
 		free(fx[k].mom);

@@ -7,7 +7,8 @@ typedef struct {
 	size_t np, nn;          /* particles; nodes: centres 0..np-1, then the others */
 	size_t *ps;             /* np+1: particle p's entries ps[p]..ps[p+1]-1 */
 	int32_t *node;          /* the entry's node */
-	int32_t *edge;          /* the entry's edge, -1 a plate disk */
+	int32_t *edge;          /* the entry's edge, -1 a plate disk, -2 a
+				 * plate's gas band */
 	double *dx;             /* 3 per entry: the node's flux centre from the particle's */
 	size_t *cs;             /* np+1: offsets of the element matrices C */
 	double *C;
@@ -45,6 +46,13 @@ double el_spread(double ki, double kj, double kf);
 double el_lens_radius(double a, double r);
 double el_gas_distance(double d, double ri, double rj, double a);
 void el_face_radii(const gh_net *, double *rf);
+int el_plate_near(const gh_net *, int ax, const double box[6], size_t p, int side,
+    double *delta);
+double el_plate_band_gas(double rho0, double rho1, double delta, double r, double kf,
+    double lam, double sp, const double *nq, size_t nnq);
+size_t el_plate_gas_count(const gh_net *, int ax, const double box[6], size_t *ps);
+void el_plate_gas(elems *, const gh_net *, const double *kp, double kf, double lam,
+    int ax, const double box[6], size_t *fill, int32_t *next, size_t *nb, flux *);
 
 /* element_build.c */
 void elems_free(elems *);

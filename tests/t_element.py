@@ -118,6 +118,26 @@ Lc, Ac = x1 - x0, ((n - 1) * d + 2) ** 2
 close("cut plates: k = n^2 L / (A R_chain), the cut disks as contacts", rows[0]["k_eff"],
       n * n / Rchain * Lc / Ac, 1e-6)
 
+# one sphere (r 1) cut by the hot plate 0.8 from its centre, the cold plate
+# a gap of 0.2 r below it, in air: at k_s = 1e5 the sphere is isothermal
+# at the hot plate's T and all the heat crosses the plate's gas to the cold
+# plate, by straight lines to its equator, G = 2 pi k_f (D ln(D / (D - r))
+# - r) + pi sp k_f r (D = 1.2 r, sp = SPREAD (beta + 1) / 2, the spreading
+# to a plate as to a sphere of infinite radius), k = G L / A
+SPREAD = 0.3793
+kf1, ks1, D1 = 0.025, 1e5, 1.2
+sp1 = SPREAD * 0.5 * ((ks1 - kf1) / (ks1 + 2 * kf1) + 1)
+G1 = 2 * math.pi * kf1 * (D1 * math.log(D1 / (D1 - 1)) - 1) + math.pi * sp1 * kf1
+AIR1 = SCENE.replace("gas=vacuum", "gas=custom --set gas.k=0.025").replace(
+    "solid.k=3", "solid.k=1e5")
+rows, _ = tsv("gh-read -f xyzr - | gh-neighbors %s | gh-resist %s | gh-solve -x --box "
+              "-1.2,0.8,-1.5,1.5,-1.5,1.5 --boundary touch:1e-9" % (AIR1, AIR1), "0 0 0 1\n")
+close("one sphere on a plate in air: k = G L / A, G the plate's gas by hand",
+      rows[0]["k_eff"], G1 * 2.0 / 9.0, 1e-4)
+# (to 1e-6: the element's conductances span 4e6, the factor's rounding)
+close("one sphere on a plate in air: the heat in is the heat out", rows[0]["q_out"],
+      rows[0]["q_in"], 1e-6)
+
 # in air (k_s/k_f 120): the gas by bands and straight lines with its one
 # fitted constant (GH_ELEMENT_SPREAD, fitted on the SC cells in air): the
 # FEM's SC training cells (bench/results/fem.tsv) within 1 %, and cells it

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "tool.h"
+#include "element_int.h"
 
 static int checks, failures;
 
@@ -800,6 +801,52 @@ test_cg_maxit(void)
 	free(A.colp); free(A.rowi); free(A.val);
 }
 
+/* the plate's gas of a sphere r delta from a plate, summed over the
+ * model's 12 bands from the axis to the equator (widths as the square) */
+static double
+plate_gas_bands(double delta, double r, double kf, double lam, double sp,
+    const double *nq, size_t nnq)
+{
+	double g = 0;
+	int b, K = GH_ELEMENT_RINGS;
+
+	for (b = 0; b < K; b++)
+		g += el_plate_band_gas(r * b * b / (K * K), r * (b + 1) * (b + 1) / (K * K),
+		    delta, r, kf, lam, sp, nq, nnq);
+	return g;
+}
+
+/* el_plate_band_gas (lib/element_gas.c): straight lines from a plate to a
+ * sphere, t = delta - sqrt(r^2 - rho^2), rho dr = -u du (u = sqrt(r^2 -
+ * rho^2)): int_0^r 2 pi rho k_f / (t + lam) drho = 2 pi k_f (D ln(D / (D -
+ * r)) - r), D = delta + lam; the spreading (lam 0) adds int 2 pi rho k_f
+ * sp / r = pi k_f sp r; a neighbour nearer the plate over the whole shadow takes
+ * every line, an equal one at the same delta half of them (the bisector) */
+static void
+test_plate_gas(void)
+{
+	double r = 2, kf = 0.025, D, one[4] = { 0, 0, 0, 2 }, eq[4] = { 1e-9, 0, 2.4, 2 }, g;
+
+	D = 1.2 * r;
+	close_rel("element: plate gas of a sphere 0.2 r off the plate, 12 bands",
+	    plate_gas_bands(D, r, kf, 0, 0, NULL, 0),
+	    2 * M_PI * kf * (D * log(D / (D - r)) - r), 1e-4);
+	D = 1.05 * r + 0.01 * r;
+	close_rel("element: plate gas at 0.05 r with lam 0.01 r",
+	    plate_gas_bands(1.05 * r, r, kf, 0.01 * r, 0, NULL, 0),
+	    2 * M_PI * kf * (D * log(D / (D - r)) - r), 1e-4);
+	D = 1.01 * r;
+	close_rel("element: plate gas at 0.01 r with the spreading 0.3",
+	    plate_gas_bands(D, r, kf, 0, 0.3, NULL, 0),
+	    2 * M_PI * kf * (D * log(D / (D - r)) - r) + M_PI * kf * 0.3 * r, 1e-4);
+	one[2] = 2.3;   /* the same sphere, nearer the plate: every line is its */
+	g = plate_gas_bands(2.4, r, kf, 0, 0, one, 1);
+	check("element: plate gas shadowed by a nearer sphere: 0", g == 0, "got %.17g", g);
+	close_rel("element: plate gas shared with an equal sphere beside it: half",
+	    plate_gas_bands(2.4, r, kf, 0, 0, eq, 1),
+	    0.5 * plate_gas_bands(2.4, r, kf, 0, 0, NULL, 0), 1e-12);
+}
+
 /* the particle element (lib/element.c): the Green's-function terms against
  * hand values and the Legendre series summed term by term */
 static void
@@ -838,6 +885,7 @@ test_element(void)
 	ex = (R - 1 / (2 * k * a)) * 2 * M_PI * k * r;
 	check("element: two antipodal contacts, R - 1/(2ka) = ln(r/a)/(2 pi k r)",
 	    fabs(ex - log(r / a)) < 1e-3, "expected %.6g, got %.6g", log(r / a), ex);
+	test_plate_gas();
 }
 
 int

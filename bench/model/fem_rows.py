@@ -13,12 +13,17 @@ Every element row comes from the tools (gh-read | gh-neighbors | gh-resist
 | gh-solve with network=element, $GH_BIN as bench/fem/network.py);
 FEM_ROWS_PROTOTYPE=1 takes the lattice cells in a gas from the Python
 prototype instead (element.py, the source column says so; minutes).  Rows
-of model element are replaced on every run, the others kept.
+of model element are replaced on every run, the others kept;
+FEM_ROWS_ONLY=REGEX re-runs only the element rows whose "lattice case
+value k_f sample" it finds (re.search), the other element rows kept as
+they are (e.g. FEM_ROWS_ONLY='^random .* 0.025 ' for the random pieces in
+air: seconds, where every row takes tens of minutes).
 """
 import csv
 import json
 import math
 import os
+import re
 import sys
 import time
 
@@ -120,6 +125,11 @@ def main():
         if ln.strip() and not ln.startswith("#"):
             p = ln.split()
             spec[p[0]] = [float(x) for x in p[1:6]]
+    only_re = os.environ.get("FEM_ROWS_ONLY")
+    old = {}
+    for r in allrows:
+        if r["model"] == "element":
+            old[(r["lattice"], r["case"], r["value"], r["k_s"], r["k_f"], r["sample"])] = r
     # the new FEM cases: rows of the paper's model and the element's
     new = []
     for ln in open(os.path.join(HERE, "fem_new.jsonl")):
@@ -155,6 +165,10 @@ def main():
         seen.add(key)
         ks, kf = float(r["k_s"]), float(r["k_f"])
         e = dict(r, model="element")
+        if only_re and key in old and not re.search(only_re, " ".join(
+                (r["lattice"], r["case"], r["value"], r["k_f"], r["sample"]))):
+            out.append(old[key])
+            continue
         if r["lattice"] != "random":
             if kf == 0 or not os.environ.get("FEM_ROWS_PROTOTYPE"):
                 k, dt, n = tensor_k(r["lattice"], r["case"], float(r["value"]), ks, kf, KEY)
