@@ -23,23 +23,27 @@ push(gh_pairs *E, const gh_pair *e)
  * the search and its output stay linear in the input however deep the
  * overlaps (the geometric contact radius holds for any two intersecting
  * spheres, so an overlap itself is not refused). */
+/* a particle's position and radius side by side: the candidate loop reads
+ * one record a candidate, not four arrays */
+typedef struct { double x[3], r; } xyzr;
+
 static int
-test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
+test_pair(gh_pairs *E, size_t *count, size_t i, size_t j, const xyzr *q,
     const double L[3], const int per[3], double c)
 {
-	double dx[3], d2 = 0, d, h, rij;
+	double dx[3], d2 = 0, d, h, rij, r[2] = { q[i].r, q[j].r };
 	gh_pair e;
 	int a;
 
 	for (a = 0; a < 3; a++) {
-		dx[a] = p[a][j] - p[a][i];
+		dx[a] = q[j].x[a] - q[i].x[a];
 		if (per[a])
 			dx[a] -= L[a] * nearbyint(dx[a] / L[a]);
 		d2 += dx[a] * dx[a];
 	}
 	d = sqrt(d2);
-	h = d - r[i] - r[j];
-	rij = pair_rij(r[i], r[j]);
+	h = d - r[0] - r[1];
+	rij = pair_rij(r[0], r[1]);
 	if (!(h < 0 || h < c * rij))
 		return 0;
 	if (E->n + E->skipped >= E->limit)
@@ -48,7 +52,7 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 		    "packing has about 6): overlapping or coincident spheres?", i,
 		    E->limit, E->limit / GH_MAX_EDGES_PER_PARTICLE,
 		    GH_MAX_EDGES_PER_PARTICLE);
-	if (!(d > fabs(r[i] - r[j])) || d == 0) {
+	if (!(d > fabs(r[0] - r[1])) || d == 0) {
 		E->skipped++;     /* coincident or nested spheres: no edge */
 		if (E->ndrop == E->dcap) {
 			E->dcap = E->dcap ? 2 * E->dcap : 64;
@@ -69,18 +73,19 @@ test_pair(gh_pairs *E, size_t i, size_t j, double *const p[3], const double *r,
 	for (a = 0; a < 3; a++)
 		e.n[a] = dx[a] / d;
 	push(E, &e);
+	count[e.i + 1]++;
 	return 0;
 }
 
-/* order by (i, j): counting sort on i, insertion sort on j within i */
+/* order by (i, j): counting sort on i (start[i + 1] the pairs of i, as
+ * test_pair counted them: a pass over the pairs less), insertion sort on j
+ * within i */
 static void
-sort_pairs(gh_pairs *E, size_t np)
+sort_pairs(gh_pairs *E, size_t np, size_t *start)
 {
-	size_t *start = ecalloc(np + 1, sizeof *start), k, m;
 	gh_pair *out = ereallocarray(NULL, E->n ? E->n : 1, sizeof *out);
+	size_t k, m;
 
-	for (k = 0; k < E->n; k++)
-		start[E->e[k].i + 1]++;
 	for (k = 0; k < np; k++)
 		start[k + 1] += start[k];
 	for (k = 0; k < E->n; k++)
@@ -95,7 +100,6 @@ sort_pairs(gh_pairs *E, size_t np)
 		}
 		m = end;
 	}
-	free(start);
 	free(E->e);
 	E->e = out;
 }
@@ -241,8 +245,8 @@ neighbour_cells(const gh_cells *G, nbcache *C, const int64_t k0[3])
  * consecutive ones mostly share their neighbour cells: those are looked up
  * once per cell, not once per particle; 0, -1 */
 static int
-scan_grids(gh_pairs *E, const gh_cells *g, int nused, double *const p[3],
-    const double *r, const double L[3], const int per[3], double c_cut)
+scan_grids(gh_pairs *E, size_t *count, const gh_cells *g, int nused,
+    const xyzr *q, const double L[3], const int per[3], double c_cut)
 {
 	nbcache *cache = ecalloc(nused, sizeof *cache);
 	int u0, rc = -1;
@@ -257,7 +261,7 @@ scan_grids(gh_pairs *E, const gh_cells *g, int nused, double *const p[3],
 				nbcache *C = &cache[u];
 				int64_t k0[3];
 				int c;
-				if (cells_key(G, p[0][i], p[1][i], p[2][i], k0))
+				if (cells_key(G, q[i].x[0], q[i].x[1], q[i].x[2], k0))
 					goto fail;
 				if (!C->valid || memcmp(C->k, k0, sizeof k0))
 					neighbour_cells(G, C, k0);
@@ -266,8 +270,9 @@ scan_grids(gh_pairs *E, const gh_cells *g, int nused, double *const p[3],
 					size_t m, n = C->n[c];
 					for (m = 0; m < n; m++) {
 						size_t j = idx[m];
-						if ((r[i] < r[j] || (r[i] == r[j] && i > j)) &&
-						    test_pair(E, j, i, p, r, L, per, c_cut))
+						if ((q[i].r < q[j].r || (q[i].r == q[j].r &&
+						    i > j)) && test_pair(E, count, j, i, q, L, per,
+						    c_cut))
 							goto fail;
 					}
 				}
@@ -292,7 +297,9 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 {
 	gh_cells g[NCLASS];
 	double rmax = 0, L[3];
-	int nused, rc;
+	size_t *count, i;
+	xyzr *q;
+	int nused, rc, a;
 
 	memset(E, 0, sizeof *E);
 	E->limit = np > SIZE_MAX / GH_MAX_EDGES_PER_PARTICLE ? SIZE_MAX :
@@ -301,17 +308,26 @@ gh_neighbors(size_t np, double *const p[3], const double *r, const double lo[3],
 		return -1;
 	if (!np)
 		return 0;
+	count = ecalloc(np + 1, sizeof *count);
+	q = ereallocarray(NULL, np, sizeof *q);
+	for (i = 0; i < np; i++) {
+		for (a = 0; a < 3; a++)
+			q[i].x[a] = p[a][i];
+		q[i].r = r[i];
+	}
 	if ((nused = class_grids(np, p, r, lo, L, per, c_cut, rmax, g)) < 0)
 		rc = -1;
 	else {
-		rc = scan_grids(E, g, nused, p, r, L, per, c_cut);
+		rc = scan_grids(E, count, g, nused, q, L, per, c_cut);
 		while (nused--)
 			cells_free(&g[nused]);
 	}
 	if (rc)
 		gh_pairs_free(E);
 	else
-		sort_pairs(E, np);
+		sort_pairs(E, np, count);
+	free(count);
+	free(q);
 	return rc;
 }
 
