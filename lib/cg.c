@@ -94,14 +94,15 @@ cg_mat_free(cg_mat *M)
 	free(M->rp); free(M->ci); free(M->v); free(M->d);
 }
 
-/* the coarse level: agg[i] the aggregate of row i, Ac's factor, rc, zc */
+/* the coarse level: agg[i] the aggregate of row i, Ac's factor, rc, zc;
+ * BLAS on one thread while it lives (its solves' threads spun: 5 % of CPU) */
 typedef struct {
 	size_t nc;
 	int32_t *agg;
 	cholmod_common c;
 	cholmod_factor *L;
 	cholmod_dense *B, *X, *Y, *E;
-	int on;
+	int on, blas;
 } cg_coarse;
 
 /* aggregates of M's rows: a row whose neighbours are all free with them,
@@ -211,7 +212,7 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 	int32_t *a;
 	cg_mat C = *M, C2;
 	cholmod_sparse *S;
-	int lev, blas = 0;
+	int lev;
 
 	memset(K, 0, sizeof *K);
 	if (precond != 0 || n < CG_COARSE_FROM)
@@ -251,10 +252,9 @@ cg_coarse_build(cg_coarse *K, const cg_mat *M, int precond)
 		}
 		sp[nc] = m;
 		S->sorted = 0;
-		blas = (K->L = cholmod_l_analyze(S, &K->c)) ? gh_blas_serial(K->c.fl) : 0;
+		K->blas = (K->L = cholmod_l_analyze(S, &K->c)) ? gh_blas_serial(K->c.fl) : 0;
 		if (K->L)
 			cholmod_l_factorize(S, K->L, &K->c);
-		gh_blas_restore(blas);
 		cholmod_l_free_sparse(&S, &K->c);
 	}
 	cg_mat_free(&C);
@@ -276,6 +276,7 @@ cg_coarse_free(cg_coarse *K)
 	cholmod_l_free_dense(&K->E, &K->c);
 	cholmod_l_free_factor(&K->L, &K->c);
 	cholmod_l_finish(&K->c);
+	gh_blas_restore(K->blas);
 	free(K->agg);
 }
 
@@ -535,8 +536,8 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 		double pq, rz1, xa, err;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
 			break;
-		/* not converged in CG_COARSE_AFTER: restarted with the coarse level */
-		if (it == CG_COARSE_AFTER && !K.agg) {
+		/* not converged in CG_COARSE_AFTER (cold: at once): restarted with it */
+		if (it == (o->cold ? 0 : CG_COARSE_AFTER) && !K.agg) {
 			t1 = now_seconds();
 			cg_coarse_build(&K, &M, o->precond);
 			if (K.on) {

@@ -197,6 +197,7 @@ gh_conduct_axis(const gh_net *N, int ax, const double box[6], gh_conduct_opts *o
 	gh_assemble_dirichlet(N, role, keep, T, fi, nf, &A, b);
 	start_guess(N, ax, o, fi, cin, x);
 	so.guess = 1;
+	so.cold = !o->guess;    /* the linear profile: CG's coarse level at once */
 	so.perm = NULL;
 	so.qconst = inlet_qconst(N, role, keep, b, nf);
 	if (perm)

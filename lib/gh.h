@@ -530,6 +530,7 @@ typedef struct {
 	int ordering;           /* 0 amd, 1 metis, 2 CHOLMOD's choice */
 	double mem_limit;       /* bytes the factor may take; 0: physical memory */
 	int guess;              /* CG: start from the x passed in, not from 0 */
+	int cold;               /* CG: that x no previous solution: the coarse level at once */
 	const int32_t *perm;    /* CHOLMOD: an ordering to use, or NULL */
 	/* CG: called after every iteration with the iterations so far and
 	 * ||r||/||b|| (a tool's progress report), or NULL */

@@ -1,5 +1,6 @@
 """gh-solve: exact lattice answers, invariances and the hard cases."""
 import math
+import re
 import random
 
 from common import ok, close, run, frames, tsv, tsv_frame, REAL, finish
@@ -182,6 +183,15 @@ ok("CG at maxit: warned on stderr", "CG stopped at 2 iterations" in err, err, wa
 # the default solver: auto, CHOLMOD at this size
 rows, _ = solve(lattice_frame("sc", 3, 1e-3)[3], "-x")
 ok("default solver at small size: cholmod", rows[0]["solver"] == "cholmod", rows[0]["solver"], want="cholmod")
+# CG's coarse level: from the first iteration from the linear profile (a
+# cold start), not for a warm start that converges in Jacobi's 20 (the
+# second of two identical frames, --warm)
+_, err = run("gh-read %s %s | gh-neighbors | gh-resist | GH_DEBUG=1 gh-solve -z --solver cg "
+             "--warm" % (REAL, REAL))
+its = [tuple(map(int, m)) for m in
+       re.findall(r"CG: (\d+) iterations \((\d+) with the coarse level", err)]
+ok("CG: the coarse level from the first iteration of a cold start, none for a fast warm one",
+   len(its) == 2 and its[0][0] == its[0][1] > 20 and its[1][0] < 20 and its[1][1] == 0, its)
 # the direct solution whatever the BLAS's threads: a small factor is
 # factored on one (with OpenBLAS on two threads the last digits of k moved
 # by 1-3 units; on another BLAS the variable is ignored, the same holds)
