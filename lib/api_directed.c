@@ -73,7 +73,7 @@ granheat_directed(const granheat_frame *in, const char *const *opts,
 {
 	static const char *const keys[] = { "axes", "mode", "boundary", "box", "paths",
 	    NULL };
-	gh_directed_opts o = { { 0, 0, 0 }, R_PAIRED, 0, GH_PLATES_DEFAULT, NULL, NULL };
+	gh_directed_opts o = { { 0, 0, 0 }, R_PAIRED, 0, GH_PLATES_DEFAULT, NULL, NULL, 0 };
 	const char *s;
 	granheat_frame *g;
 	gh_frame res;

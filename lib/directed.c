@@ -307,8 +307,8 @@ claim_outlets(gh_forest *F, const int32_t *ins, const gh_directed_result *res,
 		gh_forest_claim(F, end);
 	}
 	if (gh_debug)
-		weprintf("paired: %zu particles searched, %zu sweeps for %zu claims",
-		    F->searched, F->sweeps, P->n);
+		weprintf("paired: %zu particles searched, %zu sweeps (%.3f s CPU) for "
+		    "%zu claims", F->searched, F->sweeps, F->sweep_s, P->n);
 }
 
 /* mode paired (2): every boundary particle left over joins the nearest

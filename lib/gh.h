@@ -689,12 +689,15 @@ typedef struct {          /* least paths to the unclaimed outlets */
 	const int32_t *oj;
 	gh_fnode *nd;           /* what the search reads of a particle */
 	int32_t *nxt;           /* next position of the last sweep's path */
+	double *up;             /* rho + dist, and */
+	int32_t *rt;            /* root: what the sweep reads of a neighbour */
 	unsigned char *outlet;  /* 1 a free outlet, 2 a claimed one */
 	int32_t *path;          /* gh_forest_dist's least path (particles), */
 	size_t npath;           /* npath of them */
 	gh_search S;
 	size_t searched;        /* particles settled by the searches, for the cost */
-	size_t since, sweeps;   /* settled since the last sweep; sweeps */
+	size_t since, sweeps;   /* settled since the last sweep; sweeps, */
+	double sweep_s;         /* their CPU seconds */
 	size_t cap;             /* kept for the next init (zeroed: none yet) */
 } gh_forest;
 /* from the sweep's dist and nxt (by position); uses G's arrays; F zeroed,

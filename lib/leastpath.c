@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "gh.h"
 
@@ -84,6 +85,7 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 	/* the DAG is numbered in sweep order: a particle's out-neighbours
 	 * lie a few layers before it, in cache */
 	F->searched = F->since = F->sweeps = 0;
+	F->sweep_s = 0;
 	if (F->cap < n) {
 		gh_forest_free(F);
 		if (!(F->nd = aligned_alloc(64, n * sizeof *F->nd)))
@@ -93,6 +95,8 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 		F->path = emalloc(n * sizeof *F->path);
 		F->S.done = emalloc(n);   /* its cost and pred are in nd */
 		F->S.touched = emalloc(n * sizeof *F->S.touched);
+		F->up = emalloc(n * sizeof *F->up);
+		F->rt = emalloc(n * sizeof *F->rt);
 		F->cap = n;
 	}
 	F->n = G->n;
@@ -115,8 +119,21 @@ gh_forest_init(gh_forest *F, const gh_dag *G, const double *dist, const int32_t 
 		a->cost = INFINITY;
 		a->pred = -1;
 		F->outlet[m] = nxt[m] < 0 && dist[m] == 0;  /* the roots */
-		a->root = nxt[m] < 0 ? (int32_t)m : F->nd[nxt[m]].root;
+		a->root = F->rt[m] = nxt[m] < 0 ? (int32_t)m : F->rt[nxt[m]];
+		F->up[m] = a->rho + a->dist;
 	}
+}
+
+/* the search's stalls are the loads of neighbours' records: issued
+ * together, they overlap */
+static void
+prefetch(const void *p)
+{
+#ifdef __GNUC__
+	__builtin_prefetch(p);
+#else
+	(void)p;
+#endif
 }
 
 /* the i-th out-edge of position m (its record a) */
@@ -142,15 +159,16 @@ forest_sweep(gh_forest *F)
 			continue;       /* its least path still ends at a free outlet */
 		for (i = 0; i < a->deg; i++) {
 			int32_t w = out_edge(F, a, m, i);
-			double c = F->nd[w].rho + F->nd[w].dist;
+			double c = F->up[w];
 			if (c < best) {
 				best = c;
 				nx = w;
 			}
 		}
 		F->nd[m].dist = best;
+		F->up[m] = F->nd[m].rho + best;
 		F->nxt[m] = nx;
-		F->nd[m].root = nx < 0 ? (int32_t)m : F->nd[nx].root;
+		F->nd[m].root = F->rt[m] = nx < 0 ? (int32_t)m : F->rt[nx];
 	}
 	F->since = 0;
 	F->sweeps++;
@@ -218,8 +236,11 @@ gh_forest_dist(gh_forest *F, int32_t particle)
 	size_t k, n;
 
 	F->npath = 0;
-	if (stale(F, v) && F->since > F->n / 16)
+	if (stale(F, v) && F->since > F->n / 16) {
+		clock_t c = clock();
 		forest_sweep(F);
+		F->sweep_s += (double)(clock() - c) / CLOCKS_PER_SEC;
+	}
 	if (!stale(F, v)) {
 		if (!isfinite(F->nd[v].dist))
 			return INFINITY;
@@ -241,6 +262,8 @@ gh_forest_dist(gh_forest *F, int32_t particle)
 			u = w;          /* its own least path to a free outlet */
 			break;
 		}
+		for (i = 0; i < F->nd[w].deg; i++)     /* their loads at once */
+			prefetch(&F->nd[out_edge(F, &F->nd[w], (size_t)w, i)]);
 		for (i = 0; i < F->nd[w].deg; i++) {
 			int32_t x = out_edge(F, &F->nd[w], (size_t)w, i);
 			astar_relax(F, x, F->nd[w].cost + F->nd[x].rho, w);
@@ -267,7 +290,7 @@ void
 gh_forest_free(gh_forest *F)
 {
 	free(F->nd);
-	free(F->nxt); free(F->outlet); free(F->path);
+	free(F->nxt); free(F->outlet); free(F->path); free(F->up); free(F->rt);
 	gh_search_free(&F->S);
 	memset(F, 0, sizeof *F);
 }

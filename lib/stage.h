@@ -124,6 +124,7 @@ typedef struct {
 	gh_plates plates;
 	gh_directed_hook *hook; /* each axis' result; -1 stops the stage */
 	void *hook_ctx;
+	int threads;            /* the axes at once; 0: every core */
 } gh_directed_opts;
 /* R along the axes between the plates; along a periodic axis the
  * coordinates wrapped into the cell first (unwrapped dumps, xu yu zu) and

@@ -1,9 +1,12 @@
 /* The directed stage (gh-directed, granheat_directed): the directed network
  * thermal resistance R of a frame along axes (gh-physics(7)), a periodic
  * cell's coordinates wrapped into it first, the resistors as tables. */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "stage.h"
 
@@ -83,44 +86,124 @@ gh_directed_check(int ax, const gh_directed_result *res)
 	return 0;
 }
 
-/* the axes, on the wrapped view */
+/* an axis' computation, on its own thread or the stage's */
+typedef struct {
+	const gh_net *N;
+	int ax, mode;
+	double period;
+	signed char *role;
+	size_t nin, nout;
+	gh_directed_result res;
+	gh_paths *P;
+	gh_directed_ws ws;      /* kept for its next axis */
+	const char *name;       /* the messages' program name */
+} axis_job;
+
+static void *
+axis_run(void *arg)
+{
+	axis_job *j = arg;
+
+	argv0 = j->name;
+	gh_directed_axis(j->N, j->ax, j->role, j->nin, j->nout, j->period, j->mode,
+	    &j->res, j->P, &j->ws);
+	return NULL;
+}
+
+/* the axes at once: every core, at most one an axis (o->threads: that) */
+static int
+axis_threads(const gh_directed_opts *o, int naxes)
+{
+	long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+	int t = o->threads > 0 ? o->threads : ncpu > 0 ? (int)ncpu : 1;
+
+	return t < naxes ? t : naxes > 0 ? naxes : 1;
+}
+
+/* the next batch of axes from sel[i]: their plates, up to nt of them, the
+ * first that is refused ending it (its message in msg, *refused set) */
+static int
+axis_batch(const gh_directed_opts *o, const gh_net *N, int pmask, const double dm[6],
+    const double box[6], const int *sel, int ns, int i, int nt, axis_job *J,
+    gh_paths P[3], char *msg, size_t len, int *refused)
+{
+	int nb;
+
+	*refused = 0;
+	for (nb = 0; nb < nt && i + nb < ns; nb++) {
+		axis_job *j = &J[nb];
+		int ax = sel[i + nb];
+		j->N = N;
+		j->ax = ax;
+		j->mode = o->mode;
+		j->P = &P[ax];
+		j->name = argv0;
+		j->period = pmask >> ax & 1 ? dm[2 * ax + 1] - dm[2 * ax] : 0;
+		plates_roles(&o->plates, ax, N->np, N->xyz, N->r, box, j->role, &j->nin,
+		    &j->nout);
+		if (gh_plates_check(&o->plates, ax, N, box, j->role, j->nin, j->nout)) {
+			snprintf(msg, len, "%s", gh_error());
+			*refused = 1;
+			break;
+		}
+	}
+	return nb;
+}
+
+/* the axes, on the wrapped view: a batch of them at once on threads (each
+ * axis is computed alone, so R is the same on any number of them), then
+ * their results to the hook in axis order, then a refused axis' error */
 static int
 directed_axes(const gh_directed_opts *o, const gh_net *N, int pmask,
     const double dm[6], gh_paths P[3])
 {
 	gh_directed_event ev;
-	gh_directed_result res;
-	gh_directed_ws ws;
-	double box[6], period;
-	signed char *role = emalloc(N->np);
-	int ax, rc = -1;
+	axis_job J[3];
+	pthread_t tid[3];
+	int started[3], sel[3], ns = 0, nt, nb, i, k, ax, refused, rc = -1;
+	double box[6];
+	char msg[1024];
 
-	memset(&ws, 0, sizeof ws);
+	for (ax = 0; ax < 3; ax++)
+		if (o->axes[ax])
+			sel[ns++] = ax;
+	nt = axis_threads(o, ns);
+	memset(J, 0, sizeof J);
+	for (k = 0; k < nt; k++)
+		J[k].role = emalloc(N->np ? N->np : 1);
 	sample_box(&o->plates, N->np, N->xyz, N->r, box);
 	ev.N = N;
 	ev.box = box;
-	ev.res = &res;
-	for (ax = 0; ax < 3; ax++) {
-		if (!o->axes[ax])
-			continue;
-		period = pmask >> ax & 1 ? dm[2 * ax + 1] - dm[2 * ax] : 0;
-		plates_roles(&o->plates, ax, N->np, N->xyz, N->r, box, role, &ev.nin, &ev.nout);
-		if (gh_plates_check(&o->plates, ax, N, box, role, ev.nin, ev.nout)) {
-			char msg[1024];
-			snprintf(msg, sizeof msg, "%s", gh_error());
-			gh_fail("axis %c: %s", 'x' + ax, msg);
+	for (i = 0; i < ns; i += nb) {
+		nb = axis_batch(o, N, pmask, dm, box, sel, ns, i, nt, J, P, msg,
+		    sizeof msg, &refused);
+		for (k = 1; k < nb; k++)
+			started[k] = !pthread_create(&tid[k], NULL, axis_run, &J[k]);
+		for (k = 0; k < nb; k++)
+			if (k == 0 || !started[k])
+				axis_run(&J[k]);
+		for (k = 1; k < nb; k++)
+			if (started[k])
+				pthread_join(tid[k], NULL);
+		for (k = 0; k < nb; k++) {
+			ev.ax = J[k].ax;
+			ev.nin = J[k].nin;
+			ev.nout = J[k].nout;
+			ev.res = &J[k].res;
+			if (o->hook && o->hook(o->hook_ctx, &ev))
+				goto done;
+		}
+		if (refused) {
+			gh_fail("axis %c: %s", 'x' + sel[i + nb], msg);
 			goto done;
 		}
-		gh_directed_axis(N, ax, role, ev.nin, ev.nout, period, o->mode, &res, &P[ax],
-		    &ws);
-		ev.ax = ax;
-		if (o->hook && o->hook(o->hook_ctx, &ev))
-			goto done;
 	}
 	rc = 0;
 done:
-	gh_directed_ws_free(&ws);
-	free(role);
+	for (k = 0; k < nt; k++) {
+		gh_directed_ws_free(&J[k].ws);
+		free(J[k].role);
+	}
 	return rc;
 }
 

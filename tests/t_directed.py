@@ -1,6 +1,7 @@
 """gh-directed: hand-built networks with known R, invariances, and the real
 sample against a brute-force Dijkstra from every inlet."""
 import math
+import subprocess
 
 from common import ok, close, run, frames, tsv, tsv_frame, REAL, finish
 import ghtsv
@@ -104,4 +105,34 @@ Rp = {r["axis"]: r["R"] for r in rows}
 ok("relabelling axes permutes (R_x, R_y, R_z)",
    all(abs(Rp[a] - res[(b, "paired")]) <= 1e-12 * Rp[a] for a, b in (("x", "y"), ("y", "z"), ("z", "x"))),
    (Rp, res))
+# --threads: the axes at once, each alone: the rows (seconds aside) and the
+# --paths tables the same on 1, 2 and 3 threads, in axis order
+def cut_seconds(out):
+    return [l.split("\t")[:9] + l.split("\t")[10:] for l in out.decode().splitlines()]
+res_cmd = "gh-read %s | gh-neighbors | gh-resist" % REAL
+outs = {n: run("%s | gh-directed -a --threads %d" % (res_cmd, n))[0] for n in (1, 2, 3)}
+ok("--threads 1, 2, 3: the same rows, axes x y z in order",
+   cut_seconds(outs[1]) == cut_seconds(outs[2]) == cut_seconds(outs[3]) and
+   [r[2] for r in cut_seconds(outs[3])[1:]] == ["x", "y", "z"], outs)
+p1 = run("%s | gh-directed -a --threads 1 --paths -o /dev/null | gh-cat -t path_nodes" % res_cmd)[0]
+p3 = run("%s | gh-directed -a --threads 3 --paths -o /dev/null | gh-cat -t path_nodes" % res_cmd)[0]
+ok("--threads 3 --paths: path_nodes byte for byte those of one thread", p1 == p3 and len(p1) > 1000)
+# a zigzag along x, plates layer:1: x is computed (R_d = rho = c =
+# 1/sqrt(1.01) each; inlets 3, 2; outlets 1, 0: 2 claims 1 with c, 3
+# claims 0 through 2 and 1 with 3c: R = 3c/4), y is refused (every particle on both plates): x's row comes
+# first, then y's error, as on one thread (a version that checked every
+# axis' plates before computing printed no row)
+xchain = [(0, 0, 0), (1, 0.1, 0), (2, 0, 0), (3, 0.1, 0)]
+text = net(xchain, [(0, 1), (1, 2), (2, 3)], [1, 1, 1])
+got = {}
+for n in (1, 3):
+    p = subprocess.run("gh-read -f tsv | gh-directed -a --boundary layer:1 --threads %d" % n, shell=True,
+                       input=text.encode(), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    got[n] = (p.returncode, cut_seconds(p.stdout), p.stderr)
+ok("refused axis y: x's row, then the error (exit 1), on 1 and 3 threads alike",
+   got[1] == got[3] and got[3][0] == 1 and [r[2] for r in got[3][1][1:]] == ["x"] and
+   b"axis y" in got[3][2] and abs(float(got[3][1][1][3]) - 0.75 / math.sqrt(1.01)) < 1e-15, got)
+rc = subprocess.run("gh-directed -a --threads 4 < /dev/null", shell=True,
+                    stderr=subprocess.PIPE).returncode
+ok("--threads 4: a usage error (exit 2)", rc == 2, rc)
 finish()

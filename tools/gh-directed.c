@@ -7,9 +7,10 @@
 
 static const char usage[] =
     "-x | -y | -z | -a [--mode paired|all] [--boundary touch:SKIN|layer:DEPTH]\n"
-    "       [--box xlo,...,zhi] [--paths] [-H] [-o FILE] [--progress] [FILE]";
+    "       [--box xlo,...,zhi] [--paths] [--threads N] [-H] [-o FILE] [--progress]\n"
+    "       [FILE]";
 
-enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT };
+enum { O_AXIS = 1, O_MODE, O_PLATES, O_PATHS, O_OUT, O_THREADS };
 /* columns gh-directed never reads: not held in memory unless --paths
  * passes the stream on */
 static const char *const unread[] = { "vx", "vy", "vz", "fx", "fy", "fz",
@@ -20,6 +21,7 @@ static const gh_option options[] = {
 	{ "--mode", O_MODE, "paired|all" },
 	{ "--boundary|--box", O_PLATES, "ARG" },
 	{ "--paths", O_PATHS, NULL },
+	{ "--threads", O_THREADS, "N" },
 	{ "-o", O_OUT, "FILE" },
 	OPT_PROGRESS_ENTRY,
 	{ NULL, 0, NULL }
@@ -72,7 +74,7 @@ process(gh_frame *f, long frameno, void *arg)
 int
 main(int argc, char **argv)
 {
-	ctx c = { { { 0, 0, 0 }, R_PAIRED, 0, GH_PLATES_DEFAULT, row, NULL }, NULL, 0,
+	ctx c = { { { 0, 0, 0 }, R_PAIRED, 0, GH_PLATES_DEFAULT, row, NULL, 0 }, NULL, 0,
 	    NULL, 0 };
 	const char *ofile = NULL;
 	int o, any = 0;
@@ -90,6 +92,11 @@ main(int argc, char **argv)
 			break;
 		case O_PLATES: opt_plates(&a, &c.o.plates); break;
 		case O_PATHS: c.o.paths = 1; break;
+		case O_THREADS:
+			c.o.threads = (int)opt_long(&a, 1);
+			if (c.o.threads > 3)
+				usage_error("--threads %d: at most 3 (one an axis)", c.o.threads);
+			break;
 		case O_OUT: ofile = a.arg; break;
 		case OPT_OPERAND: opt_input(&a); break;
 		default: usage_error("unexpected argument '%s'", a.arg);
