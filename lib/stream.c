@@ -382,9 +382,8 @@ skipped(const gh_reader *r, const char *name)
 	return 0;
 }
 
-/* a column not kept (gh_reader.skip): its n bytes through a small buffer
- * into the CRC, so that the frame is checked as a whole and the column's
- * pages are never faulted in */
+/* a column not kept (gh_reader.skip): its bytes through a small buffer
+ * into the CRC (the frame checked whole, the column's pages never touched) */
 static void
 rdiscard(rctx *c, size_t n)
 {
@@ -407,13 +406,11 @@ drop_skipped(const gh_reader *r, gh_table *t)
 {
 	int i, k;
 
-	for (i = k = 0; i < t->ncols; i++) {
-		if (skipped(r, t->cols[i].name) && !t->cols[i].data) {
+	for (i = k = 0; i < t->ncols; i++)
+		if (skipped(r, t->cols[i].name) && !t->cols[i].data)
 			free(t->cols[i].name);
-			continue;
-		}
-		t->cols[k++] = t->cols[i];
-	}
+		else
+			t->cols[k++] = t->cols[i];
 	t->ncols = k;
 }
 
@@ -447,12 +444,10 @@ read_table(rctx *c, gh_table *t)
 		sz = gh_type_size(t->cols[i].type);
 		if (t->nrows > SIZE_MAX / 8)
 			rfail(c, "absurd row count");
-		if (skipped(c->r, t->cols[i].name)) {
+		if (skipped(c->r, t->cols[i].name))
 			rdiscard(c, t->nrows * sz);
-			continue;
-		}
-		t->cols[i].data = rgrow(c, t->nrows * sz);
-		swap_bytes(t->cols[i].data, t->nrows, sz);
+		else if ((t->cols[i].data = rgrow(c, t->nrows * sz)))
+			swap_bytes(t->cols[i].data, t->nrows, sz);
 	}
 	rcheck(c, "data CRC mismatch (corrupt or truncated)");
 	drop_skipped(c->r, t);
