@@ -412,6 +412,13 @@ gh_stage_transient(gh_frame *f, gh_transient_stage *o, gh_transient_stats *st)
 		gh_net_free(&N);
 		return -1;
 	}
+	/* the element model's unknowns are its contact disks, massless, not
+	 * the particles (gh-transient(1)): refused, not integrated as R */
+	if (ph.network == NETWORK_ELEMENT) {
+		gh_net_free(&N);
+		return gh_fail("network=element: no transient model (its contact "
+		    "disks are massless nodes, not particles); set network=paper");
+	}
 	rc = integrate(f, o, &ph, &N, st);
 	gh_net_free(&N);
 	return rc;

@@ -384,6 +384,21 @@ def errors():
     ok("a frame without R: exit 1 and one line", rc == 1 and err.count("\n") == 1, (rc, err))
     rc, out, err = status("--set solid.rho=-1 --hold 'x<0:393' --times 1")
     ok("solid.rho <= 0: an error", rc in (1, 2) and err.startswith("gh-transient: "), (rc, err))
+    # the element model has no transient (gh-transient(1)): refused, not
+    # integrated with the edges' R; the paper's network of the same sample runs
+    sc = "--set gas=vacuum --set effects=-radiation,-rarefaction --set network="
+    for m in ("element", "paper"):
+        p = subprocess.run("gh-read %s | gh-neighbors %s%s | gh-resist %s%s | gh-transient -z "
+                           "--times 1e-3" % (REAL, sc, m, sc, m), shell=True,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        err = p.stderr.decode()
+        if m == "element":
+            ok("network=element: refused, exit 1, one line naming it, no frame",
+               p.returncode == 1 and p.stdout == b"" and err.startswith("gh-transient: ")
+               and "network=element" in err and err.count("\n") == 1, (p.returncode, err))
+        else:
+            ok("network=paper of the same sample: integrated", p.returncode == 0 and p.stdout,
+               (p.returncode, err))
 
 
 for name, fn in (("2 particles", two), ("3 particles", three), ("steady limit", steady),
