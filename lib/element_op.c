@@ -392,8 +392,17 @@ el_coarse_solve(el_coarse *K, const double *r, size_t n, const double **zcp)
 	size_t i;
 
 	memset(rc, 0, K->nc * sizeof *rc);
-	for (i = 0; i < n; i++)
-		rc[K->agg[i]] += r[i];
+	for (i = 0; i < n; ) {    /* by runs of one aggregate (the cells' order) */
+		int32_t a = K->agg[i];
+		double s[4] = { 0, 0, 0, 0 };
+		for (; i + 3 < n && K->agg[i + 1] == a && K->agg[i + 2] == a &&
+		    K->agg[i + 3] == a; i += 4) {
+			s[0] += r[i]; s[1] += r[i + 1]; s[2] += r[i + 2]; s[3] += r[i + 3];
+		}
+		for (; i < n && K->agg[i] == a; i++)
+			s[0] += r[i];
+		rc[a] += (s[0] + s[1]) + (s[2] + s[3]);
+	}
 	if (!cholmod_l_solve2(CHOLMOD_A, K->L, K->B, NULL, &K->X, NULL, &K->Y, &K->E,
 	    &K->c))
 		eprintf("CHOLMOD's coarse solve failed (status %d)", K->c.status);
