@@ -26,6 +26,8 @@ struct el_team {
 	const int32_t *agg;     /* the coarse level's, or NULL */
 	double *x, *r, *p, *q;
 	double *part;           /* per block: 4 partial sums */
+	double pq[EL_PARTS];    /* per part: p'Ap of its elements */
+	int fused;              /* the update gathers q first */
 	size_t nb;
 	double alpha, beta;
 	int phase, nthr;        /* 0 product, 1 gather, 2 update, 3 direction, 4 quit */
@@ -49,6 +51,8 @@ team_block(el_team *T, size_t blk)
 		s[0] = pq;
 		break;
 	case 2:
+		if (T->fused)
+			el_op_gather(A, i0, i1, q);
 		for (i = i0; i < i1; i++) {
 			double ri = r[i] - a * q[i];
 			x[i] += a * p[i];
@@ -77,7 +81,7 @@ team_share(el_team *T, int t)
 	if (T->phase == 0) {
 		for (k = (size_t)t * EL_PARTS / T->nthr; k < (size_t)(t + 1) * EL_PARTS / T->nthr;
 		    k++)
-			el_op_part(T->A, (int)k, T->p);
+			T->pq[k] = el_op_part(T->A, (int)k, T->p);
 		return;
 	}
 	k0 = T->nb * t / T->nthr;
@@ -224,13 +228,17 @@ op_cg(el_op *A, const double *b, double *x, gh_solve_opts *o)
 	for (i = 0; i < n; i++)
 		nb2 += b[i] * b[i];
 	for (it = 0; it < maxit && nb2 > 0 && !gh_interrupted; it++) {
-		double rz1, xa, err;
+		double rz1, xa, err, pq;
+		int k;
 		if (sqrt(rr) <= o->tol * sqrt(nb2) && conv)
 			break;
-		team_run(&T, 0);
-		team_run(&T, 1);
-		T.alpha = rz / team_sum(&T, 0);
+		team_run(&T, 0);       /* q = A p (its parts), p.q from the parts */
+		for (pq = 0, k = 0; k < EL_PARTS; k++)
+			pq += T.pq[k];
+		T.alpha = rz / pq;
+		T.fused = 1;           /* q gathered, x and r updated */
 		team_run(&T, 2);
+		T.fused = 0;
 		rz1 = team_sum(&T, 1);
 		rr = team_sum(&T, 2);
 		bx = team_sum(&T, 3);

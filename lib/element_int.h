@@ -93,7 +93,7 @@ typedef struct {
 void el_op_build(el_op *, const elems *, const gh_net *, const int32_t *ri, size_t nr,
     const unsigned char *cond);
 void el_op_free(el_op *);
-void el_op_part(const el_op *, int t, const double *x);
+double el_op_part(const el_op *, int t, const double *x);
 void el_op_gather(const el_op *, size_t i0, size_t i1, double *q);
 typedef struct el_coarse el_coarse;
 el_coarse *el_coarse_build(const el_op *);

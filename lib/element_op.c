@@ -195,29 +195,40 @@ el_op_build(el_op *A, const elems *E, const gh_net *N, const int32_t *ri, size_t
 	free(cell); free(ord); free(nd); free(K); free(w); free(pos);
 }
 
-/* part t's product into its buffer (zero on entry) */
-void
+/* part t's product into its buffer (zero on entry); returns x'y over its
+ * elements (their energies: the parts' sum is x'Ax) */
+double
 el_op_part(const el_op *A, int t, const double *x)
 {
-	double *xe = A->scr + 2 * t * A->kmax, *ye = xe + A->kmax, *y = A->buf[t] - A->lo[t];
+	double *xe = A->scr + 2 * t * A->kmax, *ye = xe + A->kmax, *y = A->buf[t] - A->lo[t],
+	    xy = 0;
 	size_t e, i, j;
 
 	for (e = A->e0[t]; e < A->e0[t + 1]; e++) {
 		const int32_t *I = A->idx + A->eo[e];
 		const double *v = A->v + A->vo[e];
 		size_t k = A->eo[e + 1] - A->eo[e];
-		for (i = 0; i < k; i++) {
-			double xi = xe[i] = x[I[i]], yi = 0;
-			for (j = 0; j < i; j++) {
-				yi += v[j] * xe[j];
+		for (i = 0; i < k; i++) {      /* two sums: half the add chain */
+			double xi = xe[i] = x[I[i]], y0 = 0, y1 = 0;
+			for (j = 0; j + 1 < i; j += 2) {
+				y0 += v[j] * xe[j];
+				y1 += v[j + 1] * xe[j + 1];
+				ye[j] += v[j] * xi;
+				ye[j + 1] += v[j + 1] * xi;
+			}
+			if (j < i) {
+				y0 += v[j] * xe[j];
 				ye[j] += v[j] * xi;
 			}
-			ye[i] = yi + v[i] * xi;
+			ye[i] = (y0 + y1) + v[i] * xi;
 			v += i + 1;
 		}
-		for (i = 0; i < k; i++)
+		for (i = 0; i < k; i++) {
 			y[I[i]] += ye[i];
+			xy += xe[i] * ye[i];
+		}
 	}
+	return xy;
 }
 
 /* q[i0..i1) from the parts' buffers, which are zeroed for the next */
