@@ -466,7 +466,7 @@ grad_rhs(const el_sys *S, const gh_net *N, int g, double *f, double *b)
 		for (m = 0; m < Z; m++) {
 			double cu = 0;
 			for (l = 0; l < Z; l++)
-				cu += C[m * Z + l] * -E->dx[3 * (E->ps[p] + l) + g];
+				cu += EL_C(C, m, l) * -E->dx[3 * (E->ps[p] + l) + g];
 			if (fi[E->node[E->ps[p] + m]] >= 0)
 				f[fi[E->node[E->ps[p] + m]]] -= cu;
 			s += cu;

@@ -23,7 +23,7 @@ elem_rowsums(const elems *E, size_t p, size_t Z, double *w)
 	for (m = 0; m < Z; m++) {
 		double v = 0;
 		for (l = 0; l < Z; l++)
-			v += C[m * Z + l];
+			v += EL_C(C, m, l);
 		w[m] = v;
 		s += v;
 	}
@@ -43,7 +43,7 @@ el_matrix(const elems *E, size_t p, int cond, int32_t *nd, double *K, double *w)
 	for (m = 0; m < Z; m++) {
 		nd[m] = E->node[E->ps[p] + m];
 		for (l = 0; l < Z; l++)
-			K[m * nk + l] = cond ? C[m * Z + l] - w[m] * w[l] / s : C[m * Z + l];
+			K[m * nk + l] = cond ? EL_C(C, m, l) - w[m] * w[l] / s : EL_C(C, m, l);
 	}
 	if (!cond) {
 		nd[Z] = (int32_t)p;
@@ -66,7 +66,7 @@ el_centre_temp(const elems *E, size_t p, const double *T, double f)
 	for (m = 0; m < Z; m++) {
 		double wm = 0;
 		for (l = 0; l < Z; l++)
-			wm += C[m * Z + l];
+			wm += EL_C(C, m, l);
 		v += wm * T[E->node[E->ps[p] + m]];
 		s += wm;
 	}
@@ -276,7 +276,7 @@ elem_heat(const elems *E, size_t p, const double *T, const double *u, double *Q)
 		for (l = 0; l < Z; l++) {
 			double w = T[E->node[E->ps[p] + l]] - T[p];
 			if (u) w += u[l];
-			v += C[m * Z + l] * w;
+			v += EL_C(C, m, l) * w;
 		}
 		Q[m] = v;
 	}

@@ -309,39 +309,46 @@ same_element(const elems *E, const elems *prev, size_t p)
 	return 1;
 }
 
-/* the element matrices C = Gamma^-1 (prev's where the same); 0, -1 */
+/* the element matrices C = Gamma^-1 (prev's where the same), packed
+ * lower (EL_C: half the memory of the full matrices); 0, -1 */
 static int
 build_matrices(elems *E, const gh_net *N, const double *kp, double kf, const flux *fx,
     const elems *prev)
 {
-	size_t p, np = N->np, gcap = 0;
-	double *G = NULL;
+	size_t p, np = N->np, gcap = 0, m, l;
+	double *G = NULL, *F = NULL;
 	int st = 0;
 
 	E->cs = ecalloc(np + 1, sizeof *E->cs);
 	for (p = 0; p < np; p++) {
 		size_t Z = E->ps[p + 1] - E->ps[p];
-		E->cs[p + 1] = E->cs[p] + Z * Z;
+		E->cs[p + 1] = E->cs[p] + Z * (Z + 1) / 2;
 	}
 	E->C = emalloc((E->cs[np] ? E->cs[np] : 1) * sizeof *E->C);
 	for (p = 0; p < np && !st; p++) {
 		size_t Z = E->ps[p + 1] - E->ps[p];
+		double *C = E->C + E->cs[p];
 		if (!Z)
 			continue;
 		if (same_element(E, prev, p)) {
-			memcpy(E->C + E->cs[p], prev->C + prev->cs[p], Z * Z * sizeof *E->C);
+			memcpy(C, prev->C + prev->cs[p], Z * (Z + 1) / 2 * sizeof *C);
 			continue;
 		}
 		if (Z * Z > gcap) {
 			gcap = Z * Z;
 			G = ereallocarray(G, gcap, sizeof *G);
+			F = ereallocarray(F, gcap, sizeof *F);
 		}
 		st = build_green(E, p, kp[p], N->r[p], kf, fx + E->ps[p], G);
-		if (!st && el_spd_inverse((int)Z, G, E->C + E->cs[p]))
+		if (!st && el_spd_inverse((int)Z, G, F))
 			st = gh_fail("particle %zu: its contacts' Green matrix is not "
 			    "positive definite (%zu nodes, overlapping disks?)", p, Z);
+		for (m = 0; !st && m < Z; m++)
+			for (l = 0; l <= m; l++)
+				*C++ = F[m * Z + l];
 	}
 	free(G);
+	free(F);
 	return st;
 }
 

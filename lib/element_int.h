@@ -11,13 +11,17 @@ typedef struct {
 				 * plate's gas band */
 	double *dx;             /* 3 per entry: the node's flux centre from the particle's */
 	size_t *cs;             /* np+1: offsets of the element matrices C */
-	double *C;
+	double *C;              /* each C's lower triangle by rows (EL_C) */
 	int32_t *enode;         /* per edge: its disk's node, -1 none */
 	double *fixT;           /* per node: its temperature if held, NAN if not */
 	size_t nb;              /* gas bonds: node a to node b, conductance g, */
 	int32_t *ba, *bb, *bedge;  /* their edge; the vector from a to b less */
 	double *bg, *bl;        /* the edge's branch (3 per bond) */
 } elems;
+
+/* entry m, l of a packed symmetric C (its lower triangle by rows) */
+#define EL_C(C, m, l) ((m) >= (l) ? (C)[(m) * ((m) + 1) / 2 + (l)] : \
+    (C)[(l) * ((l) + 1) / 2 + (m)])
 
 /* the gas (element_gas.c, gh-physics(7)): each side of a gas edge has
  * GH_ELEMENT_RINGS bands of the sphere's surface between the contact's
