@@ -105,7 +105,7 @@ build_count(elems *E, const gh_net *N, const double *rc, const signed char *role
 	nn += (int32_t)(2 * K * *ng);
 	*npg = 0;
 	if (kf > 0 && role) {   /* the plate's gas: K bands, K + 1 nodes each */
-		*npg = el_plate_gas_count(N, ax, box, E->ps);
+		*npg = el_plate_gas_count(N, role, ax, box, E->ps);
 		nn += (int32_t)((K + 1) * *npg);
 	}
 	for (p = 0; p < np; p++) {
@@ -388,7 +388,7 @@ elems_build(elems *E, const gh_net *N, const double *kp, const double *rc,
 	}
 	build_plates(E, N, role, ax, box, kf, fill, &next, fx);
 	if (npg)
-		el_plate_gas(E, N, kp, kf, lam, ax, box, fill, &next, &ng, fx);
+		el_plate_gas(E, N, role, kp, kf, lam, ax, box, fill, &next, &ng, fx);
 	E->nb = ng;
 	st = build_matrices(E, N, kp, kf, fx, prev);
 	for (k = 0; k < e; k++)

@@ -115,14 +115,19 @@ el_face_radii(const gh_net *N, double *rf)
  * pair cutoff's c r_ij at c = 0.5, r_ij = 2 r R / (r + R) -> 2 r as the
  * plate's radius R -> infinity: a gap below r; and its centre more than
  * r / 10 inside (nearer, the face cuts it close to its equator: its
- * surface meets the plate nearly at right angles, no gap faces it) */
+ * surface meets the plate nearly at right angles, no gap faces it); not a
+ * plate particle whose centre is held (role, the face not cutting it: it
+ * touches the plate, where the lines' integral would diverge, and its
+ * whole element is at the plate's temperature already) */
 int
-el_plate_near(const gh_net *N, int ax, const double box[6], size_t p, int side,
-    double *delta)
+el_plate_near(const gh_net *N, const signed char *role, int ax, const double box[6],
+    size_t p, int side, double *delta)
 {
-	double x = N->xyz[ax][p], r = N->r[p];
+	double x = N->xyz[ax][p], r = N->r[p], dd, a;
 
 	*delta = side ? box[2 * ax + 1] - x : x - box[2 * ax];
+	if (role && role[p] && !el_plate_cut(N, role, ax, box, p, &dd, &a))
+		return 0;     /* held at the plate's temperature: its gas is the plate's */
 	return *delta > 0.1 * r && *delta < 2 * r;
 }
 
@@ -172,7 +177,8 @@ el_plate_band_gas(double rho0, double rho1, double delta, double r, double kf,
 /* the plate gas's bands: K entries per particle near a face (ps[p + 1]
  * += K each, NULL not to count them); the count of (particle, face) */
 size_t
-el_plate_gas_count(const gh_net *N, int ax, const double box[6], size_t *ps)
+el_plate_gas_count(const gh_net *N, const signed char *role, int ax, const double box[6],
+    size_t *ps)
 {
 	size_t p, n = 0;
 	double dl;
@@ -180,7 +186,7 @@ el_plate_gas_count(const gh_net *N, int ax, const double box[6], size_t *ps)
 
 	for (p = 0; p < N->np; p++)
 		for (side = 0; side < 2; side++)
-			if (el_plate_near(N, ax, box, p, side, &dl)) {
+			if (el_plate_near(N, role, ax, box, p, side, &dl)) {
 				n++;
 				if (ps)
 					ps[p + 1] += GH_ELEMENT_RINGS;
@@ -270,8 +276,9 @@ plate_band(elems *E, const gh_net *N, int ax, double sg, size_t p, double rho0,
  * beta = 1).  fill: each particle's next entry; *next the next node, *nb
  * the bonds so far */
 void
-el_plate_gas(elems *E, const gh_net *N, const double *kp, double kf, double lam,
-    int ax, const double box[6], size_t *fill, int32_t *next, size_t *nb, flux *fx)
+el_plate_gas(elems *E, const gh_net *N, const signed char *role, const double *kp,
+    double kf, double lam, int ax, const double box[6], size_t *fill, int32_t *next,
+    size_t *nb, flux *fx)
 {
 	size_t p, *as, *adj = edge_lists(N, &as), zmax = 1;
 	double *nq, dl;
@@ -286,7 +293,7 @@ el_plate_gas(elems *E, const gh_net *N, const double *kp, double kf, double lam,
 			double r = N->r[p], a0, sp, sg = side ? 1 : -1;
 			size_t nn;
 			int32_t P;
-			if (!el_plate_near(N, ax, box, p, side, &dl))
+			if (!el_plate_near(N, role, ax, box, p, side, &dl))
 				continue;
 			nn = plate_neighbours(N, as, adj, ax, side, p, dl, nq);
 			a0 = dl < r ? el_lens_radius(sqrt(r * r - dl * dl), r) : 0;

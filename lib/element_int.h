@@ -50,13 +50,15 @@ double el_spread(double ki, double kj, double kf);
 double el_lens_radius(double a, double r);
 double el_gas_distance(double d, double ri, double rj, double a);
 void el_face_radii(const gh_net *, double *rf);
-int el_plate_near(const gh_net *, int ax, const double box[6], size_t p, int side,
-    double *delta);
+int el_plate_near(const gh_net *, const signed char *role, int ax, const double box[6],
+    size_t p, int side, double *delta);
 double el_plate_band_gas(double rho0, double rho1, double delta, double r, double kf,
     double lam, double sp, const double *nq, size_t nnq);
-size_t el_plate_gas_count(const gh_net *, int ax, const double box[6], size_t *ps);
-void el_plate_gas(elems *, const gh_net *, const double *kp, double kf, double lam,
-    int ax, const double box[6], size_t *fill, int32_t *next, size_t *nb, flux *);
+size_t el_plate_gas_count(const gh_net *, const signed char *role, int ax,
+    const double box[6], size_t *ps);
+void el_plate_gas(elems *, const gh_net *, const signed char *role, const double *kp,
+    double kf, double lam, int ax, const double box[6], size_t *fill, int32_t *next,
+    size_t *nb, flux *);
 
 /* element_build.c */
 void elems_free(elems *);
