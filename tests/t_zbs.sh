@@ -26,3 +26,22 @@ near "zbs: kappa -> infinity, k / k_s -> sqrt(1 - psi) phi" \
 near "zbs: psi 0.4, kappa 100, point contacts: 8.887 by hand" "$(z 0.4 100 0)" 8.8870 2e-4
 # phi adds phi (kappa - k_c) sqrt(1 - psi): 0.0077 * 88.818 * 0.774597 = 0.52973
 near "zbs: psi 0.4, kappa 100, phi 0.0077: 9.4167 by hand" "$(z 0.4 100 0.0077)" 9.4167 2e-4
+# every network row of the stored table lies below the Hashin-Shtrikman
+# upper bound of its porosity and contrast, the bound computed here (solid
+# continuous, gas inclusions): k_U / k_f = kappa + psi / (1 / (1 - kappa)
+# + (1 - psi) / (3 kappa)); kappa 10, psi 0.3905: 10 - 4.3010 = 5.699
+near "zbs: the HS upper bound, kappa 10, psi 0.3905: 5.699 by hand" \
+    "$(awk 'BEGIN { k = 10; p = 0.3905; print k + p / (1 / (1 - k) + (1 - p) / (3 * k)) }')" 5.699 2e-4
+awk -F'\t' 'NR > 1 && $19 == "ok" {
+	k = $4; p = $7; hs = k + p / (1 / (1 - k) + (1 - p) / (3 * k))
+	printf "%s %s %s %.6g %.6g %.6g\n", $1, $13, k, $16, hs, $10
+}' "$top/bench/results/zbs.tsv" > "$T/zbs_hs"
+test -s "$T/zbs_hs" || fail "zbs: bench/results/zbs.tsv has ok rows" "none read"
+while read -r s m k got hs col; do
+	near "zbs: $s $m k_s/k_f $k: the table's HS column is the bound" "$col" "$hs" 1e-3
+	if awk -v g="$got" -v h="$hs" 'BEGIN { exit !(g < h) }'; then
+		ok "zbs: $s $m k_s/k_f $k: k_bulk/k_f $got below the HS bound $hs"
+	else
+		fail "zbs: $s $m k_s/k_f $k below the HS bound" "k_bulk/k_f $got, bound $hs"
+	fi
+done < "$T/zbs_hs"
