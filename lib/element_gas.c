@@ -8,6 +8,15 @@
 #include "gh.h"
 #include "element_int.h"
 
+/* 16-point Gauss-Legendre on [-1, 1]: the nodes +-gl_x[i], weights gl_w[i],
+ * shared by the band integrals of sphere-sphere and sphere-plate gas */
+static const double gl_x[8] = { 0.0950125098376374, 0.2816035507792589,
+    0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
+    0.8656312023878318, 0.9445750230732326, 0.9894009349916499 },
+    gl_w[8] = { 0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
+    0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
+    0.0622535239386479, 0.0271524594117541 };
+
 double
 gap_at(double rho, double d, double ri, double rj)
 {
@@ -20,20 +29,14 @@ double
 el_band_gas(double rho0, double rho1, double d, double ri, double rj, double kf,
     double lam, double sp)
 {
-	static const double x[8] = { 0.0950125098376374, 0.2816035507792589,
-	    0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
-	    0.8656312023878318, 0.9445750230732326, 0.9894009349916499 },
-	    w[8] = { 0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
-	    0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
-	    0.0622535239386479, 0.0271524594117541 };
 	double c = 0.5 * (rho0 + rho1), h = 0.5 * (rho1 - rho0), g = 0;
 	int i, s;
 
 	for (i = 0; i < 8; i++)
 		for (s = -1; s <= 1; s += 2) {
-			double rho = c + s * h * x[i];
+			double rho = c + s * h * gl_x[i];
 			double t = gap_at(rho, d, ri, rj);
-			g += w[i] * h * 2 * M_PI * rho * kf / (t + lam) *
+			g += gl_w[i] * h * 2 * M_PI * rho * kf / (t + lam) *
 			    (1 + sp * t / fmin(ri, rj));
 		}
 	return g;
@@ -143,19 +146,13 @@ double
 el_plate_band_gas(double rho0, double rho1, double delta, double r, double kf,
     double lam, double sp, const double *nq, size_t nnq)
 {
-	static const double x[8] = { 0.0950125098376374, 0.2816035507792589,
-	    0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
-	    0.8656312023878318, 0.9445750230732326, 0.9894009349916499 },
-	    w[8] = { 0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
-	    0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
-	    0.0622535239386479, 0.0271524594117541 };
 	double c = 0.5 * (rho0 + rho1), h = 0.5 * (rho1 - rho0), g = 0;
 	int i, s, na = nnq ? 32 : 1, m;
 	size_t q;
 
 	for (i = 0; i < 8; i++)
 		for (s = -1; s <= 1; s += 2) {
-			double rho = c + s * h * x[i], t = delta - sqrt(fmax(r * r - rho * rho, 0)),
+			double rho = c + s * h * gl_x[i], t = delta - sqrt(fmax(r * r - rho * rho, 0)),
 			    own = 0;
 			for (m = 0; m < na; m++) {
 				double ph = 2 * M_PI * (m + 0.5) / na, u = rho * cos(ph),
@@ -168,7 +165,7 @@ el_plate_band_gas(double rho0, double rho1, double delta, double r, double kf,
 				}
 				own += q == nnq;
 			}
-			g += w[i] * h * 2 * M_PI * rho * kf / (t + lam) * (1 + sp * t / r) *
+			g += gl_w[i] * h * 2 * M_PI * rho * kf / (t + lam) * (1 + sp * t / r) *
 			    own / na;
 		}
 	return g;
