@@ -397,17 +397,6 @@ cg_run(cg_team *T, int phase)
 		pthread_barrier_wait(&T->done);
 }
 
-static double
-cg_sum(const cg_team *T, int which)
-{
-	double s = 0;
-	size_t blk;
-
-	for (blk = 0; blk < T->nb; blk++)
-		s += T->part[4 * blk + which];
-	return s;
-}
-
 /* threads for a product of nnz entries: two cores pay from about 2e5
  * (measured, bench/results/cg.tsv); o->threads > 0 forces */
 static int
@@ -548,12 +537,12 @@ solve_cg(const gh_spd *A, const double *b, double *x, gh_solve_opts *o)
 			t1 = now_seconds() - t1;
 		}
 		cg_run(&T, 0);
-		pq = cg_sum(&T, 0);
+		pq = cg_part_sum(T.part, T.nb, 0);
 		T.alpha = rz / pq;
 		cg_run(&T, 1);
-		rz1 = cg_sum(&T, 1);
-		rr = cg_sum(&T, 2);
-		bx = cg_sum(&T, 3);
+		rz1 = cg_part_sum(T.part, T.nb, 1);
+		rr = cg_part_sum(T.part, T.nb, 2);
+		bx = cg_part_sum(T.part, T.nb, 3);
 		/* ||e||_A^2 still to come, alpha_j r_j.z_j, extrapolated (the
 		 * same extrapolated on q's own steps alpha_j b.p_j was measured
 		 * 2 times short of the error at 96000 spheres: not used) */

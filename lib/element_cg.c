@@ -115,16 +115,6 @@ team_run(el_team *T, int phase)
 		pthread_barrier_wait(&T->done);
 }
 
-static double
-team_sum(const el_team *T, int which)
-{
-	double s = 0;
-	size_t blk;
-
-	for (blk = 0; blk < T->nb; blk++)
-		s += T->part[4 * blk + which];
-	return s;
-}
 
 static void
 team_start(el_team *T, el_op *A, const gh_solve_opts *o, pthread_t *tid)
@@ -239,9 +229,9 @@ op_cg(el_op *A, const double *b, double *x, gh_solve_opts *o)
 		T.fused = 1;           /* q gathered, x and r updated */
 		team_run(&T, 2);
 		T.fused = 0;
-		rz1 = team_sum(&T, 1);
-		rr = team_sum(&T, 2);
-		bx = team_sum(&T, 3);
+		rz1 = cg_part_sum(T.part, T.nb, 1);
+		rr = cg_part_sum(T.part, T.nb, 2);
+		bx = cg_part_sum(T.part, T.nb, 3);
 		win[it % CG_WINDOW] = T.alpha * rz;
 		xa = sqrt(fabs(bx));
 		err = sqrt(cg_tail(win, it));

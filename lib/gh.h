@@ -578,6 +578,8 @@ int solve_cg(const gh_spd *, const double *b, double *x, gh_solve_opts *);
  * (win, it the iteration): INFINITY not known (cg.c; element_cg.c too) */
 #define CG_WINDOW 10
 double cg_tail(const double *win, long it);
+/* sum `which' of nb blocks' 4 partial sums, in block order (linalg.c) */
+double cg_part_sum(const double *part, size_t nb, int which);
 const char *spd_method_name(int method);
 
 /* ---- conduct.c ------------------------------------------------------- */

@@ -1,5 +1,5 @@
-/* Small dense linear algebra: the eigen-decomposition of a symmetric 3x3
- * matrix (fabric and conductivity tensors). */
+/* Small linear algebra: the eigen-decomposition of a symmetric 3x3
+ * matrix (fabric and conductivity tensors), CG's partial-sum reduction. */
 #include <math.h>
 #include <string.h>
 
@@ -61,4 +61,17 @@ sym3_eigen(double m[3][3], double w[3], double v[3][3])
 					v[k][j] = t;
 				}
 			}
+}
+
+/* sum of sum `which' (0..3) over nb blocks' 4 partial sums, in block
+ * order: the same on any number of threads (cg.c and element_cg.c) */
+double
+cg_part_sum(const double *part, size_t nb, int which)
+{
+	double s = 0;
+	size_t blk;
+
+	for (blk = 0; blk < nb; blk++)
+		s += part[4 * blk + which];
+	return s;
 }
